@@ -1,0 +1,8 @@
+# Each part lives in its own folder with its own CMakeLists.txt.
+file(GLOB _parts LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
+list(SORT _parts)
+foreach(_part IN LISTS _parts)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_part}/CMakeLists.txt)
+    add_subdirectory(${_part})
+  endif()
+endforeach()

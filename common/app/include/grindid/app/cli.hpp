@@ -1,0 +1,22 @@
+// Options every grindid executable accepts, so they read and behave alike.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <optional>
+#include <string>
+
+namespace grindid::app {
+
+struct CommonOptions {
+  std::string config_file;         // --config
+  std::optional<int> domain_id;    // --domain, overrides the config
+  std::string log_level = "info";  // --log-level
+};
+
+// Adds --config, --log-level and (when with_domain) --domain to app.
+void add_common_options(CLI::App& app, CommonOptions& options, bool with_domain = true);
+
+// The DDS domain to use: --domain if given, else the config's value, else the default.
+int resolve_domain(const CommonOptions& options, std::optional<int> from_config, int fallback = 0);
+
+}  // namespace grindid::app
