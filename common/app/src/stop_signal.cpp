@@ -1,5 +1,6 @@
 #include "grindid/app/stop_signal.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <thread>
