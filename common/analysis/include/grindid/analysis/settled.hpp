@@ -1,0 +1,61 @@
+// Settled estimates: what an estimator converged to in each contact segment.
+// A segment is a maximal run of consecutive in-contact points; its settled estimate is the mean
+// (and sample standard deviation) of the estimates over the last `settled_fraction` of its
+// points, the paper's way of reading a converged value off an estimate trace.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "grindid/estimation/estimator.hpp"
+
+namespace grindid::analysis {
+
+struct SeriesPoint {
+  double time_s = 0.0;
+  double power_w = 0.0;
+  bool in_contact = false;
+  estimation::Estimate estimate;
+};
+
+struct SegmentSummary {
+  int segment = 0;       // 0, 1, ... in order of appearance
+  double power_w = 0.0;  // power at the segment's first point
+  double t_begin = 0.0;  // first and last in-contact point of the segment
+  double t_end = 0.0;
+  std::size_t samples = 0;          // points in the segment
+  std::size_t settled_samples = 0;  // points averaged (the tail)
+  double stiffness_mean = 0.0, stiffness_sd = 0.0;
+  double damping_mean = 0.0, damping_sd = 0.0;
+  double exponent_mean = 0.0, exponent_sd = 0.0;
+};
+
+// Streaming form: feed points in time order, call finish() after the last one. Memory is one
+// segment's worth of (h, b, n), so it works on files of any length.
+class SettledTracker {
+ public:
+  // Throws std::invalid_argument unless 0 < settled_fraction <= 1.
+  explicit SettledTracker(double settled_fraction = 0.2);
+
+  void add(const SeriesPoint& point);
+  // Closes a segment still open at the end of the data.
+  void finish();
+  const std::vector<SegmentSummary>& segments() const { return segments_; }
+
+ private:
+  struct Values {
+    double stiffness, damping, exponent;
+  };
+  void close_segment();
+
+  double fraction_;
+  bool open_ = false;
+  SegmentSummary current_;
+  std::vector<Values> values_;
+  std::vector<SegmentSummary> segments_;
+};
+
+std::vector<SegmentSummary> settled_by_segment(const std::vector<SeriesPoint>& series,
+                                               double settled_fraction = 0.2);
+
+}  // namespace grindid::analysis

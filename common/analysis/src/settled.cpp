@@ -1,0 +1,88 @@
+#include "grindid/analysis/settled.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace grindid::analysis {
+namespace {
+
+struct MeanSd {
+  double mean = 0.0;
+  double sd = 0.0;
+};
+
+// Two-pass mean and sample standard deviation (0 for a single value).
+template <class Get>
+MeanSd mean_sd(const Get& get, std::size_t begin, std::size_t end) {
+  MeanSd out;
+  const double count = static_cast<double>(end - begin);
+  for (std::size_t i = begin; i < end; ++i) out.mean += get(i);
+  out.mean /= count;
+  if (end - begin < 2) return out;
+  double sum = 0.0;
+  for (std::size_t i = begin; i < end; ++i) sum += (get(i) - out.mean) * (get(i) - out.mean);
+  out.sd = std::sqrt(sum / (count - 1.0));
+  return out;
+}
+
+}  // namespace
+
+SettledTracker::SettledTracker(double settled_fraction) : fraction_(settled_fraction) {
+  if (!(settled_fraction > 0.0 && settled_fraction <= 1.0)) {
+    throw std::invalid_argument("settled_fraction: must be within (0, 1]");
+  }
+}
+
+void SettledTracker::add(const SeriesPoint& point) {
+  if (!point.in_contact) {
+    if (open_) close_segment();
+    return;
+  }
+  if (!open_) {
+    open_ = true;
+    current_ = SegmentSummary{};
+    current_.segment = static_cast<int>(segments_.size());
+    current_.power_w = point.power_w;
+    current_.t_begin = point.time_s;
+    values_.clear();
+  }
+  current_.t_end = point.time_s;
+  values_.push_back({point.estimate.stiffness, point.estimate.damping, point.estimate.exponent});
+}
+
+void SettledTracker::finish() {
+  if (open_) close_segment();
+}
+
+void SettledTracker::close_segment() {
+  open_ = false;
+  const std::size_t n = values_.size();
+  // The tail holds ceil(fraction * n) points, at least one.
+  const auto tail = std::max<std::size_t>(
+      1, static_cast<std::size_t>(std::ceil(fraction_ * static_cast<double>(n) - 1e-9)));
+  const std::size_t begin = n - std::min(tail, n);
+  current_.samples = n;
+  current_.settled_samples = n - begin;
+  const auto h = mean_sd([&](std::size_t i) { return values_[i].stiffness; }, begin, n);
+  const auto b = mean_sd([&](std::size_t i) { return values_[i].damping; }, begin, n);
+  const auto e = mean_sd([&](std::size_t i) { return values_[i].exponent; }, begin, n);
+  current_.stiffness_mean = h.mean;
+  current_.stiffness_sd = h.sd;
+  current_.damping_mean = b.mean;
+  current_.damping_sd = b.sd;
+  current_.exponent_mean = e.mean;
+  current_.exponent_sd = e.sd;
+  segments_.push_back(current_);
+  values_.clear();
+}
+
+std::vector<SegmentSummary> settled_by_segment(const std::vector<SeriesPoint>& series,
+                                               double settled_fraction) {
+  SettledTracker tracker(settled_fraction);
+  for (const auto& point : series) tracker.add(point);
+  tracker.finish();
+  return tracker.segments();
+}
+
+}  // namespace grindid::analysis

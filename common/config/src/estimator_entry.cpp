@@ -1,0 +1,117 @@
+#include "grindid/config/estimator_entry.hpp"
+
+#include <algorithm>
+#include <set>
+#include <stdexcept>
+
+#include "field_error.hpp"
+
+namespace grindid::config {
+namespace {
+
+using estimation::EstimatorConfig;
+
+struct NumberField {
+  const char* key;
+  double EstimatorConfig::*member;
+};
+
+// Every numeric EstimatorConfig field, by its YAML key (= the field name).
+const std::vector<NumberField>& number_fields() {
+  static const std::vector<NumberField> fields = {
+      {"exponent", &EstimatorConfig::exponent},
+      {"exponent_min", &EstimatorConfig::exponent_min},
+      {"exponent_max", &EstimatorConfig::exponent_max},
+      {"initial_stiffness", &EstimatorConfig::initial_stiffness},
+      {"initial_damping", &EstimatorConfig::initial_damping},
+      {"initial_stiffness_sd", &EstimatorConfig::initial_stiffness_sd},
+      {"initial_damping_sd", &EstimatorConfig::initial_damping_sd},
+      {"initial_exponent_sd", &EstimatorConfig::initial_exponent_sd},
+      {"stiffness_process_sd", &EstimatorConfig::stiffness_process_sd},
+      {"damping_process_sd", &EstimatorConfig::damping_process_sd},
+      {"exponent_process_sd", &EstimatorConfig::exponent_process_sd},
+      {"force_noise_sd", &EstimatorConfig::force_noise_sd},
+      {"alpha", &EstimatorConfig::alpha},
+      {"beta", &EstimatorConfig::beta},
+      {"kappa", &EstimatorConfig::kappa},
+      {"forgetting_factor", &EstimatorConfig::forgetting_factor},
+      {"stiffness_forgetting_factor", &EstimatorConfig::stiffness_forgetting_factor},
+      {"exponent_forgetting_factor", &EstimatorConfig::exponent_forgetting_factor},
+      {"max_covariance_trace", &EstimatorConfig::max_covariance_trace},
+      {"min_penetration_m", &EstimatorConfig::min_penetration_m},
+      {"min_force_n", &EstimatorConfig::min_force_n},
+      {"nis_gate", &EstimatorConfig::nis_gate},
+  };
+  return fields;
+}
+
+struct IntegerField {
+  const char* key;
+  int EstimatorConfig::*member;
+};
+
+const std::vector<IntegerField>& integer_fields() {
+  static const std::vector<IntegerField> fields = {
+      {"max_consecutive_rejections", &EstimatorConfig::max_consecutive_rejections},
+  };
+  return fields;
+}
+
+std::string algorithm_list() {
+  std::string list;
+  for (const auto& name : estimation::known_algorithms()) list += (list.empty() ? "" : ", ") + name;
+  return list;
+}
+
+}  // namespace
+
+const std::vector<std::string>& estimator_keys() {
+  static const std::vector<std::string> keys = [] {
+    std::vector<std::string> k = {"id", "algorithm"};
+    for (const auto& f : number_fields()) k.emplace_back(f.key);
+    for (const auto& f : integer_fields()) k.emplace_back(f.key);
+    return k;
+  }();
+  return keys;
+}
+
+EstimatorConfig parse_estimator(const MappingReader& entry) {
+  EstimatorConfig config;
+  config.algorithm = entry.required<std::string>("algorithm");
+  const auto& known = estimation::known_algorithms();
+  if (std::find(known.begin(), known.end(), config.algorithm) == known.end()) {
+    entry.fail("algorithm",
+               "unknown algorithm '" + config.algorithm + "' (expected " + algorithm_list() + ")");
+  }
+  config.id = entry.optional<std::string>("id", config.algorithm);
+  if (config.id.empty()) entry.fail("id", "must not be empty");
+  for (const auto& field : number_fields()) {
+    config.*field.member = entry.optional<double>(field.key, config.*field.member);
+  }
+  for (const auto& field : integer_fields()) {
+    config.*field.member = entry.optional<int>(field.key, config.*field.member);
+  }
+  entry.reject_unknown_keys();
+  try {
+    estimation::make_estimator(config);
+  } catch (const std::invalid_argument& error) {
+    detail::fail_at_named_key(entry, error.what(), estimator_keys());
+  }
+  return config;
+}
+
+std::vector<EstimatorConfig> parse_estimators(const MappingReader& parent, const std::string& key) {
+  const auto entries = parent.sequence(key);
+  if (entries.empty()) parent.fail(key, "at least one estimator is needed");
+  std::vector<EstimatorConfig> configs;
+  std::set<std::string> ids;
+  for (const auto& entry : entries) {
+    configs.push_back(parse_estimator(entry));
+    if (!ids.insert(configs.back().id).second) {
+      entry.fail("id", "duplicate estimator id '" + configs.back().id + "'");
+    }
+  }
+  return configs;
+}
+
+}  // namespace grindid::config

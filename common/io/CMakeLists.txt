@@ -1,0 +1,9 @@
+# Contact CSV reader (column mapping, unit scales, malformed-row policy, velocity from x) and
+# the estimate CSV writer.
+add_library(grindid_io
+  src/csv_fields.cpp
+  src/velocity_differentiator.cpp
+  src/contact_csv_reader.cpp
+  src/estimate_csv_writer.cpp)
+target_include_directories(grindid_io PUBLIC include)
+target_link_libraries(grindid_io PUBLIC grindid_config)

@@ -1,0 +1,95 @@
+# grindid-offline: every estimator below runs over the same contact CSV, side by side.
+#   grindid-offline --write-sim sim.csv                 # a simulated file to try it on
+#   grindid-offline --config configs/offline.yaml --input sim.csv --output estimates.csv
+# Unknown or missing keys are errors naming file, line and key.
+
+# Which CSV columns hold which signal, and the factor that brings each to SI units
+# (e.g. a penetration in mm: {name: x_mm, scale: 1.0e-3}). These match the simulator's CSV.
+input:
+  columns:
+    time:        {name: t,    scale: 1.0}    # s, strictly increasing
+    penetration: {name: x_m,  scale: 1.0}    # m, > 0 in contact
+    velocity:    {name: xdot, scale: 1.0}    # m/s; optional: absent -> differentiated from x
+    force:       {name: F_N,  scale: 1.0}    # N, normal contact force
+    power:       {name: P_W}                 # W; optional, labels the table rows
+    in_contact:  {name: contact}             # 0/1; optional: absent -> x > x_min and F > F_min
+    # Optional truth (simulated files): adds a truth column and errors to the table.
+    true_stiffness: {name: h_true}
+    true_damping:   {name: b_true}
+    true_exponent:  {name: n_true}
+  # Malformed rows (wrong field count, not a number, NaN/Inf, time not increasing, contact not
+  # 0/1): skip = log each with its line and count them; fail = stop at the first one.
+  on_malformed: skip
+  # Without a velocity column: zero-phase low-pass (Hz) after a 7-point central difference.
+  velocity_filter_cutoff_hz: 100
+  # Contact rule when there is no in_contact column (also used to find contact segments).
+  contact_min_penetration_m: 1.0e-6
+  contact_min_force_n: 0.5
+
+# One entry per estimator instance. Keys are the EstimatorConfig field names; any key left out
+# takes its default (common/estimation/include/grindid/estimation/estimator.hpp explains each).
+# The values written here are those defaults, except where a comment says otherwise.
+estimators:
+  # The paper's filter: UKF on [h, b] with n fixed.
+  - id: ukf
+    algorithm: ukf
+    exponent: 1.0                  # fixed n (set it to the material's n)
+    initial_stiffness: 1.0e4       # N/m^n; right order of magnitude matters more than value
+    initial_damping: 100.0         # N*s/m^(n+1)
+    initial_stiffness_sd: 1.0e4
+    initial_damping_sd: 1.0e3
+    stiffness_process_sd: 0.1      # random walk per sample: h re-converges in ~0.3 s
+    damping_process_sd: 0.25       # ... b in ~2-3 s (it is seen only through x-dot)
+    force_noise_sd: 0.025          # N: sensor noise plus the penetration noise seen through h
+    alpha: 1.0e-3                  # Merwe sigma-point spread
+    beta: 2.0                      # 2 is optimal for Gaussian priors
+    kappa: 0.0
+    min_penetration_m: 1.0e-6      # update only while x > x_min ...
+    min_force_n: 0.5               # ... and F > F_min
+    nis_gate: 25.0                 # reject a sample whose NIS exceeds this (<= 0: no gate)
+    max_consecutive_rejections: 10 # then accept it as a real change (new power level)
+
+  # UKF on [h, b, n]: n estimated too, clamped to [exponent_min, exponent_max].
+  - id: ukf-n
+    algorithm: ukf-n
+    exponent: 1.0                  # initial n
+    exponent_min: 1.0
+    exponent_max: 2.0
+    initial_exponent_sd: 0.3
+    exponent_process_sd: 1.0e-5    # n is a material constant: very long memory
+    # Not the default 0.1: h must re-converge after a change of power level faster than n
+    # moves, otherwise n absorbs the step and then recovers only slowly (measured on the
+    # simulation at n = 1.5: 0.1 leaves h -1.0 % and n -0.17 % at 2000 W; 0.3 fixes it).
+    stiffness_process_sd: 0.3
+    damping_process_sd: 0.25
+    force_noise_sd: 0.025
+
+  # Recursive least squares on F = h x^n + b x^n x-dot, n fixed, exponential forgetting.
+  - id: rls
+    algorithm: rls
+    exponent: 1.0
+    forgetting_factor: 0.99935     # memory ~3 s at 512 Hz
+    max_covariance_trace: 10.0     # wind-up guard on the scaled covariance
+    force_noise_sd: 0.025          # only scales the reported NIS
+
+  # RLS on ln F = ln h + n ln x + ln(1 + (b/h) x-dot): estimates n as well.
+  - id: rls-log
+    algorithm: rls-log
+    exponent: 1.0                  # initial n
+    exponent_min: 1.0
+    exponent_max: 2.0
+    forgetting_factor: 0.99935     # for b/h
+    stiffness_forgetting_factor: 0.99    # for ln h: forgets the previous power level fast
+    exponent_forgetting_factor: 0.99999  # for n
+    max_covariance_trace: 10.0
+    force_noise_sd: 0.025
+
+output:
+  decimation: 1                    # write every k-th sample's estimates (--decimation overrides)
+
+analysis:
+  settled_fraction: 0.2            # settled estimate = mean of the last 20 % of each segment
+
+run:
+  progress_interval_s: 2.0         # progress line period on long files
+  skip_no_contact: false           # true: rows with in_contact 0 are answered without an update

@@ -1,0 +1,36 @@
+#include "offline_config.hpp"
+
+#include "grindid/config/estimator_entry.hpp"
+#include "grindid/config/mapping_reader.hpp"
+#include "grindid/config/yaml_document.hpp"
+
+namespace grindid::offline {
+
+OfflineConfig load_offline_config(const std::string& path) {
+  const config::YamlDocument doc = config::YamlDocument::load(path);
+  const config::MappingReader root(doc, doc.root(), "");
+  OfflineConfig c;
+  c.input = config::parse_input_mapping(root.child("input"));
+  c.estimators = config::parse_estimators(root, "estimators");
+
+  if (const auto output = root.optional_child("output")) {
+    const auto decimation = output->optional<std::uint64_t>("decimation", 1);
+    if (decimation == 0) output->fail("decimation", "must be >= 1");
+    c.decimation = static_cast<std::size_t>(decimation);
+  }
+  if (const auto analysis = root.optional_child("analysis")) {
+    c.settled_fraction = analysis->optional<double>("settled_fraction", c.settled_fraction);
+    if (!(c.settled_fraction > 0.0 && c.settled_fraction <= 1.0)) {
+      analysis->fail("settled_fraction", "must be within (0, 1]");
+    }
+  }
+  if (const auto run = root.optional_child("run")) {
+    c.progress_interval_s = run->optional<double>("progress_interval_s", c.progress_interval_s);
+    if (c.progress_interval_s <= 0.0) run->fail("progress_interval_s", "must be > 0");
+    c.skip_no_contact = run->optional<bool>("skip_no_contact", c.skip_no_contact);
+  }
+  root.reject_unknown_keys();
+  return c;
+}
+
+}  // namespace grindid::offline

@@ -1,0 +1,25 @@
+// The grindid-offline configuration file (see configs/offline.yaml for every key).
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "grindid/config/input_mapping.hpp"
+#include "grindid/estimation/estimator.hpp"
+
+namespace grindid::offline {
+
+struct OfflineConfig {
+  config::InputMapping input;
+  std::vector<estimation::EstimatorConfig> estimators;
+  std::size_t decimation = 1;        // output.decimation: write every k-th sample's estimates
+  double settled_fraction = 0.2;     // analysis.settled_fraction
+  double progress_interval_s = 2.0;  // run.progress_interval_s
+  bool skip_no_contact = false;      // run.skip_no_contact (as grindid-estimator --skip-no-contact)
+};
+
+// Throws config::ConfigError naming file, line and key.
+OfflineConfig load_offline_config(const std::string& path);
+
+}  // namespace grindid::offline

@@ -1,0 +1,98 @@
+#include "grindid/analysis/settled.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace grindid::analysis {
+namespace {
+
+SeriesPoint point(double t, bool contact, double h, double b = 0.0, double n = 1.0,
+                  double power = 500.0) {
+  SeriesPoint p;
+  p.time_s = t;
+  p.power_w = power;
+  p.in_contact = contact;
+  p.estimate.stiffness = h;
+  p.estimate.damping = b;
+  p.estimate.exponent = n;
+  return p;
+}
+
+TEST(Settled, SegmentsAreMaximalContactRuns) {
+  std::vector<SeriesPoint> series;
+  // off, 10 on (h = 1..10), off, off, 5 on at 1500 W (h = 100..104), trailing on-run of 2.
+  series.push_back(point(0, false, 0));
+  for (int i = 1; i <= 10; ++i) series.push_back(point(i, true, i, 2.0 * i));
+  series.push_back(point(11, false, 0));
+  series.push_back(point(12, false, 0));
+  for (int i = 0; i < 5; ++i) series.push_back(point(13 + i, true, 100 + i, 0, 1.5, 1500.0));
+  series.push_back(point(18, false, 0));
+  series.push_back(point(19, true, 7));
+  series.push_back(point(20, true, 9));
+
+  const auto segments = settled_by_segment(series, 0.2);
+  ASSERT_EQ(segments.size(), 3u);
+
+  // First: 10 points, last 20 % = h 9, 10.
+  EXPECT_EQ(segments[0].segment, 0);
+  EXPECT_EQ(segments[0].samples, 10u);
+  EXPECT_EQ(segments[0].settled_samples, 2u);
+  EXPECT_DOUBLE_EQ(segments[0].t_begin, 1.0);
+  EXPECT_DOUBLE_EQ(segments[0].t_end, 10.0);
+  EXPECT_DOUBLE_EQ(segments[0].stiffness_mean, 9.5);
+  EXPECT_DOUBLE_EQ(segments[0].stiffness_sd, std::sqrt(0.5));
+  EXPECT_DOUBLE_EQ(segments[0].damping_mean, 19.0);
+  EXPECT_DOUBLE_EQ(segments[0].exponent_mean, 1.0);
+  EXPECT_DOUBLE_EQ(segments[0].exponent_sd, 0.0);
+  EXPECT_DOUBLE_EQ(segments[0].power_w, 500.0);
+
+  // Second: 5 points, ceil(0.2 * 5) = 1 -> the last (104).
+  EXPECT_EQ(segments[1].samples, 5u);
+  EXPECT_EQ(segments[1].settled_samples, 1u);
+  EXPECT_DOUBLE_EQ(segments[1].stiffness_mean, 104.0);
+  EXPECT_DOUBLE_EQ(segments[1].stiffness_sd, 0.0);
+  EXPECT_DOUBLE_EQ(segments[1].exponent_mean, 1.5);
+  EXPECT_DOUBLE_EQ(segments[1].power_w, 1500.0);
+
+  // Third is still open at the end of the data: closed by finish().
+  EXPECT_EQ(segments[2].samples, 2u);
+  EXPECT_DOUBLE_EQ(segments[2].stiffness_mean, 9.0);
+}
+
+TEST(Settled, FractionIsConfigurable) {
+  std::vector<SeriesPoint> series;
+  for (int i = 1; i <= 10; ++i) series.push_back(point(i, true, i));
+  const auto half = settled_by_segment(series, 0.5);
+  ASSERT_EQ(half.size(), 1u);
+  EXPECT_EQ(half[0].settled_samples, 5u);
+  EXPECT_DOUBLE_EQ(half[0].stiffness_mean, 8.0);  // 6..10
+  const auto all = settled_by_segment(series, 1.0);
+  EXPECT_DOUBLE_EQ(all[0].stiffness_mean, 5.5);
+  EXPECT_THROW(settled_by_segment(series, 0.0), std::invalid_argument);
+  EXPECT_THROW(settled_by_segment(series, 1.5), std::invalid_argument);
+}
+
+TEST(Settled, NoContactMeansNoSegments) {
+  std::vector<SeriesPoint> series = {point(0, false, 1), point(1, false, 2)};
+  EXPECT_TRUE(settled_by_segment(series).empty());
+  EXPECT_TRUE(settled_by_segment({}).empty());
+}
+
+TEST(Settled, StreamingTrackerMatchesBatch) {
+  std::vector<SeriesPoint> series;
+  for (int i = 0; i < 200; ++i) series.push_back(point(i, (i / 50) % 2 == 1, std::sin(i)));
+  SettledTracker tracker(0.2);
+  for (const auto& p : series) tracker.add(p);
+  tracker.finish();
+  const auto batch = settled_by_segment(series, 0.2);
+  ASSERT_EQ(tracker.segments().size(), batch.size());
+  ASSERT_EQ(batch.size(), 2u);
+  for (std::size_t i = 0; i < batch.size(); ++i) {
+    EXPECT_DOUBLE_EQ(tracker.segments()[i].stiffness_mean, batch[i].stiffness_mean);
+    EXPECT_EQ(tracker.segments()[i].samples, 50u);
+  }
+}
+
+}  // namespace
+}  // namespace grindid::analysis

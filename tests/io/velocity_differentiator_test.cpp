@@ -1,0 +1,141 @@
+// Accuracy of the velocity derived from penetration, on known sinusoids.
+#include "grindid/io/velocity_differentiator.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "grindid/io/contact_csv_reader.hpp"
+#include "io_test_support.hpp"
+
+namespace grindid::io {
+namespace {
+
+constexpr double kTwoPi = 6.283185307179586;
+constexpr double kRate = 512.0;
+
+std::vector<double> differentiate(const std::vector<double>& t, const std::vector<double>& x,
+                                  double cutoff_hz) {
+  VelocityDifferentiator d(cutoff_hz);
+  std::vector<double> v;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    d.push(t[i], x[i]);
+    while (auto value = d.pop()) v.push_back(*value);
+  }
+  d.finish();
+  while (auto value = d.pop()) v.push_back(*value);
+  return v;
+}
+
+struct Tone {
+  double amplitude;
+  double frequency_hz;
+};
+
+// Worst error away from the ends, relative to the peak velocity.
+double worst_relative_error(const std::vector<Tone>& tones, double cutoff_hz, std::size_t n,
+                            std::size_t margin) {
+  std::vector<double> t(n), x(n), v_true(n);
+  double peak = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    t[i] = i / kRate;
+    for (const Tone& tone : tones) {
+      const double w = kTwoPi * tone.frequency_hz;
+      x[i] += tone.amplitude * std::sin(w * t[i] + 0.3);
+      v_true[i] += tone.amplitude * w * std::cos(w * t[i] + 0.3);
+    }
+  }
+  for (const Tone& tone : tones) peak += tone.amplitude * kTwoPi * tone.frequency_hz;
+  const auto v = differentiate(t, x, cutoff_hz);
+  EXPECT_EQ(v.size(), n);
+  double worst = 0.0;
+  for (std::size_t i = margin; i + margin < n; ++i) {
+    worst = std::max(worst, std::abs(v[i] - v_true[i]) / peak);
+  }
+  return worst;
+}
+
+TEST(VelocityDifferentiator, AccurateAtTheWheelAndRobotFrequencies) {
+  for (double f : {5.0, 22.0, 53.75}) {
+    EXPECT_LT(worst_relative_error({{1e-4, f}}, 100.0, 2048, 40), 2e-3) << f << " Hz";
+  }
+  EXPECT_LT(worst_relative_error({{1e-4, 53.75}, {3e-4, 22.0}}, 100.0, 2048, 40), 2e-3);
+}
+
+TEST(VelocityDifferentiator, WithoutLowPassStillAccurate) {
+  // Cutoff above 0.4 * rate disables the low-pass: the 7-point difference alone.
+  EXPECT_LT(worst_relative_error({{1e-4, 53.75}}, 1000.0, 2048, 5), 2e-3);
+}
+
+TEST(VelocityDifferentiator, EndsAreFiniteAndNotFarOff) {
+  // Shortened windows at both ends: a slow tone is still followed closely.
+  std::vector<double> t(600), x(600);
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    t[i] = i / kRate;
+    x[i] = 1e-3 * std::sin(kTwoPi * 2.0 * t[i]);
+  }
+  const auto v = differentiate(t, x, 100.0);
+  ASSERT_EQ(v.size(), t.size());
+  const double peak = 1e-3 * kTwoPi * 2.0;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    ASSERT_TRUE(std::isfinite(v[i]));
+    EXPECT_NEAR(v[i], peak * std::cos(kTwoPi * 2.0 * t[i]), 0.01 * peak) << i;
+  }
+}
+
+TEST(VelocityDifferentiator, LowPassReducesNoise) {
+  // 1 um white noise on x: the 7-point difference alone gives ~0.56 mm/s rms at 512 Hz.
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> noise(0.0, 1e-6);
+  std::vector<double> t(4096), x(4096);
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    t[i] = i / kRate;
+    x[i] = noise(rng);
+  }
+  const auto filtered = differentiate(t, x, 100.0);
+  const auto unfiltered = differentiate(t, x, 1000.0);
+  const auto rms = [](const std::vector<double>& v) {
+    double s = 0.0;
+    for (std::size_t i = 50; i + 50 < v.size(); ++i) s += v[i] * v[i];
+    return std::sqrt(s / (v.size() - 100));
+  };
+  EXPECT_LT(rms(filtered), 0.5 * rms(unfiltered));
+  EXPECT_LT(rms(filtered), 2.5e-4);
+}
+
+TEST(VelocityDifferentiator, CsvReaderUsesItWhenVelocityIsNotMapped) {
+  std::string text = "t,x_mm,F\n";
+  const double f = 22.0;
+  const double a_mm = 0.3;
+  for (int i = 0; i < 1024; ++i) {
+    const double t = i / kRate;
+    text +=
+        std::to_string(t) + "," + std::to_string(1.0 + a_mm * std::sin(kTwoPi * f * t)) + ",20\n";
+  }
+  test::TempFile file("grindid_velocity_csv", text);
+  config::InputMapping m;
+  m.time = {"t", 1.0};
+  m.penetration = {"x_mm", 1e-3};
+  m.force = {"F", 1.0};
+  const auto records = read_contact_csv(file.path(), m);
+  ASSERT_EQ(records.size(), 1024u);
+  const double peak = a_mm * 1e-3 * kTwoPi * f;
+  for (std::size_t i = 40; i + 40 < records.size(); ++i) {
+    ASSERT_EQ(records[i].seq, i);
+    // to_string keeps 6 decimals of x (1 nm) and t (1 us): allow for that rounding.
+    EXPECT_NEAR(records[i].velocity_mps, peak * std::cos(kTwoPi * f * records[i].time_s),
+                0.01 * peak)
+        << i;
+  }
+}
+
+TEST(VelocityDifferentiator, RejectsBadCutoff) {
+  EXPECT_THROW(VelocityDifferentiator(0.0), std::invalid_argument);
+  EXPECT_THROW(VelocityDifferentiator(-1.0), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace grindid::io

@@ -1,0 +1,20 @@
+# Needs the grindid-offline pieces, which wait for the estimation core.
+if(NOT TARGET grindid_offline_service)
+  message(STATUS "offline tests skipped: grindid_offline_service not available yet")
+  return()
+endif()
+
+# Starts the real executable on simulated files.
+add_executable(grindid_offline_blackbox_tests offline_blackbox_test.cpp)
+target_link_libraries(grindid_offline_blackbox_tests PRIVATE GTest::gtest_main)
+target_compile_definitions(grindid_offline_blackbox_tests PRIVATE
+  GRINDID_OFFLINE_EXE="$<TARGET_FILE:grindid-offline>"
+  GRINDID_CONFIG_DIR="${GRINDID_CONFIG_DIR}")
+add_dependencies(grindid_offline_blackbox_tests grindid-offline)
+gtest_discover_tests(grindid_offline_blackbox_tests)
+
+# The issue-2 bar: every estimator of configs/offline.yaml on the simulated cell, n = 1 and 1.5.
+add_executable(grindid_bar_test bar_test.cpp)
+target_link_libraries(grindid_bar_test PRIVATE grindid_offline_service GTest::gtest_main)
+target_compile_definitions(grindid_bar_test PRIVATE GRINDID_CONFIG_DIR="${GRINDID_CONFIG_DIR}")
+gtest_discover_tests(grindid_bar_test)
