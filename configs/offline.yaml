@@ -38,7 +38,7 @@ estimators:
     initial_damping: 100.0         # N*s/m^(n+1)
     initial_stiffness_sd: 1.0e4
     initial_damping_sd: 1.0e3
-    stiffness_process_sd: 0.1      # random walk per sample: h re-converges in ~0.3 s
+    stiffness_process_sd: 3.0      # random walk per sample: h re-converges quickly at a new level
     damping_process_sd: 0.25       # ... b in ~2-3 s (it is seen only through x-dot)
     force_noise_sd: 0.025          # N: sensor noise plus the penetration noise seen through h
     alpha: 1.0e-3                  # Merwe sigma-point spread
@@ -57,10 +57,10 @@ estimators:
     exponent_max: 2.0
     initial_exponent_sd: 0.3
     exponent_process_sd: 1.0e-5    # n is a material constant: very long memory
-    # Not the default 0.1: h must re-converge after a change of power level faster than n
-    # moves, otherwise n absorbs the step and then recovers only slowly (measured on the
-    # simulation at n = 1.5: 0.1 leaves h -1.0 % and n -0.17 % at 2000 W; 0.3 fixes it).
-    stiffness_process_sd: 0.3
+    # h must re-converge after a change of power level faster than n moves, otherwise n
+    # absorbs the step and recovers only slowly (on the simulation at n = 1.5, 0.1 left h
+    # -1.0 % at 2000 W; 3.0 keeps the worst of 20 seeds at 0.43 %).
+    stiffness_process_sd: 3.0
     damping_process_sd: 0.25
     force_noise_sd: 0.025
 
@@ -79,7 +79,7 @@ estimators:
     exponent_min: 1.0
     exponent_max: 2.0
     forgetting_factor: 0.99935     # for b/h
-    stiffness_forgetting_factor: 0.99    # for ln h: forgets the previous power level fast
+    stiffness_forgetting_factor: 0.99935  # for ln h: forgets the previous power level
     exponent_forgetting_factor: 0.99999  # for n
     max_covariance_trace: 10.0
     force_noise_sd: 0.025

@@ -39,7 +39,7 @@ struct Estimate {
   double exponent = 1.0;
   double stiffness_sd = 0.0;
   double damping_sd = 0.0;
-  double exponent_sd = 0.0;  // 0 when n is fixed
+  double exponent_sd = 0.0;        // 0 when n is fixed
   double predicted_force_n = 0.0;  // model force from the prior state at this sample
   double innovation_n = 0.0;       // F_measured - predicted (0 when skipped)
   double nis = 0.0;                // innovation^2 / innovation variance (0 when skipped)
@@ -54,43 +54,85 @@ struct EstimatorCounters {
 };
 
 // Tuning shared by all algorithms; each uses the part that applies to it.
-// Defaults are the documented defaults of configs/offline.yaml.
+// Defaults are the documented defaults of configs/offline.yaml. They are tuned for the simulated
+// grinding cell (x ~ 1-13 mm, F 20-60 N, force noise 0.02 N, x-dot rms ~4 cm/s, 512 Hz,
+// h ~ 1.6e4-2.2e4 N/m^n, b ~ 220-375 N*s/m^(n+1)), where the damping force b x^n x-dot is only
+// ~0.01-0.04 N: b needs seconds of data, h only a fraction of a second. Hence every algorithm
+// keeps a short memory for h and a memory of ~3 s for b (see the per-field reasoning).
 struct EstimatorConfig {
   std::string id;         // unique instance name, e.g. "ukf-1"
   std::string algorithm;  // "ukf", "ukf-n", "rls", "rls-log"
 
   // Model exponent: fixed n for ukf/rls, the initial n for ukf-n/rls-log.
+  // ukf-n/rls-log clamp their estimate to [exponent_min, exponent_max].
   double exponent = 1.0;
   double exponent_min = 1.0;
   double exponent_max = 2.0;
 
-  // Initial state and its standard deviation.
-  double initial_stiffness = 1.0e4;
-  double initial_damping = 1.0e2;
-  double initial_stiffness_sd = 1.0e4;
-  double initial_damping_sd = 1.0e3;
-  double initial_exponent_sd = 0.3;
+  // Initial state and its standard deviation. The initial h and b also set the internal scaling
+  // (the filters work on h/h0 or ln(h/h0), and b/b0; b0 = initial_damping_sd when the initial
+  // b is 0), so give the right order of magnitude. The wide initial sds let the first contact
+  // converge from the data alone.
+  double initial_stiffness = 1.0e4;     // N/m^n, > 0
+  double initial_damping = 1.0e2;       // N*s/m^(n+1), >= 0
+  double initial_stiffness_sd = 1.0e4;  // > 0
+  double initial_damping_sd = 1.0e3;    // > 0
+  double initial_exponent_sd = 0.3;     // > 0 for ukf-n/rls-log
 
-  // Random-walk process noise, standard deviation per sample (UKF).
-  double stiffness_process_sd = 0.0;
-  double damping_process_sd = 0.0;
-  double exponent_process_sd = 0.0;
-  // Force measurement noise standard deviation, N (UKF R, RLS NIS scaling).
-  double force_noise_sd = 0.05;
+  // Random-walk process noise, standard deviation per sample (UKF, ukf-n).
+  // A random walk of sd q per sample observed through a regressor phi with noise r has a memory
+  // of about sqrt(r)/(q*|phi|) samples and a steady-state sd of sqrt(q*sqrt(r)/|phi|).
+  // h: phi = x^n ~ 1.2e-3..2.7e-3, and h is identified ~1e-4 per sample, so it can afford a
+  // memory of a few samples: q = 3 keeps the steady sd(h) ~ 0.05 % and lets h follow the jump
+  // to the next power level within the engagement ramp. This matters most for ukf-n: while h
+  // lags, the mismatch is explained by n (at n = 1.5, x ~ 15 mm, ln x ~ -4.2 turns a 0.1 % error
+  // of n into ~0.6 % of h); with q = 0.1 the settled n was off by up to 0.2 % and h by up to
+  // 1.2 % after a level change in the simulated runs, with q = 3 by < 0.07 % and < 0.45 %.
+  // b: phi = x^n x-dot ~ 5e-5..1.1e-4 rms -> q = 0.25 gives a memory of ~1.5-3.5 s, short
+  // enough to follow a change of b within a contact segment, long enough to keep the settled
+  // sd(b) at a few percent (the data allow ~2.5 % at 500 W over the whole 10 s).
+  // n is a material constant: q = 1e-5 (a memory of many seconds at n = 1.5).
+  double stiffness_process_sd = 3.0;    // N/m^n per sample
+  double damping_process_sd = 0.25;     // N*s/m^(n+1) per sample
+  double exponent_process_sd = 1.0e-5;  // per sample
+  // Force measurement noise standard deviation, N (UKF R, RLS NIS scaling). The simulated
+  // dynamometer has 0.02 N; the 1 um penetration noise adds h*1e-6 ~ 0.02 N at n = 1, so the
+  // default sits between the two cases.
+  double force_noise_sd = 0.025;
 
-  // Merwe scaled sigma points.
+  // Merwe scaled sigma points. L + lambda = alpha^2 (L + kappa) must be > 0; a warning is
+  // issued below 1e-7 (see sigma_points.hpp).
   double alpha = 1.0e-3;
   double beta = 2.0;
   double kappa = 0.0;
 
-  // RLS.
-  double forgetting_factor = 0.9998;
-  double max_covariance_trace = 1.0e12;  // wind-up guard, in scaled units (see rls.hpp)
+  // RLS. forgetting_factor: rls forgets h and b with it (textbook exponential forgetting);
+  // rls-log forgets b/h with it. 1 - 1/1536 is a memory of ~3 s at 512 Hz (same
+  // reasoning as the UKF damping process noise). A change of h is picked up faster than that
+  // through the gate rescue below; the settled h of rls was within 0.01 % in the simulated runs.
+  double forgetting_factor = 0.99935;
+  // rls-log only: forgetting of ln h, and of n. ln h keeps the memory of b/h by default (0.99,
+  // a memory of 100 samples, did as well in the simulated runs; faster, e.g. 0.95, was worse).
+  // n: a memory of 1e5 samples (~200 s). n is a material constant learnt mostly from the
+  // engagement / disengagement ramps; see log_rls_estimator.cpp.
+  double stiffness_forgetting_factor = 0.99935;
+  double exponent_forgetting_factor = 0.99999;
+  // Wind-up guard: forgetting is limited so that the trace of the internal parameter
+  // covariance never grows above this by forgetting alone (rls_filter.hpp). The internal
+  // parameters are O(1): rls [h/h0, b/b0] (relative variances), rls-log [ln h + n l0, n,
+  // (b/h)/(b0/h0)]. 10 allows a relative sd of ~3 before forgetting stops.
+  double max_covariance_trace = 10.0;
 
   // Gating.
   double min_penetration_m = 1.0e-6;  // update only while x > x_min
   double min_force_n = 0.5;           // ... and F > F_min
   double nis_gate = 25.0;             // reject when NIS exceeds this; <= 0 disables
+  // After this many consecutive gate rejections the data are taken to show a real parameter
+  // change (a new power level starts with a 2-3 N innovation), not an outlier: the time update
+  // is run forward (UKF: P += k Q; RLS: k more forgetting steps) until the sample's NIS is 1,
+  // and the sample is fused. Parameters with little process noise / forgetting (n) keep their
+  // information. Prevents a confident filter from locking itself out. 0 disables (plain gate).
+  int max_consecutive_rejections = 10;
 };
 
 // Receives human-readable warnings (e.g. badly conditioned sigma-point weights).

@@ -1,0 +1,150 @@
+// Recursive least squares with exponential forgetting for y = phi^T theta + e, in covariance
+// (Kalman) form: P is the parameter covariance for the configured noise variance r, so
+//   P- = forget(P),  s = r + phi^T P- phi,  K = P- phi / s,  theta += K (y - phi^T theta),
+//   P = P- - K phi^T P-.
+// With uniform forgetting P- = P / lambda this is exactly the textbook RLS
+// (P_rls = P / r: K = P_rls phi / (lambda + phi^T P_rls phi)).
+//
+// Two forgetting modes:
+//  * kUniform: P- = P / lambda (all parameters forget together; rls).
+//  * kPerParameter: P- = P + diag((1/lambda_i - 1) P_ii). Each parameter's variance grows at its
+//    own rate, i.e. parameter i is treated as drifting with its own memory 1/(1 - lambda_i), and
+//    a parameter with lambda_i = 1 keeps its information (rls-log: n is kept while ln h is
+//    forgotten quickly). Unlike scaling rows and columns, adding to the diagonal does not depend
+//    on how the other parameters are parametrized.
+// Wind-up guard (bounded trace): forgetting never lifts trace(P) above max_trace. When the
+// excitation vanishes P would otherwise grow as lambda^-k and the first informative sample would
+// make a huge jump. If trace(P) is already above the bound (large initial P), forgetting pauses.
+// Fixed-size Eigen types: no heap allocation.
+#pragma once
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+
+#include "grindid/estimation/covariance.hpp"
+
+namespace grindid::estimation {
+
+enum class ForgettingMode { kUniform, kPerParameter };
+
+struct RlsStep {
+  double predicted = 0.0;   // phi^T theta (a priori)
+  double innovation = 0.0;  // y - predicted
+  double variance = 0.0;    // s = r + phi^T P- phi
+  double nis = 0.0;
+  bool fused = false;
+  bool gated = false;
+  bool rescued = false;
+  bool repaired = false;
+};
+
+template <int N>
+class ForgettingRls {
+ public:
+  using Vector = Eigen::Matrix<double, N, 1>;
+  using Matrix = Eigen::Matrix<double, N, N>;
+
+  ForgettingRls(const Vector& theta0, const Matrix& P0, const Vector& forgetting,
+                ForgettingMode mode, double max_trace)
+      : theta_(theta0), P_(P0), P0_(P0), mode_(mode), max_trace_(max_trace) {
+    inflation_ = forgetting.cwiseInverse().array() - 1.0;
+    uniform_inverse_ = 1.0 / forgetting(0);
+  }
+
+  const Vector& parameters() const { return theta_; }
+  const Matrix& covariance() const { return P_; }
+  void set_covariance(const Matrix& P) { P_ = P; }
+  void set_parameters(const Vector& theta) { theta_ = theta; }
+  // Linear change of parameters theta' = J theta (used to re-centre a regressor).
+  void transform(const Matrix& J) {
+    theta_ = (J * theta_).eval();
+    P_ = (J * P_ * J.transpose()).eval();
+    P0_ = (J * P0_ * J.transpose()).eval();
+  }
+
+  RlsStep update(const Vector& phi, double y, double r, double gate, bool rescue) {
+    RlsStep step;
+    if (!is_positive_definite<N>(P_)) {
+      Matrix unused;
+      cholesky_or_repair<N>(P_, P0_, unused);
+      step.repaired = true;
+    }
+    Matrix prior = forget(P_);
+    Vector pphi = prior * phi;
+    double explained = phi.dot(pphi);
+    step.predicted = phi.dot(theta_);
+    step.innovation = y - step.predicted;
+    step.variance = r + explained;
+    step.nis = step.innovation * step.innovation / step.variance;
+    if (gate > 0.0 && !(step.nis <= gate)) {
+      if (!rescue) {
+        P_ = prior;
+        step.gated = true;
+        return step;
+      }
+      // The gate keeps rejecting: the parameters have moved. Forget for as many steps as it
+      // takes to make this innovation one predicted sd (uniform: P / lambda^k; per parameter:
+      // the diagonal growth times k, so a parameter with lambda = 1 keeps its information).
+      const double needed = step.innovation * step.innovation - step.variance;
+      if (mode_ == ForgettingMode::kUniform || !(inflation_.maxCoeff() > 0.0)) {
+        const double factor =
+            explained > 0.0 ? std::clamp(1.0 + needed / explained, 1.0, 1.0e12) : 1.0;
+        prior *= factor;
+      } else {
+        const Vector growth = inflation_.cwiseProduct(prior.diagonal());
+        const double per_step = phi.cwiseAbs2().dot(growth);
+        const double steps = per_step > 0.0 ? std::clamp(needed / per_step, 0.0, 1.0e12) : 0.0;
+        prior.diagonal() += steps * growth;
+      }
+      pphi = prior * phi;
+      explained = phi.dot(pphi);
+      step.variance = r + explained;
+      step.nis = step.innovation * step.innovation / step.variance;
+      step.rescued = true;
+    }
+    const double inverse = 1.0 / step.variance;
+    const Vector updated = theta_ + pphi * (inverse * step.innovation);
+    // prior - K phi^T prior = prior - (P phi)(P phi)^T / s: each entry is computed from the same
+    // two factors in either order, so P stays exactly symmetric without averaging.
+    const Matrix posterior = prior - (pphi * pphi.transpose()) * inverse;
+    if (!std::isfinite(updated.sum() + posterior.trace())) {
+      P_ = prior;
+      step.repaired = true;
+      return step;
+    }
+    theta_ = updated;
+    P_ = posterior;
+    step.fused = true;
+    return step;
+  }
+
+ private:
+  Matrix forget(const Matrix& P) const {
+    const double trace = P.trace();
+    if (mode_ == ForgettingMode::kUniform) {
+      // Usually trace / lambda stays below the bound: no division on the common path.
+      if (trace * uniform_inverse_ <= max_trace_) return P * uniform_inverse_;
+      return trace >= max_trace_ ? P : Matrix(P * (max_trace_ / trace));
+    }
+    const Vector added = inflation_.cwiseProduct(P.diagonal());
+    const double growth = added.sum();
+    Matrix prior = P;
+    if (trace + growth <= max_trace_) {
+      prior.diagonal() += added;
+    } else if (trace < max_trace_ && growth > 0.0) {
+      prior.diagonal() += ((max_trace_ - trace) / growth) * added;
+    }
+    return prior;
+  }
+
+  Vector theta_;
+  Matrix P_;
+  Matrix P0_;
+  ForgettingMode mode_;
+  double max_trace_;
+  Vector inflation_;
+  double uniform_inverse_ = 1.0;
+};
+
+}  // namespace grindid::estimation

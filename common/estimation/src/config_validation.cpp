@@ -1,0 +1,75 @@
+// Tuning checks shared by make_estimator and config parsing. Messages start with the field
+// name so the YAML layer can point at the key.
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "grindid/estimation/estimator_base.hpp"
+
+namespace grindid::estimation {
+namespace {
+
+[[noreturn]] void invalid(const char* field, const std::string& message) {
+  throw std::invalid_argument(std::string(field) + ": " + message);
+}
+
+void finite(const char* field, double value) {
+  if (!std::isfinite(value)) invalid(field, "must be finite");
+}
+
+void positive(const char* field, double value) {
+  if (!std::isfinite(value) || value <= 0.0) invalid(field, "must be a finite number > 0");
+}
+
+void non_negative(const char* field, double value) {
+  if (!std::isfinite(value) || value < 0.0) invalid(field, "must be a finite number >= 0");
+}
+
+void forgetting(const char* field, double value) {
+  if (!std::isfinite(value) || value <= 0.0 || value > 1.0) invalid(field, "must be in (0, 1]");
+}
+
+bool estimates_exponent(const std::string& algorithm) {
+  return algorithm == "ukf-n" || algorithm == "rls-log";
+}
+
+}  // namespace
+
+void validate_config(const EstimatorConfig& c) {
+  positive("exponent", c.exponent);
+  positive("exponent_min", c.exponent_min);
+  positive("exponent_max", c.exponent_max);
+  if (!(c.exponent_min < c.exponent_max)) {
+    invalid("exponent_min", "must be below exponent_max (" + std::to_string(c.exponent_max) + ")");
+  }
+  if (estimates_exponent(c.algorithm) &&
+      (c.exponent < c.exponent_min || c.exponent > c.exponent_max)) {
+    invalid("exponent", "initial exponent must lie within [exponent_min, exponent_max]");
+  }
+  positive("initial_stiffness", c.initial_stiffness);
+  non_negative("initial_damping", c.initial_damping);
+  positive("initial_stiffness_sd", c.initial_stiffness_sd);
+  positive("initial_damping_sd", c.initial_damping_sd);
+  if (estimates_exponent(c.algorithm)) {
+    positive("initial_exponent_sd", c.initial_exponent_sd);
+  } else {
+    non_negative("initial_exponent_sd", c.initial_exponent_sd);
+  }
+  non_negative("stiffness_process_sd", c.stiffness_process_sd);
+  non_negative("damping_process_sd", c.damping_process_sd);
+  non_negative("exponent_process_sd", c.exponent_process_sd);
+  positive("force_noise_sd", c.force_noise_sd);
+  positive("alpha", c.alpha);
+  finite("beta", c.beta);
+  finite("kappa", c.kappa);
+  forgetting("forgetting_factor", c.forgetting_factor);
+  forgetting("stiffness_forgetting_factor", c.stiffness_forgetting_factor);
+  forgetting("exponent_forgetting_factor", c.exponent_forgetting_factor);
+  positive("max_covariance_trace", c.max_covariance_trace);
+  non_negative("min_penetration_m", c.min_penetration_m);
+  non_negative("min_force_n", c.min_force_n);
+  finite("nis_gate", c.nis_gate);
+  if (c.max_consecutive_rejections < 0) invalid("max_consecutive_rejections", "must be >= 0");
+}
+
+}  // namespace grindid::estimation

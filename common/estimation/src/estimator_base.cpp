@@ -1,0 +1,75 @@
+#include "grindid/estimation/estimator_base.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace grindid::estimation {
+namespace {
+
+bool all_finite(const ContactMeasurement& m) {
+  return std::isfinite(m.time_s) && std::isfinite(m.penetration_m) &&
+         std::isfinite(m.velocity_mps) && std::isfinite(m.force_n);
+}
+
+// Repairs are reported at counts 1, 10, 100, ...: visible without flooding the log when a
+// degenerate input keeps triggering them.
+bool worth_reporting(std::uint64_t count) {
+  while (count >= 10 && count % 10 == 0) count /= 10;
+  return count == 1;
+}
+
+}  // namespace
+
+EstimatorBase::EstimatorBase(EstimatorConfig config, WarningSink warn)
+    : config_(std::move(config)), warn_(std::move(warn)) {}
+
+void EstimatorBase::warn(const std::string& message) const {
+  if (warn_) warn_(message);
+}
+
+Estimate EstimatorBase::update(const ContactMeasurement& m) {
+  if (!all_finite(m)) {
+    ++counters_.rejected;
+    Estimate e = current();
+    e.flags = kRejectedNonFinite;
+    return e;
+  }
+  if (!(m.penetration_m > config_.min_penetration_m && m.force_n > config_.min_force_n &&
+        m.penetration_m > 0.0 && m.force_n > 0.0)) {
+    ++counters_.skipped;
+    Estimate e = current();
+    e.predicted_force_n = predicted_force(m);
+    e.flags = kSkippedNoContact;
+    return e;
+  }
+  const bool rescue = config_.max_consecutive_rejections > 0 &&
+                      consecutive_rejections_ >= config_.max_consecutive_rejections;
+  Estimate e;
+  const Fused result = fuse(m, rescue, e);
+  e.flags = 0;
+  if (result.fused) {
+    e.flags |= kUpdated;
+    ++counters_.updates;
+  }
+  if (result.gated) {
+    e.flags |= kRejectedGate;
+    ++counters_.rejected;
+    ++consecutive_rejections_;
+  } else {
+    consecutive_rejections_ = 0;
+  }
+  if (result.repaired) {
+    e.flags |= kCovarianceRepaired;
+    ++counters_.repaired;
+    if (worth_reporting(counters_.repaired)) {
+      std::ostringstream message;
+      message << config_.id << " (" << config_.algorithm
+              << "): parameter covariance was not positive definite and was repaired (repair #"
+              << counters_.repaired << ", t = " << m.time_s << " s)";
+      warn(message.str());
+    }
+  }
+  return e;
+}
+
+}  // namespace grindid::estimation

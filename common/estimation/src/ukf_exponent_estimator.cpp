@@ -1,0 +1,197 @@
+// "ukf-n": the same filter with the exponent in the state and the full nonlinear measurement
+// F = h x^n + b x^n x-dot (augmented L = 7, 15 sigma points).
+// Internal state s = [ln(h/h0), b/b0, n], h0 and b0 the initial values: all three are O(1)
+// although h ~ 1e4..1e6, b ~ 1e2..1e4 and n ~ 1. Filtering ln h rather than h has a second,
+// decisive reason: h and n are only identified together along the ridge h x^n = F, which is
+// the curved line h = F x^-n in (h, n) but the straight line ln h + n ln x = ln F in (ln h, n).
+// A Gaussian represents the straight ridge well; on the curved one, started at n = 1 for a
+// true n = 1.5, the filter could collapse onto the wrong part of the ridge and stay there.
+// ln h also keeps h > 0. The random walk of h (stiffness_process_sd, N/m^n per sample) is
+// applied as a walk of ln h with sd q_h / h at the current h.
+// Constraints (after each update): n is clamped to [exponent_min, exponent_max]; when it is,
+// ln h and b move along their covariance with n (their conditional mean given n at the bound),
+// so the predicted force stays consistent. b is kept above 1e-9 b0.
+// Cost: ln x once per update; x^n and e^(ln h) at the mean once; each sigma-point pair whose
+// n or ln h differs from the mean costs one expm1 per differing component (the mirrored point
+// follows from the same expm1), the others none.
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+
+#include "estimate_format.hpp"
+#include "estimators.hpp"
+#include "grindid/estimation/hunt_crossley.hpp"
+#include "grindid/estimation/unscented_filter.hpp"
+
+namespace grindid::estimation::detail {
+namespace {
+
+using Vector3 = Eigen::Vector3d;
+using Matrix3 = Eigen::Matrix3d;
+
+constexpr double kPositiveFloor = 1.0e-9;  // b in units of b0
+
+// e^d - 1 for the point at +d and at -d, from one expm1.
+inline void expm1_pair(double d, double& plus, double& minus) {
+  plus = std::expm1(d);
+  minus = -plus / (1.0 + plus);
+}
+
+class ExponentModel {
+ public:
+  ExponentModel(double h0, double b0, double n_min, double n_max)
+      : h0_(h0), b0_(b0), n_min_(n_min), n_max_(n_max) {}
+
+  void prepare(double penetration, double velocity) {
+    log_x_ = std::log(penetration);
+    b_coefficient_ = b0_ * velocity;
+  }
+
+  // Caches x^n, h and b x-dot at the mean for deviations().
+  double at(const Vector3& s) {
+    xn_ = std::exp(s(2) * log_x_);
+    stiffness_ = h0_ * std::exp(s(0));
+    damping_force_ = b_coefficient_ * s(1);
+    return xn_ * (stiffness_ + damping_force_);
+  }
+
+  // With H = h, B = b x-dot at the mean and dB the deviation of B:
+  //   g(s + d) - g(s) = x^n [ (x^dn - 1)(H e^du + B + dB) + H (e^du - 1) + dB ]
+  // and the mirrored point with -d; x^dn - 1 and e^du - 1 come from expm1, so no difference of
+  // two nearly equal forces is ever formed.
+  void deviations(const Vector3& d, double& plus, double& minus) const {
+    const double db = b_coefficient_ * d(1);
+    double eu_plus = 0.0;
+    double eu_minus = 0.0;
+    if (d(0) != 0.0) expm1_pair(d(0), eu_plus, eu_minus);
+    double xn_plus = 0.0;
+    double xn_minus = 0.0;
+    if (d(2) != 0.0) expm1_pair(d(2) * log_x_, xn_plus, xn_minus);
+    const double h_plus = stiffness_ * eu_plus;    // h e^du - h
+    const double h_minus = stiffness_ * eu_minus;  // h e^-du - h
+    plus = xn_ * (xn_plus * (stiffness_ + h_plus + damping_force_ + db) + h_plus + db);
+    minus = xn_ * (xn_minus * (stiffness_ + h_minus + damping_force_ - db) + h_minus - db);
+  }
+
+  bool constrain(Vector3& s, const Matrix3& P) const {
+    bool changed = false;
+    const double n = std::clamp(s(2), n_min_, n_max_);
+    if (n != s(2)) {
+      const double shift = n - s(2);
+      if (P(2, 2) > 0.0) {
+        s(0) += P(0, 2) / P(2, 2) * shift;
+        s(1) += P(1, 2) / P(2, 2) * shift;
+      }
+      s(2) = n;
+      changed = true;
+    }
+    if (!(s(1) >= kPositiveFloor)) {
+      s(1) = kPositiveFloor;
+      changed = true;
+    }
+    return changed;
+  }
+
+ private:
+  double h0_;
+  double b0_;
+  double n_min_;
+  double n_max_;
+  double log_x_ = 0.0;
+  double b_coefficient_ = 0.0;
+  double xn_ = 0.0;
+  double stiffness_ = 0.0;
+  double damping_force_ = 0.0;
+};
+
+class UkfExponentEstimator final : public EstimatorBase {
+ public:
+  UkfExponentEstimator(const EstimatorConfig& c, const WarningSink& warn)
+      : EstimatorBase(c, warn),
+        h0_(c.initial_stiffness),
+        b0_(damping_scale(c)),
+        model_(h0_, b0_, c.exponent_min, c.exponent_max),
+        filter_(Vector3(0.0, std::max(c.initial_damping / b0_, kPositiveFloor), c.exponent),
+                Vector3(sq(c.initial_stiffness_sd / h0_), sq(c.initial_damping_sd / b0_),
+                        sq(c.initial_exponent_sd))
+                    .asDiagonal(),
+                process_variance(c.initial_stiffness), sq(c.force_noise_sd),
+                make_sigma_weights(7, c.alpha, c.beta, c.kappa, warn)) {}
+
+  Estimate current() const override {
+    const auto& s = filter_.state();
+    const auto& P = filter_.covariance();
+    Estimate e;
+    e.stiffness = h0_ * std::exp(s(0));
+    e.damping = s(1) * b0_;
+    e.exponent = s(2);
+    e.stiffness_sd = e.stiffness * sd_from_variance(P(0, 0));  // delta method
+    e.damping_sd = b0_ * sd_from_variance(P(1, 1));
+    e.exponent_sd = sd_from_variance(P(2, 2));
+    return e;
+  }
+
+  std::string summary() const override {
+    const auto& c = config();
+    return "ukf-n (n estimated in [" + number(c.exponent_min) + ", " + number(c.exponent_max) +
+           "]): alpha " + number(c.alpha) + ", beta " + number(c.beta) + ", kappa " +
+           number(c.kappa) + ", q_h " + number(c.stiffness_process_sd) + ", q_b " +
+           number(c.damping_process_sd) + ", q_n " + number(c.exponent_process_sd) + ", sigma_F " +
+           number(c.force_noise_sd) + " N, gate " + number(c.nis_gate);
+  }
+
+  Eigen::MatrixXd parameter_covariance() const override {
+    const Vector3 jacobian(h0_ * std::exp(filter_.state()(0)), b0_, 1.0);
+    return jacobian.asDiagonal() * filter_.covariance() * jacobian.asDiagonal();
+  }
+
+  void inject_internal_covariance(const Eigen::MatrixXd& P) override {
+    filter_.set_covariance(checked_square<3>(P));
+  }
+
+ protected:
+  Fused fuse(const ContactMeasurement& m, bool rescue, Estimate& e) override {
+    filter_.set_process_variance(process_variance(h0_ * std::exp(filter_.state()(0))));
+    model_.prepare(m.penetration_m, m.velocity_mps);
+    const UnscentedStep step = filter_.update(model_, m.force_n, config().nis_gate, rescue);
+    e = current();
+    e.predicted_force_n = step.predicted;
+    e.innovation_n = step.innovation;
+    e.nis = step.nis;
+    Fused out;
+    out.fused = step.fused;
+    out.gated = step.gated;
+    out.repaired = step.repaired;
+    return out;
+  }
+
+  double predicted_force(const ContactMeasurement& m) const override {
+    const Estimate e = current();
+    return hunt_crossley_force(e.stiffness, e.damping, e.exponent, m.penetration_m, m.velocity_mps);
+  }
+
+ private:
+  static double sq(double v) { return v * v; }
+
+  // Random walk of [ln h, b/b0, n] per sample at stiffness h.
+  Vector3 process_variance(double stiffness) const {
+    const auto& c = config();
+    return Vector3(sq(c.stiffness_process_sd / stiffness), sq(c.damping_process_sd / b0_),
+                   sq(c.exponent_process_sd));
+  }
+
+  double h0_;
+  double b0_;
+  ExponentModel model_;
+  UnscentedFilter<3> filter_;
+};
+
+}  // namespace
+
+std::unique_ptr<EstimatorBase> make_ukf_exponent(const EstimatorConfig& config,
+                                                 const WarningSink& warn) {
+  validate_config(config);
+  return std::make_unique<UkfExponentEstimator>(config, warn);
+}
+
+}  // namespace grindid::estimation::detail
