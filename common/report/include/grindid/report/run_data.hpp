@@ -1,0 +1,40 @@
+// Everything the report needs from one recorded run, loaded once from the database.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "grindid/store/database.hpp"
+#include "grindid/store/rows.hpp"
+
+namespace grindid::report {
+
+// The estimates of one estimator on one source, ordered by seq.
+struct EstimatorSeries {
+  std::string estimator_id;
+  std::string algorithm;
+  std::vector<store::EstimateRow> rows;
+};
+
+// One acquisition stream of a run with everything that answered it.
+struct SourceData {
+  std::string source_id;
+  std::vector<store::SampleRow> samples;    // ordered by seq
+  std::vector<EstimatorSeries> estimators;  // ordered by estimator_id
+  std::vector<store::TruthRow> truth;       // ordered by seq_begin; empty unless simulated
+};
+
+struct RunData {
+  store::RunRow run;
+  std::vector<SourceData> sources;       // ordered by source_id
+  std::vector<store::StatusRow> status;  // as received
+};
+
+// Loads a run; throws std::runtime_error when the run does not exist.
+RunData load_run(store::Database& db, std::int64_t run_id);
+
+// Run ids present in the database, ascending.
+std::vector<std::int64_t> run_ids(store::Database& db);
+
+}  // namespace grindid::report

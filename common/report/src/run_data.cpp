@@ -1,0 +1,59 @@
+#include "grindid/report/run_data.hpp"
+
+#include <algorithm>
+#include <map>
+#include <stdexcept>
+
+#include "grindid/store/queries.hpp"
+
+namespace grindid::report {
+
+RunData load_run(store::Database& db, std::int64_t run_id) {
+  RunData data;
+  const auto run = store::find_run(db, run_id);
+  if (!run) throw std::runtime_error(db.path() + ": no run with run_id " + std::to_string(run_id));
+  data.run = *run;
+
+  store::RowFilter filter;
+  filter.run_id = run_id;
+  std::map<std::string, SourceData> by_source;
+  auto source = [&](const std::string& id) -> SourceData& {
+    SourceData& s = by_source[id];
+    s.source_id = id;
+    return s;
+  };
+  for (auto& row : store::read_samples(db, filter))
+    source(row.source_id).samples.push_back(std::move(row));
+  for (auto& row : store::read_truth(db, filter))
+    source(row.source_id).truth.push_back(std::move(row));
+  // Estimates arrive ordered by (estimator_id, source_id, seq): consecutive rows form a series.
+  for (auto& row : store::read_estimates(db, filter)) {
+    auto& series_list = source(row.source_id).estimators;
+    if (series_list.empty() || series_list.back().estimator_id != row.estimator_id) {
+      series_list.push_back(EstimatorSeries{row.estimator_id, row.algorithm, {}});
+    }
+    series_list.back().rows.push_back(std::move(row));
+  }
+  for (auto& [id, s] : by_source) {
+    auto by_seq = [](const auto& a, const auto& b) { return a.seq < b.seq; };
+    std::stable_sort(s.samples.begin(), s.samples.end(), by_seq);
+    for (auto& series : s.estimators)
+      std::stable_sort(series.rows.begin(), series.rows.end(), by_seq);
+    std::stable_sort(s.truth.begin(), s.truth.end(),
+                     [](const auto& a, const auto& b) { return a.seq_begin < b.seq_begin; });
+    std::sort(s.estimators.begin(), s.estimators.end(),
+              [](const auto& a, const auto& b) { return a.estimator_id < b.estimator_id; });
+    data.sources.push_back(std::move(s));
+  }
+  data.status = store::read_status(db, filter);
+  return data;
+}
+
+std::vector<std::int64_t> run_ids(store::Database& db) {
+  std::vector<std::int64_t> ids;
+  for (const auto& run : store::list_runs(db)) ids.push_back(run.run_id);
+  std::sort(ids.begin(), ids.end());
+  return ids;
+}
+
+}  // namespace grindid::report

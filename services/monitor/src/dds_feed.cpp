@@ -1,0 +1,204 @@
+#include "dds_feed.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <sstream>
+
+#include "grindid/dds/error.hpp"
+#include "grindid/dds/matching.hpp"
+#include "grindid/dds/messages.hpp"
+#include "grindid/dds/qos_profiles.hpp"
+#include "grindid/dds/topics.hpp"
+
+namespace grindid::monitor {
+namespace {
+
+namespace fdds = eprosima::fastdds::dds;
+using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
+
+std::string writer_key(const fdds::InstanceHandle_t& handle) {
+  std::ostringstream key;
+  key << handle;
+  return key.str();
+}
+
+EstimateUpdate to_update(const dds::msg::Estimate_& m) {
+  EstimateUpdate u;
+  u.estimator_id = m.estimator_id();
+  u.algorithm = m.algorithm();
+  u.source_id = m.source_id();
+  u.seq = m.seq();
+  u.stiffness = m.stiffness();
+  u.damping = m.damping();
+  u.exponent = m.exponent();
+  u.stiffness_sd = m.stiffness_sd();
+  u.damping_sd = m.damping_sd();
+  u.exponent_sd = m.exponent_sd();
+  u.nis = m.nis();
+  u.flags = m.flags();
+  return u;
+}
+
+EstimatorStatusUpdate to_update(const dds::msg::EstimatorStatus_& m) {
+  EstimatorStatusUpdate u;
+  u.estimator_id = m.estimator_id();
+  u.algorithm = m.algorithm();
+  u.updates = m.updates();
+  u.skipped = m.skipped();
+  u.rejected = m.rejected();
+  u.repaired = m.repaired();
+  u.samples_received = m.samples_received();
+  u.config_summary = m.config_summary();
+  u.finished = m.finished();
+  return u;
+}
+
+SourceStatusUpdate to_update(const dds::msg::SourceStatus_& m) {
+  SourceStatusUpdate u;
+  u.source_id = m.source_id();
+  u.source_kind = m.source_kind();
+  u.finished = m.state() == dds::msg::SOURCE_FINISHED;
+  u.samples_published = m.samples_published();
+  u.rate_hz = m.rate_hz();
+  u.in_contact = m.in_contact();
+  u.power_setpoint_w = m.power_setpoint_w();
+  return u;
+}
+
+// Feeds every valid sample of one topic to the model and tells it when a writer leaves.
+template <class Msg>
+class FeedListener : public fdds::DataReaderListener {
+ public:
+  FeedListener(MonitorModel& model, std::string topic) : model_(model), topic_(std::move(topic)) {}
+
+  void on_data_available(fdds::DataReader* reader) override {
+    Msg sample;
+    fdds::SampleInfo info;
+    while (reader->take_next_sample(&sample, &info) == ReturnCode::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      deliver(to_update(sample), writer_key(info.publication_handle));
+    }
+  }
+
+  void on_subscription_matched(fdds::DataReader*,
+                               const fdds::SubscriptionMatchedStatus& status) override {
+    if (status.current_count_change < 0) {
+      spdlog::debug("{}: a writer left ({} matched)", topic_, status.current_count);
+      model_.on_writer_lost(writer_key(status.last_publication_handle), Clock::now());
+    }
+  }
+
+  void on_liveliness_changed(fdds::DataReader*,
+                             const fdds::LivelinessChangedStatus& status) override {
+    if (status.not_alive_count_change > 0) {
+      model_.on_writer_lost(writer_key(status.last_publication_handle), Clock::now());
+    }
+  }
+
+  void on_requested_incompatible_qos(fdds::DataReader*,
+                                     const fdds::RequestedIncompatibleQosStatus& status) override {
+    spdlog::warn("{}: a writer has incompatible QoS (policy id {})", topic_, status.last_policy_id);
+  }
+
+ private:
+  void deliver(const EstimateUpdate& u, const std::string& w) {
+    model_.on_estimate(u, w, Clock::now());
+  }
+  void deliver(const EstimatorStatusUpdate& u, const std::string& w) {
+    model_.on_estimator_status(u, w, Clock::now());
+  }
+  void deliver(const SourceStatusUpdate& u, const std::string& w) {
+    model_.on_source_status(u, w, Clock::now());
+  }
+
+  MonitorModel& model_;
+  std::string topic_;
+};
+
+fdds::DataReaderQos reader_qos(fdds::Subscriber* subscriber, const std::string& profile) {
+  fdds::DataReaderQos qos;
+  if (subscriber->get_datareader_qos_from_profile(profile, qos) != ReturnCode::RETCODE_OK) {
+    throw dds::DdsError("no data_reader profile '" + profile + "' in the loaded QoS profiles");
+  }
+  return qos;
+}
+
+fdds::DataReader* create_reader(fdds::Subscriber* subscriber, fdds::Topic* topic,
+                                const fdds::DataReaderQos& qos,
+                                fdds::DataReaderListener* listener) {
+  const auto mask = fdds::StatusMask::data_available()
+                    << fdds::StatusMask::subscription_matched()
+                    << fdds::StatusMask::liveliness_changed()
+                    << fdds::StatusMask::requested_incompatible_qos();
+  fdds::DataReader* reader = subscriber->create_datareader(topic, qos, listener, mask);
+  if (!reader) throw dds::DdsError("create_datareader failed on " + topic->get_name());
+  return reader;
+}
+
+}  // namespace
+
+class DdsFeed::Readers {
+ public:
+  Readers(dds::Participant& participant, MonitorModel& model, const FeedOptions& options)
+      : participant_(participant),
+        estimates_listener_(model, dds::kEstimatesTopic),
+        status_listener_(model, dds::kEstimatorStatusTopic),
+        source_listener_(model, dds::kSourceStatusTopic) {
+    fdds::Subscriber* subscriber = participant.subscriber();
+    fdds::DataReaderQos estimates = reader_qos(subscriber, dds::kEstimatesReaderProfile);
+    // A live view needs what comes next, not the writers' stored history: volatile, shallow.
+    estimates.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
+    estimates.history().depth = options.estimate_depth;
+    estimates.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
+    // Status topics keep the profile (TRANSIENT_LOCAL, KEEP_LAST 1): the latest shows at once.
+    try {
+      estimates_ = create_reader(subscriber, participant.topic<dds::msg::Estimate_>(), estimates,
+                                 &estimates_listener_);
+      status_ = create_reader(subscriber, participant.topic<dds::msg::EstimatorStatus_>(),
+                              reader_qos(subscriber, dds::kEstimatorStatusReaderProfile),
+                              &status_listener_);
+      source_ =
+          create_reader(subscriber, participant.topic<dds::msg::SourceStatus_>(),
+                        reader_qos(subscriber, dds::kSourceStatusReaderProfile), &source_listener_);
+    } catch (...) {
+      remove_readers();
+      throw;
+    }
+  }
+  ~Readers() { remove_readers(); }
+
+  std::size_t matched_estimate_writers() const { return dds::matched_writers(estimates_); }
+
+ private:
+  void remove_readers() {
+    for (fdds::DataReader* r : {estimates_, status_, source_}) {
+      if (r) {
+        r->set_listener(nullptr);
+        participant_.subscriber()->delete_datareader(r);
+      }
+    }
+    estimates_ = status_ = source_ = nullptr;
+  }
+
+  dds::Participant& participant_;
+  FeedListener<dds::msg::Estimate_> estimates_listener_;
+  FeedListener<dds::msg::EstimatorStatus_> status_listener_;
+  FeedListener<dds::msg::SourceStatus_> source_listener_;
+  fdds::DataReader* estimates_ = nullptr;
+  fdds::DataReader* status_ = nullptr;
+  fdds::DataReader* source_ = nullptr;
+};
+
+DdsFeed::DdsFeed(dds::Participant& participant, MonitorModel& model, const FeedOptions& options)
+    : readers_(std::make_unique<Readers>(participant, model, options)) {}
+
+DdsFeed::~DdsFeed() = default;
+
+std::size_t DdsFeed::matched_estimate_writers() const {
+  return readers_->matched_estimate_writers();
+}
+
+}  // namespace grindid::monitor

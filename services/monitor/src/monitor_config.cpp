@@ -1,0 +1,40 @@
+#include "monitor_config.hpp"
+
+#include "grindid/config/mapping_reader.hpp"
+#include "grindid/config/yaml_document.hpp"
+
+namespace grindid::monitor {
+namespace {
+
+std::chrono::milliseconds positive_seconds(const config::MappingReader& m, const std::string& key,
+                                           std::chrono::milliseconds fallback) {
+  const double s = m.optional<double>(key, static_cast<double>(fallback.count()) / 1000.0);
+  if (!(s > 0.0)) m.fail(key, "must be > 0 (seconds)");
+  return std::chrono::milliseconds(static_cast<long long>(s * 1000.0));
+}
+
+}  // namespace
+
+MonitorConfig load_monitor_config(const std::string& path) {
+  MonitorConfig c;
+  if (path.empty()) return c;
+  const auto doc = config::YamlDocument::load(path);
+  if (!doc.root() || doc.root().IsNull()) return c;
+  const config::MappingReader root(doc, doc.root(), "");
+  c.dds = dds::parse_dds_settings_of(root);
+  c.dds.qos_file = dds::resolve_config_path(doc.file(), c.dds.qos_file);
+  if (const auto m = root.optional_child("monitor")) {
+    c.refresh_hz = m->optional<double>("refresh_hz", c.refresh_hz);
+    if (!(c.refresh_hz > 0.0 && c.refresh_hz <= 50.0)) m->fail("refresh_hz", "must be in (0, 50]");
+    c.model.stale_after = positive_seconds(*m, "stale_after_s", c.model.stale_after);
+    c.model.rate_window = positive_seconds(*m, "rate_window_s", c.model.rate_window);
+    c.estimate_depth = m->optional<int>("estimate_depth", c.estimate_depth);
+    if (c.estimate_depth < 1) m->fail("estimate_depth", "must be >= 1");
+    c.discovery_wait_s = m->optional<double>("discovery_wait_s", c.discovery_wait_s);
+    if (!(c.discovery_wait_s > 0.0)) m->fail("discovery_wait_s", "must be > 0 (seconds)");
+  }
+  root.reject_unknown_keys();
+  return c;
+}
+
+}  // namespace grindid::monitor

@@ -1,0 +1,107 @@
+#include "grindid/monitor/monitor_view.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <vector>
+
+namespace grindid::monitor {
+namespace {
+
+using Row = std::vector<std::string>;
+
+std::string fixed(double v, int decimals) {
+  if (!std::isfinite(v)) return "-";
+  char buffer[48];
+  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, v);
+  return buffer;
+}
+
+std::string count(std::uint64_t v) {
+  return std::to_string(v);
+}
+
+// Left-aligned columns separated by two spaces; the first row is the heading.
+std::string columns(const std::vector<Row>& rows) {
+  std::vector<std::size_t> width;
+  for (const auto& row : rows) {
+    width.resize(std::max(width.size(), row.size()), 0);
+    for (std::size_t c = 0; c < row.size(); ++c) width[c] = std::max(width[c], row[c].size());
+  }
+  std::ostringstream out;
+  for (const auto& row : rows) {
+    std::string line = "  ";
+    for (std::size_t c = 0; c < row.size(); ++c) {
+      line += row[c];
+      if (c + 1 < row.size()) line += std::string(width[c] - row[c].size() + 2, ' ');
+    }
+    out << line << "\n";
+  }
+  return out.str();
+}
+
+std::string state_text(Presence presence, bool is_new) {
+  return is_new ? "new" : to_string(presence);
+}
+
+}  // namespace
+
+std::string value_with_sd(double value, double sd) {
+  if (!std::isfinite(value)) return "-";
+  char buffer[64];
+  if (std::isfinite(sd)) {
+    std::snprintf(buffer, sizeof buffer, "%.5g +- %.3g", value, sd);
+  } else {
+    std::snprintf(buffer, sizeof buffer, "%.5g", value);
+  }
+  return buffer;
+}
+
+std::string render(const Snapshot& snapshot, const ViewOptions& options) {
+  std::ostringstream out;
+  if (options.ansi) out << "\x1b[H\x1b[2J";
+  out << "grindid-monitor  domain " << options.domain_id;
+  if (!options.clock_text.empty()) out << "  " << options.clock_text;
+  out << "\n\nSOURCES (" << snapshot.sources.size() << ")\n";
+  if (snapshot.sources.empty()) {
+    out << "  (none seen yet)\n";
+  } else {
+    std::vector<Row> rows = {
+        {"source", "kind", "state", "rate Hz", "contact", "power W", "published", "age s"}};
+    for (const auto& s : snapshot.sources) {
+      rows.push_back({s.status.source_id, s.status.source_kind.empty() ? "-" : s.status.source_kind,
+                      state_text(s.presence, s.is_new), fixed(s.status.rate_hz, 1),
+                      s.status.in_contact ? "yes" : "no", fixed(s.status.power_setpoint_w, 0),
+                      count(s.status.samples_published), fixed(s.age_s, 1)});
+    }
+    out << columns(rows);
+  }
+  out << "\nESTIMATORS (" << snapshot.estimators.size() << ")\n";
+  if (snapshot.estimators.empty()) {
+    out << "  (none seen yet)\n";
+  } else {
+    std::vector<Row> rows = {{"estimator", "algorithm", "state", "source", "h (N/m^n)",
+                              "b (N s/m^(n+1))", "n", "rate/s", "rejected", "repaired", "age s"}};
+    for (const auto& e : snapshot.estimators) {
+      const auto& l = e.latest;
+      rows.push_back({e.estimator_id, e.algorithm.empty() ? "-" : e.algorithm,
+                      state_text(e.presence, e.is_new), l ? l->source_id : "-",
+                      l ? value_with_sd(l->stiffness, l->stiffness_sd) : "-",
+                      l ? value_with_sd(l->damping, l->damping_sd) : "-",
+                      l ? value_with_sd(l->exponent, l->exponent_sd) : "-", fixed(e.rate_hz, 1),
+                      count(e.rejected), count(e.repaired), fixed(e.estimate_age_s, 2)});
+    }
+    out << columns(rows);
+  }
+  if (!snapshot.events.empty()) {
+    out << "\nEVENTS\n";
+    for (const auto& event : snapshot.events) {
+      out << "  " << fixed(event.age_s, 1) << " s ago  " << event.text << "\n";
+    }
+  }
+  if (!options.footer.empty()) out << "\n" << options.footer << "\n";
+  return out.str();
+}
+
+}  // namespace grindid::monitor

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# grindid-monitor --once against the test publisher on its own domain: every estimator and the
+# source are listed with their values and rate, and the one that left is shown as gone.
+# usage: monitor_once_test.sh PUBLISHER MONITOR DOMAIN
+set -u
+publisher=$1 monitor=$2 domain=$3
+fail() { echo "FAIL: $*"; echo "----- monitor output -----"; echo "$out"; exit 1; }
+
+"$publisher" --domain "$domain" --duration 10 --rate 200 --vanish rls-gone:rls --vanish-after 0.4 &
+pub=$!
+trap 'kill $pub 2>/dev/null; wait $pub 2>/dev/null' EXIT
+
+start=$(date +%s%N)
+out=$("$monitor" --once --domain "$domain" --wait 4 2>&1)
+rc=$?
+elapsed_ms=$(( ($(date +%s%N) - start) / 1000000 ))
+[ $rc -eq 0 ] || fail "monitor exited with $rc"
+echo "$out"
+echo "(monitor took ${elapsed_ms} ms)"
+
+row() { echo "$out" | awk -v id="$1" '$1 == id'; }
+for id in ukf-t rls-t rls-gone; do [ -n "$(row $id)" ] || fail "estimator $id not listed"; done
+echo "$(row ukf-t)" | grep -q " ukf " || fail "ukf-t's algorithm missing"
+echo "$(row ukf-t)" | grep -q "164[0-9][0-9] +- 12" || fail "ukf-t's latest h +- sd missing"
+echo "$(row rls-gone)" | grep -q " gone " || fail "rls-gone not shown as gone"
+echo "$(row ukf-t)" | grep -q " gone " && fail "ukf-t shown as gone"
+rate=$(row ukf-t | awk '{print $(NF-3)}')
+awk -v r="$rate" 'BEGIN { exit !(r > 100 && r < 300) }' || fail "ukf-t rate $rate not near 200/s"
+rejected=$(row rls-t | awk '{print $(NF-2)}')
+[ "$rejected" = "3" ] || fail "rls-t rejected count '$rejected' is not the status' 3"
+echo "$out" | awk '$1 == "sim-t"' | grep -q "512.0" || fail "source sim-t with its rate missing"
+echo "$out" | grep -q "rls-gone disappeared" || fail "no disappearance event"
+echo "PASS"
