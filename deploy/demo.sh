@@ -15,10 +15,10 @@ out=${DEMO_OUT:-$PWD/demo-output}
 mkdir -p "$out"
 rm -f "$out/demo.db" "$out/demo.db-wal" "$out/demo.db-shm"
 log "running the demo (database: $out/demo.db)"
-GRINDID_DEMO_DB="$out/demo.db" "$BUILD_DIR/bin/grindid-launch" "$GRINDID_ROOT/configs/demo.yaml" "$@"
+"$BUILD_DIR/bin/grindid-launch" "$GRINDID_ROOT/configs/demo.yaml" --set "db=$out/demo.db" "$@"
 clean_shared_memory
 
 log "writing the report"
 "$BUILD_DIR/bin/grindid-report" --db "$out/demo.db" --out "$out/report"
-log "report: $out/report/index.html"
+log "report: $out/report/index.html (one page per run: $out/report/run-*/report.html)"
 log "demo finished in $(( $(date +%s) - start )) s"

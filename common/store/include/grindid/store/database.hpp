@@ -1,0 +1,86 @@
+// Thin RAII layer over the sqlite3 C API: a connection and its prepared statements.
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+struct sqlite3;
+struct sqlite3_stmt;
+
+namespace grindid::store {
+
+// Every SQLite failure, with the database path and SQLite's own message.
+class StoreError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class Statement;
+
+// Deletes a database file with its -wal and -shm companions (missing files are fine).
+// Throws StoreError when a file exists but cannot be removed.
+void remove_database_files(const std::string& path);
+
+class Database {
+ public:
+  enum class Mode {
+    kReadWriteCreate,  // the recorder: creates the file if needed
+    kReadOnly,         // reports and tests: never changes the file
+  };
+
+  Database(const std::string& path, Mode mode);
+  ~Database();
+  Database(Database&& other) noexcept;
+  Database& operator=(Database&& other) noexcept;
+  Database(const Database&) = delete;
+  Database& operator=(const Database&) = delete;
+
+  void exec(const std::string& sql);
+  Statement prepare(const std::string& sql);
+  // Rows changed by the last INSERT/UPDATE; 0 after an ignored INSERT OR IGNORE.
+  int changes() const;
+  std::int64_t last_insert_rowid() const;
+  const std::string& path() const { return path_; }
+  sqlite3* handle() const { return db_; }
+
+  [[noreturn]] void fail(const std::string& what) const;
+
+ private:
+  sqlite3* db_ = nullptr;
+  std::string path_;
+};
+
+// A prepared statement: bind (1-based), step, read columns (0-based), reset, repeat.
+class Statement {
+ public:
+  Statement(const Database& db, const std::string& sql);
+  ~Statement();
+  Statement(Statement&& other) noexcept;
+  Statement& operator=(Statement&& other) noexcept;
+  Statement(const Statement&) = delete;
+  Statement& operator=(const Statement&) = delete;
+
+  // NaN and infinities are bound as NULL: SQLite has no NaN, and NULL says "no value".
+  Statement& bind(int index, double value);
+  Statement& bind(int index, std::int64_t value);
+  Statement& bind(int index, const std::string& value);
+  Statement& bind_null(int index);
+  // Index of a named parameter (":name"), 0 if the SQL has none of that name.
+  int parameter_index(const char* name) const;
+
+  // True while a row is available; false when done. Throws on error.
+  bool step();
+  void reset();  // ready to bind and step again (clears bindings)
+
+  bool is_null(int column) const;
+  double column_double(int column) const;  // NULL reads as NaN
+  std::int64_t column_int64(int column) const;
+  std::string column_text(int column) const;
+
+ private:
+  const Database* db_ = nullptr;
+  sqlite3_stmt* stmt_ = nullptr;
+};
+
+}  // namespace grindid::store

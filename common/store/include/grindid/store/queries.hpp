@@ -1,0 +1,62 @@
+// Read queries over a recorded database (reports, the demo summary, the tests).
+// All results are ordered: samples/truth by (source_id, seq), estimates by
+// (estimator_id, source_id, seq), runs by run_id, status by insertion.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "grindid/store/database.hpp"
+#include "grindid/store/rows.hpp"
+
+namespace grindid::store {
+
+// Empty members match everything. estimator_id only applies to estimates and status.
+struct RowFilter {
+  std::optional<std::int64_t> run_id;
+  std::optional<std::string> source_id;
+  std::optional<std::string> estimator_id;
+};
+
+std::vector<RunRow> list_runs(Database& db);
+std::optional<RunRow> find_run(Database& db, std::int64_t run_id);
+
+std::vector<SampleRow> read_samples(Database& db, const RowFilter& filter = {});
+std::vector<EstimateRow> read_estimates(Database& db, const RowFilter& filter = {});
+std::vector<StatusRow> read_status(Database& db, const RowFilter& filter = {});
+std::vector<TruthRow> read_truth(Database& db, const RowFilter& filter = {});
+
+std::int64_t count_samples(Database& db, const RowFilter& filter = {});
+std::int64_t count_in_contact_samples(Database& db, const RowFilter& filter = {});
+std::int64_t count_estimates(Database& db, const RowFilter& filter = {});
+
+// Distinct source ids of the samples table, sorted.
+std::vector<std::string> list_sources(Database& db, const RowFilter& filter = {});
+
+struct EstimatorInfo {
+  std::string estimator_id;
+  std::string algorithm;
+  std::string source_id;
+  std::int64_t estimates = 0;
+};
+// One entry per (estimator_id, source_id) in the estimates table, sorted.
+std::vector<EstimatorInfo> list_estimators(Database& db, const RowFilter& filter = {});
+
+// One estimate with the sample it answers: what settled-estimate and Table-2 comparisons need.
+struct EstimateWithSample {
+  EstimateRow estimate;
+  double power_setpoint_w = kMissing;  // from the sample (NaN if the sample is missing)
+  bool in_contact = false;             // from the sample
+  bool has_sample = false;
+};
+// The estimates of one estimator on one source, joined with their samples, ordered by seq.
+std::vector<EstimateWithSample> read_estimate_series(Database& db, const std::string& estimator_id,
+                                                     const std::string& source_id,
+                                                     std::optional<std::int64_t> run_id = {});
+
+// "ok" for a sound file, otherwise SQLite's first complaint.
+std::string integrity_check(Database& db);
+
+}  // namespace grindid::store

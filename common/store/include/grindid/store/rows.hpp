@@ -1,0 +1,83 @@
+// One struct per table, mirroring the schema column for column (see schema.hpp).
+// Doubles that are NaN are stored as NULL and read back as NaN.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <string>
+
+namespace grindid::store {
+
+inline constexpr double kMissing = std::numeric_limits<double>::quiet_NaN();
+
+struct SampleRow {
+  std::int64_t run_id = 0;  // filled on read; the writer uses its own run
+  std::string source_id;
+  std::uint64_t seq = 0;
+  double stamp_s = kMissing;
+  double penetration_m = kMissing;
+  double velocity_mps = kMissing;
+  double force_n = kMissing;
+  double power_setpoint_w = kMissing;
+  bool in_contact = false;
+};
+
+struct EstimateRow {
+  std::int64_t run_id = 0;
+  std::string estimator_id;
+  std::string algorithm;
+  std::string source_id;
+  std::uint64_t seq = 0;
+  double stamp_s = kMissing;
+  double stiffness = kMissing;
+  double damping = kMissing;
+  double exponent = kMissing;
+  double stiffness_sd = kMissing;
+  double damping_sd = kMissing;
+  double exponent_sd = kMissing;
+  double predicted_force_n = kMissing;
+  double innovation_n = kMissing;
+  double nis = kMissing;
+  std::uint32_t flags = 0;
+  std::uint32_t update_ns = 0;
+};
+
+struct StatusRow {
+  std::int64_t run_id = 0;
+  std::string received_utc;  // the writer fills it when empty
+  std::string estimator_id;
+  std::string algorithm;
+  std::uint64_t updates = 0;
+  std::uint64_t skipped = 0;
+  std::uint64_t rejected = 0;
+  std::uint64_t repaired = 0;
+  std::uint64_t samples_received = 0;
+  std::string config_summary;
+  bool finished = false;
+};
+
+struct TruthRow {
+  std::int64_t run_id = 0;
+  std::string source_id;
+  std::uint64_t seq_begin = 0;
+  double stamp_s = kMissing;
+  double power_setpoint_w = kMissing;
+  double stiffness = kMissing;
+  double damping = kMissing;
+  double exponent = kMissing;
+};
+
+struct RunRow {
+  std::int64_t run_id = 0;
+  std::string started_utc;
+  std::optional<std::string> ended_utc;  // empty while the run is open (or was killed)
+  std::optional<int> domain_id;
+  std::string host;
+  std::string logger_config;
+  std::optional<std::int64_t> samples_stored;
+  std::optional<std::int64_t> estimates_stored;
+  std::optional<std::int64_t> duplicates_ignored;
+};
+
+}  // namespace grindid::store

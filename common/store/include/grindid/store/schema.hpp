@@ -1,0 +1,21 @@
+// The recording schema (design contract): tables runs, samples, estimates, status, truth.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "grindid/store/database.hpp"
+
+namespace grindid::store {
+
+// Switches the file to WAL and creates the tables that are missing. Tables that exist must
+// have exactly the expected columns, otherwise StoreError names the table.
+void create_schema(Database& db);
+
+// Throws StoreError unless every table exists with the expected columns.
+void check_schema(Database& db);
+
+// Column names of each table, in schema order (used by check_schema and the tests).
+const std::vector<std::pair<std::string, std::vector<std::string>>>& schema_columns();
+
+}  // namespace grindid::store

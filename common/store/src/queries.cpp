@@ -1,0 +1,265 @@
+#include "grindid/store/queries.hpp"
+
+namespace grindid::store {
+namespace {
+
+// Builds "WHERE ..." for the filter members that apply to a table, binding by name.
+struct Where {
+  std::string sql;
+  void add(const std::string& condition) { sql += (sql.empty() ? " WHERE " : " AND ") + condition; }
+};
+
+Where where_for(const RowFilter& filter, bool with_estimator, bool with_source = true,
+                const std::string& prefix = "") {
+  Where where;
+  if (filter.run_id) where.add(prefix + "run_id = :run");
+  if (with_source && filter.source_id) where.add(prefix + "source_id = :source");
+  if (with_estimator && filter.estimator_id) where.add(prefix + "estimator_id = :estimator");
+  return where;
+}
+
+// Binds the filter members that the SQL names (:run, :source, :estimator).
+Statement prepare_filtered(Database& db, const std::string& sql, const RowFilter& filter) {
+  Statement statement = db.prepare(sql);
+  auto bind_if_named = [&statement](const char* name, const auto& value) {
+    if (const int index = statement.parameter_index(name); index > 0) statement.bind(index, value);
+  };
+  if (filter.run_id) bind_if_named(":run", *filter.run_id);
+  if (filter.source_id) bind_if_named(":source", *filter.source_id);
+  if (filter.estimator_id) bind_if_named(":estimator", *filter.estimator_id);
+  return statement;
+}
+
+std::optional<std::int64_t> optional_int(const Statement& row, int column) {
+  if (row.is_null(column)) return std::nullopt;
+  return row.column_int64(column);
+}
+
+std::uint64_t as_uint(std::int64_t value) {
+  return static_cast<std::uint64_t>(value);
+}
+
+std::int64_t count(Database& db, const std::string& sql, const RowFilter& filter) {
+  auto statement = prepare_filtered(db, sql, filter);
+  if (!statement.step()) return 0;
+  return statement.column_int64(0);
+}
+
+RunRow run_from(const Statement& row) {
+  RunRow run;
+  run.run_id = row.column_int64(0);
+  run.started_utc = row.column_text(1);
+  if (!row.is_null(2)) run.ended_utc = row.column_text(2);
+  if (auto domain = optional_int(row, 3)) run.domain_id = static_cast<int>(*domain);
+  run.host = row.column_text(4);
+  run.logger_config = row.column_text(5);
+  run.samples_stored = optional_int(row, 6);
+  run.estimates_stored = optional_int(row, 7);
+  run.duplicates_ignored = optional_int(row, 8);
+  return run;
+}
+
+constexpr const char* kRunColumns =
+    "SELECT run_id, started_utc, ended_utc, domain_id, host, logger_config, samples_stored, "
+    "estimates_stored, duplicates_ignored FROM runs";
+
+constexpr const char* kEstimateColumns =
+    "e.run_id, e.estimator_id, e.algorithm, e.source_id, e.seq, e.stamp_s, e.stiffness, "
+    "e.damping, e.exponent, e.stiffness_sd, e.damping_sd, e.exponent_sd, e.predicted_force_n, "
+    "e.innovation_n, e.nis, e.flags, e.update_ns";
+
+EstimateRow estimate_from(const Statement& row) {
+  EstimateRow e;
+  e.run_id = row.column_int64(0);
+  e.estimator_id = row.column_text(1);
+  e.algorithm = row.column_text(2);
+  e.source_id = row.column_text(3);
+  e.seq = as_uint(row.column_int64(4));
+  e.stamp_s = row.column_double(5);
+  e.stiffness = row.column_double(6);
+  e.damping = row.column_double(7);
+  e.exponent = row.column_double(8);
+  e.stiffness_sd = row.column_double(9);
+  e.damping_sd = row.column_double(10);
+  e.exponent_sd = row.column_double(11);
+  e.predicted_force_n = row.column_double(12);
+  e.innovation_n = row.column_double(13);
+  e.nis = row.column_double(14);
+  e.flags = static_cast<std::uint32_t>(row.column_int64(15));
+  e.update_ns = static_cast<std::uint32_t>(row.column_int64(16));
+  return e;
+}
+
+}  // namespace
+
+std::vector<RunRow> list_runs(Database& db) {
+  auto statement = db.prepare(std::string(kRunColumns) + " ORDER BY run_id");
+  std::vector<RunRow> runs;
+  while (statement.step()) runs.push_back(run_from(statement));
+  return runs;
+}
+
+std::optional<RunRow> find_run(Database& db, std::int64_t run_id) {
+  auto statement = db.prepare(std::string(kRunColumns) + " WHERE run_id = ?1");
+  statement.bind(1, run_id);
+  if (!statement.step()) return std::nullopt;
+  return run_from(statement);
+}
+
+std::vector<SampleRow> read_samples(Database& db, const RowFilter& filter) {
+  const auto where = where_for(filter, false);
+  auto statement = prepare_filtered(
+      db,
+      "SELECT run_id, source_id, seq, stamp_s, penetration_m, velocity_mps, force_n, "
+      "power_setpoint_w, in_contact FROM samples" +
+          where.sql + " ORDER BY source_id, seq",
+      filter);
+  std::vector<SampleRow> rows;
+  while (statement.step()) {
+    SampleRow s;
+    s.run_id = statement.column_int64(0);
+    s.source_id = statement.column_text(1);
+    s.seq = as_uint(statement.column_int64(2));
+    s.stamp_s = statement.column_double(3);
+    s.penetration_m = statement.column_double(4);
+    s.velocity_mps = statement.column_double(5);
+    s.force_n = statement.column_double(6);
+    s.power_setpoint_w = statement.column_double(7);
+    s.in_contact = statement.column_int64(8) != 0;
+    rows.push_back(std::move(s));
+  }
+  return rows;
+}
+
+std::vector<EstimateRow> read_estimates(Database& db, const RowFilter& filter) {
+  const auto where = where_for(filter, true, true, "e.");
+  auto statement =
+      prepare_filtered(db,
+                       std::string("SELECT ") + kEstimateColumns + " FROM estimates e" + where.sql +
+                           " ORDER BY e.estimator_id, e.source_id, e.seq",
+                       filter);
+  std::vector<EstimateRow> rows;
+  while (statement.step()) rows.push_back(estimate_from(statement));
+  return rows;
+}
+
+std::vector<StatusRow> read_status(Database& db, const RowFilter& filter) {
+  const auto where = where_for(filter, true, false);
+  auto statement = prepare_filtered(
+      db,
+      "SELECT run_id, received_utc, estimator_id, algorithm, updates, skipped, rejected, "
+      "repaired, samples_received, config_summary, finished FROM status" +
+          where.sql + " ORDER BY rowid",
+      filter);
+  std::vector<StatusRow> rows;
+  while (statement.step()) {
+    StatusRow s;
+    s.run_id = statement.column_int64(0);
+    s.received_utc = statement.column_text(1);
+    s.estimator_id = statement.column_text(2);
+    s.algorithm = statement.column_text(3);
+    s.updates = as_uint(statement.column_int64(4));
+    s.skipped = as_uint(statement.column_int64(5));
+    s.rejected = as_uint(statement.column_int64(6));
+    s.repaired = as_uint(statement.column_int64(7));
+    s.samples_received = as_uint(statement.column_int64(8));
+    s.config_summary = statement.column_text(9);
+    s.finished = statement.column_int64(10) != 0;
+    rows.push_back(std::move(s));
+  }
+  return rows;
+}
+
+std::vector<TruthRow> read_truth(Database& db, const RowFilter& filter) {
+  const auto where = where_for(filter, false);
+  auto statement = prepare_filtered(db,
+                                    "SELECT run_id, source_id, seq_begin, stamp_s, "
+                                    "power_setpoint_w, stiffness, damping, exponent FROM truth" +
+                                        where.sql + " ORDER BY source_id, seq_begin",
+                                    filter);
+  std::vector<TruthRow> rows;
+  while (statement.step()) {
+    TruthRow t;
+    t.run_id = statement.column_int64(0);
+    t.source_id = statement.column_text(1);
+    t.seq_begin = as_uint(statement.column_int64(2));
+    t.stamp_s = statement.column_double(3);
+    t.power_setpoint_w = statement.column_double(4);
+    t.stiffness = statement.column_double(5);
+    t.damping = statement.column_double(6);
+    t.exponent = statement.column_double(7);
+    rows.push_back(std::move(t));
+  }
+  return rows;
+}
+
+std::int64_t count_samples(Database& db, const RowFilter& filter) {
+  return count(db, "SELECT COUNT(*) FROM samples" + where_for(filter, false).sql, filter);
+}
+
+std::int64_t count_in_contact_samples(Database& db, const RowFilter& filter) {
+  auto where = where_for(filter, false);
+  where.add("in_contact != 0");
+  return count(db, "SELECT COUNT(*) FROM samples" + where.sql, filter);
+}
+
+std::int64_t count_estimates(Database& db, const RowFilter& filter) {
+  return count(db, "SELECT COUNT(*) FROM estimates" + where_for(filter, true).sql, filter);
+}
+
+std::vector<std::string> list_sources(Database& db, const RowFilter& filter) {
+  auto statement = prepare_filtered(db,
+                                    "SELECT DISTINCT source_id FROM samples" +
+                                        where_for(filter, false).sql + " ORDER BY source_id",
+                                    filter);
+  std::vector<std::string> sources;
+  while (statement.step()) sources.push_back(statement.column_text(0));
+  return sources;
+}
+
+std::vector<EstimatorInfo> list_estimators(Database& db, const RowFilter& filter) {
+  auto statement =
+      prepare_filtered(db,
+                       "SELECT estimator_id, MAX(algorithm), source_id, COUNT(*) FROM estimates" +
+                           where_for(filter, true).sql + " GROUP BY estimator_id, source_id" +
+                           " ORDER BY estimator_id, source_id",
+                       filter);
+  std::vector<EstimatorInfo> estimators;
+  while (statement.step()) {
+    estimators.push_back({statement.column_text(0), statement.column_text(1),
+                          statement.column_text(2), statement.column_int64(3)});
+  }
+  return estimators;
+}
+
+std::vector<EstimateWithSample> read_estimate_series(Database& db, const std::string& estimator_id,
+                                                     const std::string& source_id,
+                                                     std::optional<std::int64_t> run_id) {
+  RowFilter filter{run_id, source_id, estimator_id};
+  const auto where = where_for(filter, true, true, "e.");
+  auto statement =
+      prepare_filtered(db,
+                       std::string("SELECT ") + kEstimateColumns +
+                           ", s.power_setpoint_w, s.in_contact, s.seq IS NOT NULL FROM estimates e"
+                           " LEFT JOIN samples s ON s.source_id = e.source_id AND s.seq = e.seq" +
+                           where.sql + " ORDER BY e.seq",
+                       filter);
+  std::vector<EstimateWithSample> series;
+  while (statement.step()) {
+    EstimateWithSample point;
+    point.estimate = estimate_from(statement);
+    point.power_setpoint_w = statement.column_double(17);
+    point.in_contact = statement.column_int64(18) != 0;
+    point.has_sample = statement.column_int64(19) != 0;
+    series.push_back(std::move(point));
+  }
+  return series;
+}
+
+std::string integrity_check(Database& db) {
+  auto statement = db.prepare("PRAGMA integrity_check");
+  if (!statement.step()) return "no result";
+  return statement.column_text(0);
+}
+
+}  // namespace grindid::store

@@ -1,0 +1,78 @@
+#include "grindid/store/schema.hpp"
+
+namespace grindid::store {
+namespace {
+
+// The contract's DDL, verbatim in meaning. IF NOT EXISTS so a second run appends.
+constexpr const char* kCreateTables = R"sql(
+CREATE TABLE IF NOT EXISTS runs(run_id INTEGER PRIMARY KEY AUTOINCREMENT, started_utc TEXT NOT NULL,
+  ended_utc TEXT, domain_id INTEGER, host TEXT, logger_config TEXT, samples_stored INTEGER,
+  estimates_stored INTEGER, duplicates_ignored INTEGER);
+CREATE TABLE IF NOT EXISTS samples(run_id INTEGER NOT NULL, source_id TEXT NOT NULL,
+  seq INTEGER NOT NULL, stamp_s REAL, penetration_m REAL, velocity_mps REAL, force_n REAL,
+  power_setpoint_w REAL, in_contact INTEGER, UNIQUE(source_id, seq));
+CREATE TABLE IF NOT EXISTS estimates(run_id INTEGER NOT NULL, estimator_id TEXT NOT NULL,
+  algorithm TEXT, source_id TEXT NOT NULL, seq INTEGER NOT NULL, stamp_s REAL, stiffness REAL,
+  damping REAL, exponent REAL, stiffness_sd REAL, damping_sd REAL, exponent_sd REAL,
+  predicted_force_n REAL, innovation_n REAL, nis REAL, flags INTEGER, update_ns INTEGER,
+  UNIQUE(estimator_id, source_id, seq));
+CREATE TABLE IF NOT EXISTS status(run_id INTEGER NOT NULL, received_utc TEXT, estimator_id TEXT,
+  algorithm TEXT, updates INTEGER, skipped INTEGER, rejected INTEGER, repaired INTEGER,
+  samples_received INTEGER, config_summary TEXT, finished INTEGER);
+CREATE TABLE IF NOT EXISTS truth(run_id INTEGER NOT NULL, source_id TEXT NOT NULL,
+  seq_begin INTEGER NOT NULL, stamp_s REAL, power_setpoint_w REAL, stiffness REAL, damping REAL,
+  exponent REAL, UNIQUE(source_id, seq_begin));
+)sql";
+
+std::vector<std::string> table_columns(Database& db, const std::string& table) {
+  auto info = db.prepare("PRAGMA table_info(" + table + ")");
+  std::vector<std::string> names;
+  while (info.step()) names.push_back(info.column_text(1));
+  return names;
+}
+
+}  // namespace
+
+const std::vector<std::pair<std::string, std::vector<std::string>>>& schema_columns() {
+  static const std::vector<std::pair<std::string, std::vector<std::string>>> kColumns = {
+      {"runs",
+       {"run_id", "started_utc", "ended_utc", "domain_id", "host", "logger_config",
+        "samples_stored", "estimates_stored", "duplicates_ignored"}},
+      {"samples",
+       {"run_id", "source_id", "seq", "stamp_s", "penetration_m", "velocity_mps", "force_n",
+        "power_setpoint_w", "in_contact"}},
+      {"estimates",
+       {"run_id", "estimator_id", "algorithm", "source_id", "seq", "stamp_s", "stiffness",
+        "damping", "exponent", "stiffness_sd", "damping_sd", "exponent_sd", "predicted_force_n",
+        "innovation_n", "nis", "flags", "update_ns"}},
+      {"status",
+       {"run_id", "received_utc", "estimator_id", "algorithm", "updates", "skipped", "rejected",
+        "repaired", "samples_received", "config_summary", "finished"}},
+      {"truth",
+       {"run_id", "source_id", "seq_begin", "stamp_s", "power_setpoint_w", "stiffness", "damping",
+        "exponent"}},
+  };
+  return kColumns;
+}
+
+void create_schema(Database& db) {
+  // WAL lets readers (reports, tests) open the file while the recorder writes, and keeps
+  // committed batches intact if the recorder is killed. NORMAL sync is safe with WAL.
+  db.exec("PRAGMA journal_mode=WAL");
+  db.exec("PRAGMA synchronous=NORMAL");
+  db.exec(kCreateTables);
+  check_schema(db);
+}
+
+void check_schema(Database& db) {
+  for (const auto& [table, expected] : schema_columns()) {
+    const auto actual = table_columns(db, table);
+    if (actual.empty()) throw StoreError(db.path() + ": table '" + table + "' is missing");
+    if (actual != expected) {
+      throw StoreError(db.path() + ": table '" + table +
+                       "' has other columns than the grindid schema (not a grindid database?)");
+    }
+  }
+}
+
+}  // namespace grindid::store

@@ -1,0 +1,41 @@
+# The grindid demo: the simulated cell (five power levels, Table 2 truth) identified online by a
+# UKF and an RLS estimator, everything recorded by the logger, and at the end the settled
+# estimates per power level next to the simulator's truth, read back from the database.
+#
+#   grindid-launch configs/demo.yaml                      # as fast as the estimators keep up
+#   grindid-launch configs/demo.yaml --set speed=1        # real time (about 65 s)
+#   grindid-launch configs/demo.yaml --set db=/tmp/x.db --domain 7
+#
+# Relative executables are found next to grindid-launch; ${CONFIG_DIR} is this folder.
+domain: 42                  # every child gets --domain 42 (grindid-launch --domain overrides)
+stop_timeout_s: 10          # SIGTERM -> SIGKILL grace on Ctrl-C
+finish_timeout_s: 120       # estimators must finish this soon after the acquisition ended
+vars:
+  db: grindid-demo.db       # relative to the working directory; replaced on every run
+  speed: "0"                # 0: as fast as the readers allow; 1: real time
+processes:
+  - name: logger
+    executable: grindid-logger
+    args: [--config, "${CONFIG_DIR}/logger.yaml", --db, "${db}", --overwrite]
+    role: recorder          # SIGTERMed last: drains its readers, commits, closes the run
+  - name: ukf
+    executable: grindid-estimator
+    args: [--config, "${CONFIG_DIR}/estimator.yaml", --id, ukf, --algorithm, ukf,
+           --exit-when-finished]
+    role: worker            # exits by itself once every sample is answered
+  - name: rls
+    executable: grindid-estimator
+    args: [--config, "${CONFIG_DIR}/estimator.yaml", --id, rls, --algorithm, rls,
+           --exit-when-finished]
+    role: worker
+  - name: acquisition
+    executable: grindid-acquisition
+    # Waits for the three sample readers (logger, ukf, rls) so no sample is published unheard.
+    args: [--config, "${CONFIG_DIR}/acquisition.yaml", --source, sim, --speed, "${speed}",
+           --wait-readers, "3", --wait-timeout, "30"]
+    role: source            # its end ends the run
+after:
+  - name: summary
+    executable: grindid-summary
+    args: [--db, "${db}"]
+    pass_domain: false      # reads the database only, no DDS

@@ -1,0 +1,44 @@
+// What grindid-launch starts: the processes of a launch file and how each one ends
+// (see launch_file.hpp for the YAML form).
+#pragma once
+
+#include <chrono>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace grindid::launch {
+
+enum class Role {
+  kSource,    // the run ends when every source has exited
+  kWorker,    // exits by itself after the sources (e.g. estimators with --exit-when-finished)
+  kRecorder,  // stopped with SIGTERM last, once sources and workers are gone (the logger)
+};
+
+const char* role_name(Role role);
+
+struct ProcessSpec {
+  std::string name;
+  std::string executable;  // as written, variables expanded
+  std::vector<std::string> args;
+  Role role = Role::kWorker;
+  std::chrono::milliseconds start_delay{0};
+  bool pass_domain = true;
+};
+
+struct LaunchSpec {
+  std::optional<int> domain_id;
+  std::chrono::milliseconds stop_timeout{5000};
+  std::chrono::milliseconds finish_timeout{60000};
+  std::vector<ProcessSpec> processes;
+  std::vector<ProcessSpec> after;
+};
+
+// Expands ${NAME}; returns std::nullopt naming nothing when a variable is undefined (the
+// caller reports the key). "$$" is a literal '$'.
+std::optional<std::string> expand_variables(const std::string& text,
+                                            const std::map<std::string, std::string>& vars,
+                                            std::string* undefined = nullptr);
+
+}  // namespace grindid::launch

@@ -1,0 +1,70 @@
+// grindid-launch's supervisor: starts the processes of a launch spec, prefixes their output,
+// and ends the run in order: sources end -> workers finish by themselves -> recorders get
+// SIGTERM. On a stop request or any failure: SIGTERM sources and workers, then recorders;
+// SIGKILL whatever outlives stop_timeout.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "launch_spec.hpp"
+
+namespace grindid::app {
+class StopSignal;
+}
+
+namespace grindid::launch {
+
+struct LauncherOptions {
+  std::string bin_dir;           // where relative executables are found
+  std::optional<int> domain_id;  // --domain: overrides the spec's domain
+  bool colour = false;
+};
+
+class Launcher {
+ public:
+  // Resolves every executable first, so a typo fails before anything starts (throws).
+  Launcher(LaunchSpec spec, LauncherOptions options);
+  ~Launcher();
+  Launcher(const Launcher&) = delete;
+  Launcher& operator=(const Launcher&) = delete;
+
+  // Returns 0 when every child (and after-command) succeeded, 1 when one failed,
+  // 128 + signal when stopped by a signal (130 for Ctrl-C).
+  int run(const app::StopSignal* signal = nullptr);
+  // Thread-safe: stops the run as Ctrl-C would.
+  void stop();
+
+ private:
+  struct Child;
+  enum class Phase { kStarting, kRunning, kFinishing, kStoppingOthers, kStoppingRecorders, kDone };
+
+  void start(Child& child, const char* kind);
+  void pump(std::chrono::milliseconds timeout);
+  void reap();
+  bool stop_wanted(const app::StopSignal* signal);
+  void begin_abort();
+  void step_phase();
+  bool all_exited(std::optional<Role> role, bool except_recorders = false) const;
+  void signal_all(int signal, std::optional<Role> only, bool except_recorders);
+  void run_after_commands(const app::StopSignal* signal);
+  void finish_output();
+  std::vector<std::string> command_line(const ProcessSpec& spec) const;
+
+  LaunchSpec spec_;
+  LauncherOptions options_;
+  std::optional<int> domain_id_;
+  std::vector<std::unique_ptr<Child>> children_;
+  std::vector<std::unique_ptr<Child>> after_;
+  Phase phase_ = Phase::kStarting;
+  std::chrono::steady_clock::time_point deadline_;
+  bool failed_ = false;
+  int stop_signal_ = 0;
+  std::atomic<bool> stop_requested_{false};
+};
+
+}  // namespace grindid::launch

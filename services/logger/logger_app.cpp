@@ -1,0 +1,133 @@
+#include "logger_app.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include "grindid/app/stop_signal.hpp"
+#include "row_conversion.hpp"
+
+namespace grindid::logger {
+namespace {
+
+// Takes per reader per round, so one busy topic cannot starve the others for long.
+constexpr std::size_t kTakeBatch = 4096;
+// Duplicates are logged one by one up to this many, then every kDuplicateLogEvery-th.
+constexpr std::uint64_t kDuplicatesLoggedOneByOne = 10;
+constexpr std::uint64_t kDuplicateLogEvery = 1000;
+
+dds::ParticipantOptions participant_options(const LoggerConfig& config, int domain_id) {
+  dds::ParticipantOptions options;
+  options.domain_id = domain_id;
+  if (!config.dds.participant_profile.empty()) options.profile = config.dds.participant_profile;
+  options.name = "grindid-logger";
+  return options;
+}
+
+}  // namespace
+
+LoggerApp::LoggerApp(const LoggerConfig& config, int domain_id)
+    : config_(config),
+      writer_(std::make_unique<store::RecordWriter>(
+          config.db_path, store::RunStart{domain_id, "", describe(config)}, config.writer,
+          [this](const store::Duplicate& d) { on_duplicate(d); })),
+      participant_(participant_options(config, domain_id)),
+      progress_(config.progress_interval) {
+  samples_ = std::make_unique<dds::TypedReader<dds::msg::ContactSample_>>(
+      participant_, dds::kSamplesReaderProfile);
+  estimates_ = std::make_unique<dds::TypedReader<dds::msg::Estimate_>>(
+      participant_, dds::kEstimatesReaderProfile);
+  estimator_status_ = std::make_unique<dds::TypedReader<dds::msg::EstimatorStatus_>>(
+      participant_, dds::kEstimatorStatusReaderProfile);
+  source_status_ = std::make_unique<dds::TypedReader<dds::msg::SourceStatus_>>(
+      participant_, dds::kSourceStatusReaderProfile);
+  truth_ = std::make_unique<dds::TypedReader<dds::msg::SimTruth_>>(participant_,
+                                                                   dds::kSimTruthReaderProfile);
+  waiter_.watch(samples_->get());
+  waiter_.watch(estimates_->get());
+  waiter_.watch(estimator_status_->get());
+  waiter_.watch(source_status_->get());
+  waiter_.watch(truth_->get());
+  spdlog::info("recording domain {} into {} (run {})", domain_id, config.db_path,
+               writer_->run_id());
+}
+
+LoggerApp::~LoggerApp() = default;
+
+int LoggerApp::run(const app::StopSignal* signal) {
+  while (!stop_requested_.load() && !(signal && signal->requested())) {
+    waiter_.wait(std::chrono::milliseconds(100));
+    take_all();
+    writer_->flush_if_due();
+    progress_.maybe_log(writer_->counters(), lost());
+  }
+  spdlog::info("stopping: draining the readers");
+  drain();
+  writer_->close();
+  progress_.log_final(writer_->counters(), lost());
+  if (lost() > 0) spdlog::warn("the middleware reported {} lost samples", lost());
+  spdlog::info("run {} closed in {}", writer_->run_id(), config_.db_path);
+  return 0;
+}
+
+void LoggerApp::stop() {
+  stop_requested_.store(true);
+  waiter_.wake();
+}
+
+std::size_t LoggerApp::take_all() {
+  auto& writer = *writer_;
+  std::size_t taken = 0;
+  taken += samples_->take([&](const auto& m, const auto&) { writer.add(to_row(m)); }, kTakeBatch);
+  taken += estimates_->take([&](const auto& m, const auto&) { writer.add(to_row(m)); }, kTakeBatch);
+  taken += estimator_status_->take([&](const auto& m, const auto&) { writer.add(to_row(m)); });
+  taken += truth_->take([&](const auto& m, const auto&) { writer.add(to_row(m)); });
+  taken += source_status_->take([&](const auto& m, const auto&) { on_source_status(m); });
+  return taken;
+}
+
+void LoggerApp::drain() {
+  using Clock = std::chrono::steady_clock;
+  const auto started = Clock::now();
+  auto last_data = started;
+  std::size_t drained = 0;
+  while (Clock::now() - last_data < config_.drain_quiet) {
+    if (Clock::now() - started > config_.drain_timeout) {
+      spdlog::warn("drain timeout: data was still arriving after {} ms",
+                   config_.drain_timeout.count());
+      break;
+    }
+    if (const auto taken = take_all(); taken > 0) {
+      drained += taken;
+      last_data = Clock::now();
+    } else {
+      waiter_.wait(std::chrono::milliseconds(20));
+    }
+  }
+  spdlog::info("drained {} samples after the stop request", drained);
+}
+
+void LoggerApp::on_duplicate(const store::Duplicate& duplicate) {
+  if (duplicate.total <= kDuplicatesLoggedOneByOne || duplicate.total % kDuplicateLogEvery == 0) {
+    spdlog::warn("duplicate ignored in {}: {} ({} so far)", duplicate.table, duplicate.key,
+                 duplicate.total);
+  }
+}
+
+void LoggerApp::on_source_status(const dds::msg::SourceStatus_& status) {
+  const int state = static_cast<int>(status.state());
+  auto [it, inserted] = source_states_.emplace(status.source_id(), state);
+  if (!inserted && it->second == state) return;
+  it->second = state;
+  if (status.state() == dds::msg::SourceState_::SOURCE_FINISHED) {
+    spdlog::info("source {} finished: {} samples published", status.source_id(),
+                 status.samples_published());
+  } else {
+    spdlog::info("source {} ({}) running", status.source_id(), status.source_kind());
+  }
+}
+
+std::uint64_t LoggerApp::lost() const {
+  return samples_->lost() + estimates_->lost() + estimator_status_->lost() +
+         source_status_->lost() + truth_->lost();
+}
+
+}  // namespace grindid::logger

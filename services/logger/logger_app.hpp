@@ -1,0 +1,61 @@
+// grindid-logger: records every grindid topic into SQLite.
+// One thread does it all: a WaitSet wakes it when any reader has data, it takes every sample
+// (KEEP_ALL readers, so nothing is dropped while it writes) and hands the rows to the batched
+// writer. stop() ends run() after the readers are drained and the run row is closed.
+#pragma once
+
+#include <atomic>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "grindid/dds/data_waiter.hpp"
+#include "grindid/dds/participant.hpp"
+#include "grindid/dds/typed_reader.hpp"
+#include "grindid/store/record_writer.hpp"
+#include "logger_config.hpp"
+#include "progress_log.hpp"
+
+namespace grindid::app {
+class StopSignal;
+}
+
+namespace grindid::logger {
+
+class LoggerApp {
+ public:
+  // Opens the database (new run row) and creates the readers. Throws on any failure.
+  LoggerApp(const LoggerConfig& config, int domain_id);
+  ~LoggerApp();
+
+  // Records until stop() or a stop signal; then drains, commits and closes the run. Returns 0.
+  int run(const app::StopSignal* signal = nullptr);
+  // Thread-safe: asks run() to finish.
+  void stop();
+
+  const store::WriterCounters& counters() const { return writer_->counters(); }
+
+ private:
+  std::size_t take_all();
+  void drain();
+  void on_duplicate(const store::Duplicate& duplicate);
+  void on_source_status(const dds::msg::SourceStatus_& status);
+  std::uint64_t lost() const;
+
+  LoggerConfig config_;
+  std::unique_ptr<store::RecordWriter> writer_;
+  dds::Participant participant_;
+  // Members die in reverse order: the waiter before the readers it watches, the readers
+  // before the participant, and the writer (run row already closed by run()) last.
+  std::unique_ptr<dds::TypedReader<dds::msg::ContactSample_>> samples_;
+  std::unique_ptr<dds::TypedReader<dds::msg::Estimate_>> estimates_;
+  std::unique_ptr<dds::TypedReader<dds::msg::EstimatorStatus_>> estimator_status_;
+  std::unique_ptr<dds::TypedReader<dds::msg::SourceStatus_>> source_status_;
+  std::unique_ptr<dds::TypedReader<dds::msg::SimTruth_>> truth_;
+  dds::DataWaiter waiter_;
+  ProgressLog progress_;
+  std::map<std::string, int> source_states_;  // last state logged per source
+  std::atomic<bool> stop_requested_{false};
+};
+
+}  // namespace grindid::logger

@@ -1,0 +1,61 @@
+#include "logger_config.hpp"
+
+#include <sstream>
+
+#include "grindid/config/mapping_reader.hpp"
+#include "grindid/config/yaml_document.hpp"
+
+namespace grindid::logger {
+namespace {
+
+std::chrono::milliseconds positive_ms(const config::MappingReader& reader, const std::string& key,
+                                      std::chrono::milliseconds fallback) {
+  const auto value = reader.optional<long long>(key, fallback.count());
+  if (value <= 0) reader.fail(key, "must be > 0 (milliseconds)");
+  return std::chrono::milliseconds(value);
+}
+
+}  // namespace
+
+LoggerConfig parse_logger_config(const config::YamlDocument& document) {
+  LoggerConfig config;
+  config.origin = document.file();
+  const config::MappingReader root(document, document.root(), "");
+  config.dds = dds::parse_dds_settings_of(root);
+  config.dds.qos_file = dds::resolve_config_path(document.file(), config.dds.qos_file);
+  if (root.has("logger")) {
+    const auto logger = root.child("logger");
+    config.db_path = logger.optional<std::string>("db", config.db_path);
+    if (config.db_path.empty()) logger.fail("db", "must not be empty");
+    const auto batch_rows =
+        logger.optional<long long>("batch_rows", static_cast<long long>(config.writer.batch_rows));
+    if (batch_rows <= 0) logger.fail("batch_rows", "must be > 0");
+    config.writer.batch_rows = static_cast<std::size_t>(batch_rows);
+    config.writer.batch_interval =
+        positive_ms(logger, "batch_interval_ms", config.writer.batch_interval);
+    const double progress_s = logger.optional<double>(
+        "progress_interval_s", static_cast<double>(config.progress_interval.count()) / 1000.0);
+    if (!(progress_s > 0.0)) logger.fail("progress_interval_s", "must be > 0 (seconds)");
+    config.progress_interval = std::chrono::milliseconds(static_cast<long long>(progress_s * 1000));
+    config.drain_quiet = positive_ms(logger, "drain_quiet_ms", config.drain_quiet);
+    config.drain_timeout = positive_ms(logger, "drain_timeout_ms", config.drain_timeout);
+    logger.reject_unknown_keys();
+  }
+  root.reject_unknown_keys();
+  return config;
+}
+
+LoggerConfig load_logger_config(const std::string& path) {
+  if (path.empty()) return LoggerConfig{};
+  return parse_logger_config(config::YamlDocument::load(path));
+}
+
+std::string describe(const LoggerConfig& config) {
+  std::ostringstream text;
+  text << config.origin << ": db=" << config.db_path << " batch_rows=" << config.writer.batch_rows
+       << " batch_interval_ms=" << config.writer.batch_interval.count()
+       << " qos_file=" << (config.dds.qos_file.empty() ? "(default)" : config.dds.qos_file);
+  return text.str();
+}
+
+}  // namespace grindid::logger

@@ -1,0 +1,43 @@
+// grindid-logger: records every grindid topic of a DDS domain into an SQLite database.
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+
+#include "grindid/app/cli.hpp"
+#include "grindid/app/logging.hpp"
+#include "grindid/app/main_guard.hpp"
+#include "grindid/app/stop_signal.hpp"
+#include "grindid/dds/log_bridge.hpp"
+#include "grindid/dds/qos_profiles.hpp"
+#include "logger_app.hpp"
+#include "logger_config.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App cli{
+      "Records contact samples, estimates, estimator status, source status and simulator truth "
+      "into SQLite until SIGINT/SIGTERM, then drains, commits and closes the run row."};
+  grindid::app::CommonOptions common;
+  grindid::app::add_common_options(cli, common);
+  std::string db_path;
+  std::string qos_file;
+  cli.add_option("--db", db_path, "SQLite database file (overrides logger.db)");
+  cli.add_option("--qos", qos_file, "Fast DDS XML profiles file (overrides dds.qos_file)")
+      ->check(CLI::ExistingFile);
+  bool overwrite = false;
+  cli.add_flag("--overwrite", overwrite,
+               "start a new database file (delete FILE and its -wal/-shm) instead of appending");
+  CLI11_PARSE(cli, argc, argv);
+
+  return grindid::app::guarded_main("grindid-logger", [&] {
+    grindid::app::setup_logging("grindid-logger", common.log_level);
+    auto config = grindid::logger::load_logger_config(common.config_file);
+    if (!db_path.empty()) config.db_path = db_path;
+    const int domain = grindid::app::resolve_domain(common, config.dds.domain);
+    grindid::dds::load_qos_profiles(grindid::dds::resolve_qos_file(qos_file, config.dds.qos_file));
+    if (overwrite) grindid::store::remove_database_files(config.db_path);
+    grindid::dds::FastDdsLogBridge fastdds_log;
+    grindid::app::StopSignal stop_signal;
+    grindid::logger::LoggerApp logger(config, domain);
+    return logger.run(&stop_signal);
+  });
+}

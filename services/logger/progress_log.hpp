@@ -1,0 +1,28 @@
+// The periodic "rows stored, rate, duplicates" line of the logger.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+
+#include "grindid/store/record_writer.hpp"
+
+namespace grindid::logger {
+
+class ProgressLog {
+ public:
+  explicit ProgressLog(std::chrono::milliseconds interval);
+
+  // Logs when the interval has passed since the last line.
+  void maybe_log(const store::WriterCounters& counters, std::uint64_t lost);
+  // Logs the totals now (at exit).
+  void log_final(const store::WriterCounters& counters, std::uint64_t lost);
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  std::chrono::milliseconds interval_;
+  Clock::time_point started_ = Clock::now();
+  Clock::time_point last_ = started_;
+  std::uint64_t last_rows_ = 0;
+};
+
+}  // namespace grindid::logger

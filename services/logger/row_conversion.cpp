@@ -1,0 +1,65 @@
+#include "row_conversion.hpp"
+
+namespace grindid::logger {
+
+store::SampleRow to_row(const dds::msg::ContactSample_& sample) {
+  store::SampleRow row;
+  row.source_id = sample.source_id();
+  row.seq = sample.seq();
+  row.stamp_s = sample.stamp_s();
+  row.penetration_m = sample.penetration_m();
+  row.velocity_mps = sample.velocity_mps();
+  row.force_n = sample.force_n();
+  row.power_setpoint_w = sample.power_setpoint_w();
+  row.in_contact = sample.in_contact();
+  return row;
+}
+
+store::EstimateRow to_row(const dds::msg::Estimate_& estimate) {
+  store::EstimateRow row;
+  row.estimator_id = estimate.estimator_id();
+  row.algorithm = estimate.algorithm();
+  row.source_id = estimate.source_id();
+  row.seq = estimate.seq();
+  row.stamp_s = estimate.stamp_s();
+  row.stiffness = estimate.stiffness();
+  row.damping = estimate.damping();
+  row.exponent = estimate.exponent();
+  row.stiffness_sd = estimate.stiffness_sd();
+  row.damping_sd = estimate.damping_sd();
+  row.exponent_sd = estimate.exponent_sd();
+  row.predicted_force_n = estimate.predicted_force_n();
+  row.innovation_n = estimate.innovation_n();
+  row.nis = estimate.nis();
+  row.flags = estimate.flags();
+  row.update_ns = estimate.update_ns();
+  return row;
+}
+
+store::StatusRow to_row(const dds::msg::EstimatorStatus_& status) {
+  store::StatusRow row;  // received_utc is left to the writer: the time it is recorded
+  row.estimator_id = status.estimator_id();
+  row.algorithm = status.algorithm();
+  row.updates = status.updates();
+  row.skipped = status.skipped();
+  row.rejected = status.rejected();
+  row.repaired = status.repaired();
+  row.samples_received = status.samples_received();
+  row.config_summary = status.config_summary();
+  row.finished = status.finished();
+  return row;
+}
+
+store::TruthRow to_row(const dds::msg::SimTruth_& truth) {
+  store::TruthRow row;
+  row.source_id = truth.source_id();
+  row.seq_begin = truth.seq_begin();
+  row.stamp_s = truth.stamp_s();
+  row.power_setpoint_w = truth.power_setpoint_w();
+  row.stiffness = truth.stiffness();
+  row.damping = truth.damping();
+  row.exponent = truth.exponent();
+  return row;
+}
+
+}  // namespace grindid::logger

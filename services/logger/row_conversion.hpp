@@ -1,0 +1,14 @@
+// Wire message -> database row, field for field (no unit or value changes).
+#pragma once
+
+#include "grindid/dds/messages.hpp"
+#include "grindid/store/rows.hpp"
+
+namespace grindid::logger {
+
+store::SampleRow to_row(const dds::msg::ContactSample_& sample);
+store::EstimateRow to_row(const dds::msg::Estimate_& estimate);
+store::StatusRow to_row(const dds::msg::EstimatorStatus_& status);
+store::TruthRow to_row(const dds::msg::SimTruth_& truth);
+
+}  // namespace grindid::logger

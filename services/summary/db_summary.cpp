@@ -1,0 +1,98 @@
+#include "db_summary.hpp"
+
+#include <sstream>
+
+#include "grindid/analysis/settled.hpp"
+#include "grindid/store/queries.hpp"
+
+namespace grindid::summary {
+namespace {
+
+analysis::SeriesPoint to_point(const store::EstimateWithSample& row) {
+  analysis::SeriesPoint point;
+  point.time_s = row.estimate.stamp_s;
+  point.power_w = row.power_setpoint_w;
+  point.in_contact = row.has_sample && row.in_contact;
+  auto& e = point.estimate;
+  e.stiffness = row.estimate.stiffness;
+  e.damping = row.estimate.damping;
+  e.exponent = row.estimate.exponent;
+  e.stiffness_sd = row.estimate.stiffness_sd;
+  e.damping_sd = row.estimate.damping_sd;
+  e.exponent_sd = row.estimate.exponent_sd;
+  e.predicted_force_n = row.estimate.predicted_force_n;
+  e.innovation_n = row.estimate.innovation_n;
+  e.nis = row.estimate.nis;
+  e.flags = row.estimate.flags;
+  return point;
+}
+
+// The truth of a segment is the last truth row published before the segment ended
+// (the simulator publishes one when each contact segment starts).
+std::vector<analysis::SegmentTruth> truth_for(const std::vector<analysis::SegmentSummary>& segments,
+                                              const std::vector<store::TruthRow>& truth) {
+  std::vector<analysis::SegmentTruth> result;
+  if (truth.empty()) return result;
+  for (const auto& segment : segments) {
+    const store::TruthRow* match = nullptr;
+    for (const auto& row : truth) {
+      if (row.stamp_s <= segment.t_end) match = &row;
+    }
+    if (!match) return {};  // truth does not cover the data: show none rather than wrong
+    result.push_back({match->stiffness, match->damping, match->exponent});
+  }
+  return result;
+}
+
+}  // namespace
+
+std::vector<SourceSummary> summarize(store::Database& db, const SummaryOptions& options) {
+  store::RowFilter filter{options.run_id, options.source_id, std::nullopt};
+  std::vector<SourceSummary> summaries;
+  for (const auto& source : store::list_sources(db, filter)) {
+    store::RowFilter source_filter{options.run_id, source, std::nullopt};
+    SourceSummary summary;
+    summary.source_id = source;
+    summary.samples = store::count_samples(db, source_filter);
+    summary.in_contact_samples = store::count_in_contact_samples(db, source_filter);
+    summary.table.settled_fraction = options.settled_fraction;
+    for (const auto& estimator : store::list_estimators(db, source_filter)) {
+      summary.estimators.emplace_back(estimator.estimator_id + " (" + estimator.algorithm + ")",
+                                      estimator.estimates);
+      std::vector<analysis::SeriesPoint> series;
+      for (const auto& row :
+           store::read_estimate_series(db, estimator.estimator_id, source, options.run_id)) {
+        series.push_back(to_point(row));
+      }
+      summary.table.estimators.push_back(
+          {estimator.estimator_id, analysis::settled_by_segment(series, options.settled_fraction)});
+    }
+    if (!summary.table.estimators.empty()) {
+      summary.table.truth = truth_for(summary.table.estimators.front().segments,
+                                      store::read_truth(db, source_filter));
+    }
+    summaries.push_back(std::move(summary));
+  }
+  return summaries;
+}
+
+std::string format_summary(const std::vector<SourceSummary>& summaries) {
+  std::ostringstream text;
+  if (summaries.empty()) text << "no samples recorded\n";
+  for (const auto& summary : summaries) {
+    text << "source " << summary.source_id << ": " << summary.samples << " samples, "
+         << summary.in_contact_samples << " in contact\n";
+    for (const auto& [name, count] : summary.estimators) {
+      text << "  " << name << ": " << count << " estimates\n";
+    }
+    if (summary.estimators.empty()) {
+      text << "  no estimates recorded\n";
+    } else {
+      text << analysis::format_settled_table(summary.table);
+    }
+    text << "\n";
+  }
+  return text.str();
+}
+
+}  // namespace grindid::summary

@@ -1,0 +1,33 @@
+// Reads a recorded database and builds, per source, the settled-estimate table of every
+// estimator next to the simulator's truth (Table-2 style).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "grindid/analysis/settled_table.hpp"
+#include "grindid/store/database.hpp"
+
+namespace grindid::summary {
+
+struct SourceSummary {
+  std::string source_id;
+  std::int64_t samples = 0;
+  std::int64_t in_contact_samples = 0;
+  std::vector<std::pair<std::string, std::int64_t>> estimators;  // "id (algorithm)", estimates
+  analysis::SettledTable table;
+};
+
+struct SummaryOptions {
+  std::optional<std::int64_t> run_id;  // empty: every run (a source may span runs)
+  std::optional<std::string> source_id;
+  double settled_fraction = 0.2;
+};
+
+std::vector<SourceSummary> summarize(store::Database& db, const SummaryOptions& options);
+
+// The printed form: a header per source, then the table.
+std::string format_summary(const std::vector<SourceSummary>& summaries);
+
+}  // namespace grindid::summary

@@ -1,0 +1,43 @@
+// grindid-summary: the settled estimates of a recorded run, per power level, next to the truth.
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "db_summary.hpp"
+#include "grindid/app/cli.hpp"
+#include "grindid/app/logging.hpp"
+#include "grindid/app/main_guard.hpp"
+#include "summary_config.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App cli{
+      "Prints, per source and contact segment (power level), every estimator's settled "
+      "stiffness h and damping b (mean over the last part of the segment) next to the "
+      "simulator's truth, read from a grindid-logger database."};
+  grindid::app::CommonOptions common;
+  grindid::app::add_common_options(cli, common, false);
+  std::string db_path;
+  std::optional<std::int64_t> run_id;
+  std::optional<std::string> source_id;
+  std::optional<double> settled_fraction;
+  cli.add_option("--db", db_path, "SQLite database written by grindid-logger")->required();
+  cli.add_option("--run", run_id, "only this run (default: every run)");
+  cli.add_option("--source", source_id, "only this source id (default: every source)");
+  cli.add_option("--settled-fraction", settled_fraction,
+                 "tail of each contact segment that is averaged (default 0.2)")
+      ->check(CLI::Range(0.0, 1.0));
+  CLI11_PARSE(cli, argc, argv);
+
+  return grindid::app::guarded_main("grindid-summary", [&] {
+    grindid::app::setup_logging("grindid-summary", common.log_level);
+    auto options = grindid::summary::load_summary_config(common.config_file);
+    if (run_id) options.run_id = run_id;
+    if (source_id) options.source_id = source_id;
+    if (settled_fraction) options.settled_fraction = *settled_fraction;
+    grindid::store::Database db(db_path, grindid::store::Database::Mode::kReadOnly);
+    const auto summaries = grindid::summary::summarize(db, options);
+    std::cout << grindid::summary::format_summary(summaries) << std::flush;
+    return 0;
+  });
+}

@@ -1,0 +1,7 @@
+# The rls of the blackbox tests; the same entry as in offline_pair.yaml (compared bit for bit).
+estimator:
+  id: rls
+  algorithm: rls
+  force_noise_sd: 0.02
+service:
+  progress_period_s: 2.0

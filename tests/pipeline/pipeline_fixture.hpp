@@ -1,0 +1,58 @@
+// Shared set-up of the blackbox tests: a scratch folder, the built executables, the test
+// configs, processes that are killed and logged when a test fails, and the SHM clean-up.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "process.hpp"
+
+namespace grindid::pipeline_test {
+
+using namespace std::chrono_literals;
+
+class PipelineTest : public ::testing::Test {
+ protected:
+  void SetUp() override;
+  void TearDown() override;
+
+  // Starts bin_dir/executable with args (+ --domain domain when domain >= 0); output goes to
+  // <scratch>/<name>.log.
+  Process& start(const std::string& name, const std::string& executable,
+                 std::vector<std::string> args, int domain);
+
+  // The usual services of a run on a domain.
+  Process& start_logger(int domain, const std::string& db, std::vector<std::string> extra = {});
+  Process& start_estimator(int domain, const std::string& config_file,
+                           std::vector<std::string> extra = {"--exit-when-finished"});
+  Process& start_sim(int domain, int wait_readers, const std::string& speed = "0");
+
+  // Runs a program to its end and returns its exit code (-1 on timeout).
+  int run_to_end(const std::string& name, const std::string& executable,
+                 std::vector<std::string> args, std::chrono::milliseconds timeout = 60s);
+
+  std::string scratch(const std::string& file) const { return (dir_ / file).string(); }
+  static std::string test_config(const std::string& file);
+  static std::string bin(const std::string& executable);
+
+  // Polls the database (WAL: readable while the logger writes) until it holds at least count
+  // samples; false on timeout.
+  static bool wait_for_recorded_samples(const std::string& db_path, std::int64_t count,
+                                        std::chrono::milliseconds timeout);
+
+  // Samples the short simulation publishes (computed by the simulator library itself).
+  static std::uint64_t short_sim_samples();
+
+  std::filesystem::path dir_;
+  std::vector<std::unique_ptr<Process>> processes_;
+};
+
+// Text between "prefix" and the next non-digit in text, as a number (-1 when absent).
+long long number_after(const std::string& text, const std::string& prefix);
+
+}  // namespace grindid::pipeline_test

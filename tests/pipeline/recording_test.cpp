@@ -1,0 +1,87 @@
+// (a) every published sample is in the database exactly once, (b) both estimators answered every
+// in-contact sample, and a stream recorded twice is stored once with the duplicates counted.
+#include <csignal>
+
+#include "db_checks.hpp"
+#include "grindid/store/queries.hpp"
+#include "pipeline_fixture.hpp"
+
+namespace grindid::pipeline_test {
+namespace {
+
+constexpr const char* kSource = "sim-7";  // short_sim.yaml: seed 7
+
+TEST_F(PipelineTest, FullRunRecordsEverySampleOnceAndEveryEstimate) {
+  constexpr int kDomain = 60;
+  const auto db_path = scratch("run.db");
+  const auto expected = short_sim_samples();
+  auto& logger = start_logger(kDomain, db_path);
+  auto& ukf = start_estimator(kDomain, "estimator_ukf.yaml");
+  auto& rls = start_estimator(kDomain, "estimator_rls.yaml");
+  auto& acquisition = start_sim(kDomain, 3);
+
+  ASSERT_EQ(acquisition.wait_or_kill(60s), 0);
+  ASSERT_EQ(ukf.wait_or_kill(30s), 0);
+  ASSERT_EQ(rls.wait_or_kill(30s), 0);
+  logger.send(SIGTERM);
+  ASSERT_EQ(logger.wait_or_kill(30s), 0);
+  EXPECT_EQ(number_after(logger.log(), std::string("source ") + kSource + " finished: "),
+            static_cast<long long>(expected));
+
+  store::Database db(db_path, store::Database::Mode::kReadOnly);
+  EXPECT_EQ(store::integrity_check(db), "ok");
+  const auto seqs = sample_seqs(db, kSource);
+  ASSERT_EQ(seqs.size(), expected);  // exactly once: the unique key forbids more
+  EXPECT_EQ(seqs.front(), 0u);
+  EXPECT_TRUE(contiguous(seqs));
+  EXPECT_GT(store::count_in_contact_samples(db), 0);
+
+  for (const char* estimator : {"ukf", "rls"}) {
+    SCOPED_TRACE(estimator);
+    EXPECT_EQ(unanswered_in_contact(db, estimator, kSource), 0);
+    const auto answered = estimate_seqs(db, estimator, kSource);
+    EXPECT_EQ(answered.size(), expected);  // estimators answer every sample
+    EXPECT_TRUE(contiguous(answered));
+    const auto status = last_status(db, estimator);
+    ASSERT_TRUE(status);
+    EXPECT_TRUE(status->finished);
+    EXPECT_EQ(status->samples_received, expected);
+  }
+  EXPECT_EQ(store::read_truth(db).size(), 2u);  // one per contact segment
+
+  const auto runs = store::list_runs(db);
+  ASSERT_EQ(runs.size(), 1u);
+  ASSERT_TRUE(runs[0].ended_utc);
+  EXPECT_EQ(runs[0].domain_id, kDomain);
+  EXPECT_EQ(runs[0].samples_stored, static_cast<std::int64_t>(expected));
+  EXPECT_EQ(runs[0].estimates_stored, static_cast<std::int64_t>(2 * expected));
+  EXPECT_EQ(runs[0].duplicates_ignored, 0);
+}
+
+TEST_F(PipelineTest, AStreamRecordedTwiceIsStoredOnceAndTheDuplicatesCounted) {
+  constexpr int kDomain = 61;
+  const auto db_path = scratch("twice.db");
+  const auto expected = short_sim_samples();
+  auto& logger = start_logger(kDomain, db_path);
+  // The same seed twice: the same source id and seqs.
+  for (int pass = 0; pass < 2; ++pass) {
+    auto& acquisition = start_sim(kDomain, 1);
+    ASSERT_EQ(acquisition.wait_or_kill(60s), 0) << "pass " << pass;
+  }
+  logger.send(SIGTERM);
+  ASSERT_EQ(logger.wait_or_kill(30s), 0);
+  EXPECT_NE(logger.log().find("duplicate ignored in samples: source_id=sim-7 seq=0"),
+            std::string::npos);
+
+  store::Database db(db_path, store::Database::Mode::kReadOnly);
+  EXPECT_EQ(store::count_samples(db), static_cast<std::int64_t>(expected));
+  const auto truth_rows = static_cast<std::int64_t>(store::read_truth(db).size());
+  const auto runs = store::list_runs(db);
+  ASSERT_EQ(runs.size(), 1u);
+  EXPECT_EQ(runs[0].samples_stored, static_cast<std::int64_t>(expected));
+  EXPECT_EQ(runs[0].duplicates_ignored, static_cast<std::int64_t>(expected) + truth_rows);
+  EXPECT_EQ(parse_final_counts(logger.log()).duplicates, runs[0].duplicates_ignored.value_or(-1));
+}
+
+}  // namespace
+}  // namespace grindid::pipeline_test

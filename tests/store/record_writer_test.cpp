@@ -1,0 +1,231 @@
+#include "grindid/store/record_writer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <thread>
+
+#include "grindid/store/queries.hpp"
+#include "temp_db.hpp"
+
+namespace grindid::store {
+namespace {
+
+SampleRow sample(const std::string& source, std::uint64_t seq) {
+  SampleRow row;
+  row.source_id = source;
+  row.seq = seq;
+  row.stamp_s = 0.001953125 * static_cast<double>(seq);
+  row.penetration_m = 1.0e-3 + 1.0e-9 * static_cast<double>(seq);
+  row.velocity_mps = -0.01;
+  row.force_n = 20.5;
+  row.power_setpoint_w = 1500.0;
+  row.in_contact = seq % 2 == 0;
+  return row;
+}
+
+EstimateRow estimate(const std::string& estimator, const std::string& source, std::uint64_t seq) {
+  EstimateRow row;
+  row.estimator_id = estimator;
+  row.algorithm = "ukf";
+  row.source_id = source;
+  row.seq = seq;
+  row.stamp_s = 0.5;
+  row.stiffness = 1.64e4 + static_cast<double>(seq);
+  row.damping = 222.2;
+  row.exponent = 1.0;
+  row.stiffness_sd = 10.0;
+  row.damping_sd = 1.0;
+  row.exponent_sd = 0.0;
+  row.predicted_force_n = 20.0;
+  row.innovation_n = 0.5;
+  row.nis = 0.25;
+  row.flags = 1u | 16u;
+  row.update_ns = 12345;
+  return row;
+}
+
+std::int64_t scalar(Database& db, const std::string& sql) {
+  auto statement = db.prepare(sql);
+  EXPECT_TRUE(statement.step());
+  return statement.column_int64(0);
+}
+
+TEST(RecordWriter, StoresRowsAndReadsThemBackExactly) {
+  testing::TempDb temp;
+  const auto in = estimate("ukf-1", "sim-1", 7);
+  {
+    RecordWriter writer(temp.path(), RunStart{42, "host-a", "logger.yaml"});
+    writer.add(sample("sim-1", 7));
+    writer.add(in);
+    writer.close();
+  }
+  Database db(temp.path(), Database::Mode::kReadOnly);
+  const auto samples = read_samples(db);
+  ASSERT_EQ(samples.size(), 1u);
+  EXPECT_EQ(samples[0].seq, 7u);
+  EXPECT_EQ(samples[0].penetration_m, sample("sim-1", 7).penetration_m);  // bitwise
+  EXPECT_FALSE(samples[0].in_contact);
+  const auto estimates = read_estimates(db);
+  ASSERT_EQ(estimates.size(), 1u);
+  const auto& out = estimates[0];
+  EXPECT_EQ(out.estimator_id, in.estimator_id);
+  EXPECT_EQ(out.algorithm, in.algorithm);
+  EXPECT_EQ(out.stiffness, in.stiffness);
+  EXPECT_EQ(out.nis, in.nis);
+  EXPECT_EQ(out.flags, in.flags);
+  EXPECT_EQ(out.update_ns, in.update_ns);
+  EXPECT_EQ(out.exponent_sd, 0.0);
+}
+
+TEST(RecordWriter, IgnoresAndCountsDuplicates) {
+  testing::TempDb temp;
+  std::vector<Duplicate> reported;
+  RecordWriter writer(temp.path(), RunStart{}, WriterOptions{},
+                      [&](const Duplicate& d) { reported.push_back(d); });
+  for (std::uint64_t seq = 0; seq < 10; ++seq) writer.add(sample("sim-1", seq));
+  writer.add(sample("sim-1", 3));
+  writer.add(sample("sim-2", 3));  // another source: not a duplicate
+  writer.add(estimate("ukf-1", "sim-1", 3));
+  writer.add(estimate("ukf-1", "sim-1", 3));
+  writer.add(estimate("rls-1", "sim-1", 3));
+  TruthRow truth;
+  truth.source_id = "sim-1";
+  truth.seq_begin = 100;
+  writer.add(truth);
+  writer.add(truth);
+  writer.close();
+
+  EXPECT_EQ(writer.counters().samples_stored, 11u);
+  EXPECT_EQ(writer.counters().sample_duplicates, 1u);
+  EXPECT_EQ(writer.counters().estimates_stored, 2u);
+  EXPECT_EQ(writer.counters().estimate_duplicates, 1u);
+  EXPECT_EQ(writer.counters().truth_stored, 1u);
+  EXPECT_EQ(writer.counters().truth_duplicates, 1u);
+  EXPECT_EQ(writer.counters().duplicates(), 3u);
+  ASSERT_EQ(reported.size(), 3u);
+  EXPECT_EQ(reported[0].table, "samples");
+  EXPECT_EQ(reported[0].key, "source_id=sim-1 seq=3");
+  EXPECT_EQ(reported[1].table, "estimates");
+  EXPECT_EQ(reported[2].table, "truth");
+  EXPECT_EQ(reported[2].total, 3u);
+
+  Database db(temp.path(), Database::Mode::kReadOnly);
+  EXPECT_EQ(count_samples(db), 11);
+  EXPECT_EQ(count_estimates(db), 2);
+  const auto run = find_run(db, writer.run_id());
+  ASSERT_TRUE(run);
+  EXPECT_EQ(run->duplicates_ignored, 3);
+}
+
+TEST(RecordWriter, StoresNanAsNull) {
+  testing::TempDb temp;
+  {
+    RecordWriter writer(temp.path(), RunStart{});
+    auto row = sample("sim-1", 0);
+    row.power_setpoint_w = std::nan("");
+    row.velocity_mps = INFINITY;
+    writer.add(row);
+    auto e = estimate("rls-1", "sim-1", 0);
+    e.nis = std::nan("");
+    writer.add(e);
+  }
+  Database db(temp.path(), Database::Mode::kReadOnly);
+  EXPECT_EQ(scalar(db, "SELECT COUNT(*) FROM samples WHERE power_setpoint_w IS NULL"), 1);
+  EXPECT_EQ(scalar(db, "SELECT COUNT(*) FROM samples WHERE velocity_mps IS NULL"), 1);
+  EXPECT_EQ(scalar(db, "SELECT COUNT(*) FROM samples WHERE force_n IS NULL"), 0);
+  EXPECT_EQ(scalar(db, "SELECT COUNT(*) FROM estimates WHERE nis IS NULL"), 1);
+  const auto samples = read_samples(db);
+  ASSERT_EQ(samples.size(), 1u);
+  EXPECT_TRUE(std::isnan(samples[0].power_setpoint_w));
+  EXPECT_EQ(samples[0].force_n, 20.5);
+}
+
+TEST(RecordWriter, OpensAndClosesARunRow) {
+  testing::TempDb temp;
+  RecordWriter writer(temp.path(), RunStart{7, "", "cfg text"});
+  writer.add(sample("sim-1", 0));
+  writer.add(estimate("ukf-1", "sim-1", 0));
+  writer.add(StatusRow{});
+  {
+    Database db(temp.path(), Database::Mode::kReadOnly);
+    const auto open = find_run(db, writer.run_id());
+    ASSERT_TRUE(open);
+    EXPECT_FALSE(open->ended_utc);  // still recording
+    EXPECT_FALSE(open->samples_stored);
+    EXPECT_EQ(open->domain_id, 7);
+    EXPECT_FALSE(open->host.empty());
+    EXPECT_EQ(open->logger_config, "cfg text");
+    EXPECT_EQ(open->started_utc.size(), 24u) << open->started_utc;
+  }
+  writer.close();
+  writer.close();  // idempotent
+  Database db(temp.path(), Database::Mode::kReadOnly);
+  const auto closed = find_run(db, writer.run_id());
+  ASSERT_TRUE(closed);
+  ASSERT_TRUE(closed->ended_utc);
+  EXPECT_GE(*closed->ended_utc, closed->started_utc);
+  EXPECT_EQ(closed->samples_stored, 1);
+  EXPECT_EQ(closed->estimates_stored, 1);
+  EXPECT_EQ(closed->duplicates_ignored, 0);
+  EXPECT_THROW(writer.add(sample("sim-1", 1)), StoreError);
+}
+
+TEST(RecordWriter, ReopeningAnExistingDatabaseAddsARun) {
+  testing::TempDb temp;
+  std::int64_t first_run = 0;
+  {
+    RecordWriter writer(temp.path(), RunStart{});
+    first_run = writer.run_id();
+    for (std::uint64_t seq = 0; seq < 5; ++seq) writer.add(sample("sim-1", seq));
+  }
+  RecordWriter writer(temp.path(), RunStart{});
+  EXPECT_GT(writer.run_id(), first_run);
+  for (std::uint64_t seq = 3; seq < 8; ++seq) writer.add(sample("sim-1", seq));
+  writer.close();
+  EXPECT_EQ(writer.counters().samples_stored, 3u);
+  EXPECT_EQ(writer.counters().sample_duplicates, 2u);
+
+  Database db(temp.path(), Database::Mode::kReadOnly);
+  const auto runs = list_runs(db);
+  ASSERT_EQ(runs.size(), 2u);
+  EXPECT_TRUE(runs[0].ended_utc);  // the destructor closed the first run
+  EXPECT_EQ(runs[0].samples_stored, 5);
+  EXPECT_EQ(runs[1].samples_stored, 3);
+  EXPECT_EQ(count_samples(db, RowFilter{first_run, {}, {}}), 5);
+  EXPECT_EQ(count_samples(db, RowFilter{writer.run_id(), {}, {}}), 3);
+}
+
+TEST(RecordWriter, CommitsWhenABatchIsFull) {
+  testing::TempDb temp;
+  RecordWriter writer(temp.path(), RunStart{}, WriterOptions{4, std::chrono::hours(1)});
+  Database reader(temp.path(), Database::Mode::kReadOnly);
+  for (std::uint64_t seq = 0; seq < 3; ++seq) writer.add(sample("sim-1", seq));
+  EXPECT_EQ(writer.pending_rows(), 3u);
+  EXPECT_EQ(count_samples(reader), 0);  // not committed yet: another connection sees nothing
+  writer.add(sample("sim-1", 3));
+  EXPECT_EQ(writer.pending_rows(), 0u);
+  EXPECT_EQ(writer.counters().transactions, 1u);
+  EXPECT_EQ(count_samples(reader), 4);
+  writer.add(sample("sim-1", 4));
+  EXPECT_EQ(count_samples(reader), 4);
+  writer.flush();
+  EXPECT_EQ(count_samples(reader), 5);
+}
+
+TEST(RecordWriter, CommitsWhenABatchIsOld) {
+  testing::TempDb temp;
+  RecordWriter writer(temp.path(), RunStart{},
+                      WriterOptions{1000000, std::chrono::milliseconds(30)});
+  Database reader(temp.path(), Database::Mode::kReadOnly);
+  writer.add(sample("sim-1", 0));
+  EXPECT_FALSE(writer.flush_if_due());
+  EXPECT_EQ(count_samples(reader), 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(40));
+  EXPECT_TRUE(writer.flush_if_due());
+  EXPECT_EQ(count_samples(reader), 1);
+  EXPECT_FALSE(writer.flush_if_due());  // nothing pending
+}
+
+}  // namespace
+}  // namespace grindid::store

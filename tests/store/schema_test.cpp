@@ -1,0 +1,115 @@
+#include "grindid/store/schema.hpp"
+
+#include <gtest/gtest.h>
+
+#include "grindid/store/database.hpp"
+#include "temp_db.hpp"
+
+namespace grindid::store {
+namespace {
+
+std::vector<std::string> columns_of(Database& db, const std::string& table) {
+  auto info = db.prepare("PRAGMA table_info(" + table + ")");
+  std::vector<std::string> names;
+  while (info.step()) names.push_back(info.column_text(1));
+  return names;
+}
+
+// Names of the columns covered by each UNIQUE index of a table, e.g. {"source_id,seq"}.
+std::vector<std::string> unique_keys_of(Database& db, const std::string& table) {
+  auto list = db.prepare("PRAGMA index_list(" + table + ")");
+  std::vector<std::string> keys;
+  while (list.step()) {
+    if (list.column_int64(2) == 0) continue;  // not unique
+    auto info = db.prepare("PRAGMA index_info(" + list.column_text(1) + ")");
+    std::string key;
+    while (info.step()) key += (key.empty() ? "" : ",") + info.column_text(2);
+    keys.push_back(key);
+  }
+  return keys;
+}
+
+TEST(Schema, CreatesTheContractTablesAndColumns) {
+  testing::TempDb temp;
+  Database db(temp.path(), Database::Mode::kReadWriteCreate);
+  create_schema(db);
+  EXPECT_EQ(
+      columns_of(db, "samples"),
+      (std::vector<std::string>{"run_id", "source_id", "seq", "stamp_s", "penetration_m",
+                                "velocity_mps", "force_n", "power_setpoint_w", "in_contact"}));
+  EXPECT_EQ(columns_of(db, "truth"),
+            (std::vector<std::string>{"run_id", "source_id", "seq_begin", "stamp_s",
+                                      "power_setpoint_w", "stiffness", "damping", "exponent"}));
+  for (const auto& [table, expected] : schema_columns()) {
+    EXPECT_EQ(columns_of(db, table), expected) << table;
+  }
+  EXPECT_EQ(columns_of(db, "estimates").size(), 17u);
+  EXPECT_EQ(columns_of(db, "status").size(), 11u);
+  EXPECT_EQ(columns_of(db, "runs").size(), 9u);
+}
+
+TEST(Schema, HasTheContractUniqueKeys) {
+  testing::TempDb temp;
+  Database db(temp.path(), Database::Mode::kReadWriteCreate);
+  create_schema(db);
+  EXPECT_EQ(unique_keys_of(db, "samples"), std::vector<std::string>{"source_id,seq"});
+  EXPECT_EQ(unique_keys_of(db, "estimates"),
+            std::vector<std::string>{"estimator_id,source_id,seq"});
+  EXPECT_EQ(unique_keys_of(db, "truth"), std::vector<std::string>{"source_id,seq_begin"});
+  EXPECT_TRUE(unique_keys_of(db, "status").empty());
+}
+
+TEST(Schema, UsesWriteAheadLogging) {
+  testing::TempDb temp;
+  Database db(temp.path(), Database::Mode::kReadWriteCreate);
+  create_schema(db);
+  auto mode = db.prepare("PRAGMA journal_mode");
+  ASSERT_TRUE(mode.step());
+  EXPECT_EQ(mode.column_text(0), "wal");
+}
+
+TEST(Schema, CreatingTwiceKeepsTheData) {
+  testing::TempDb temp;
+  {
+    Database db(temp.path(), Database::Mode::kReadWriteCreate);
+    create_schema(db);
+    db.exec("INSERT INTO samples(run_id, source_id, seq) VALUES(1, 'a', 0)");
+  }
+  Database db(temp.path(), Database::Mode::kReadWriteCreate);
+  create_schema(db);
+  auto count = db.prepare("SELECT COUNT(*) FROM samples");
+  ASSERT_TRUE(count.step());
+  EXPECT_EQ(count.column_int64(0), 1);
+}
+
+TEST(Schema, RejectsAForeignDatabase) {
+  testing::TempDb temp;
+  Database db(temp.path(), Database::Mode::kReadWriteCreate);
+  db.exec("CREATE TABLE samples(x INTEGER)");
+  try {
+    create_schema(db);
+    FAIL() << "expected StoreError";
+  } catch (const StoreError& error) {
+    EXPECT_NE(std::string(error.what()).find("samples"), std::string::npos) << error.what();
+  }
+}
+
+TEST(Schema, ReadOnlyOpenOfAMissingFileFails) {
+  testing::TempDb temp;
+  EXPECT_THROW(Database(temp.path() + ".missing", Database::Mode::kReadOnly), StoreError);
+}
+
+TEST(Schema, RemoveDatabaseFilesStartsAfresh) {
+  testing::TempDb temp;
+  {
+    Database db(temp.path(), Database::Mode::kReadWriteCreate);
+    create_schema(db);
+    db.exec("INSERT INTO samples(run_id, source_id, seq) VALUES(1, 'a', 0)");
+  }
+  remove_database_files(temp.path());
+  remove_database_files(temp.path());  // nothing left: still fine
+  EXPECT_THROW(Database(temp.path(), Database::Mode::kReadOnly), StoreError);
+}
+
+}  // namespace
+}  // namespace grindid::store
