@@ -1,7 +1,9 @@
 // (c) The DDS path changes no number: a CSV replayed through acquisition -> estimator -> logger
 // gives the estimates grindid-offline computes from the same file with the same tuning.
+#include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -19,23 +21,37 @@
 namespace grindid::pipeline_test {
 namespace {
 
-// The estimate columns of grindid-offline's CSV, printed as its writer prints them, so a DB
-// value and a CSV field are compared at the CSV's precision without parsing round-off.
-std::vector<std::string> offline_fields(const store::EstimateRow& e) {
-  char text[512];
-  std::snprintf(text, sizeof text, "%.10g,%.10g,%.10g,%.6g,%.6g,%.6g,%.10g,%.6g,%.6g,%u",
-                e.stiffness, e.damping, e.exponent, e.stiffness_sd, e.damping_sd, e.exponent_sd,
-                e.predicted_force_n, e.innovation_n, e.nis, static_cast<unsigned>(e.flags));
-  std::vector<std::string> fields;
-  std::stringstream in(text);
-  for (std::string field; std::getline(in, field, ',');) fields.push_back(field);
-  return fields;
+// The estimate columns of grindid-offline's CSV (stiffness .. flags) of a recorded row. The CSV
+// prints the shortest text that reads back as the same double, so the comparison is exact.
+std::vector<double> offline_fields(const store::EstimateRow& e) {
+  return {e.stiffness,
+          e.damping,
+          e.exponent,
+          e.stiffness_sd,
+          e.damping_sd,
+          e.exponent_sd,
+          e.predicted_force_n,
+          e.innovation_n,
+          e.nis,
+          static_cast<double>(e.flags)};
+}
+
+bool same_number(double a, double b) {
+  return (std::isnan(a) && std::isnan(b)) || a == b;
+}
+
+bool same_fields(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (!same_number(a[i], b[i])) return false;
+  }
+  return true;
 }
 
 struct OfflineRow {
   std::string estimator_id;
   std::uint64_t seq = 0;
-  std::vector<std::string> estimate_fields;  // stiffness .. flags
+  std::vector<double> estimate_fields;  // stiffness .. flags
 };
 
 // estimator_id,seq,time_s,power_w,in_contact,stiffness,...,flags
@@ -50,8 +66,11 @@ std::vector<OfflineRow> read_offline_csv(const std::string& path) {
     for (std::string field; std::getline(split, field, ',');) fields.push_back(field);
     if (fields.size() != 15) ADD_FAILURE() << "unexpected offline row: " << line;
     if (fields.size() != 15) continue;
-    rows.push_back({fields[0], std::stoull(fields[1]),
-                    std::vector<std::string>(fields.begin() + 5, fields.end())});
+    OfflineRow row{fields[0], std::stoull(fields[1]), {}};
+    for (auto field = fields.begin() + 5; field != fields.end(); ++field) {
+      row.estimate_fields.push_back(std::strtod(field->c_str(), nullptr));
+    }
+    rows.push_back(std::move(row));
   }
   return rows;
 }
@@ -90,7 +109,7 @@ TEST_F(PipelineTest, ReplayThroughDdsGivesTheOfflineEstimates) {
     recorded.emplace(std::make_pair(row.estimator_id, row.seq), row);
   }
 
-  // 1. Against grindid-offline's own output, field by field at its printed precision.
+  // 1. Against grindid-offline's own output, field by field, exactly.
   const auto offline = read_offline_csv(offline_csv);
   ASSERT_FALSE(offline.empty());
   EXPECT_EQ(offline.size(), recorded.size());
@@ -102,14 +121,14 @@ TEST_F(PipelineTest, ReplayThroughDdsGivesTheOfflineEstimates) {
         ADD_FAILURE() << "no recorded estimate " << row.estimator_id << " " << row.seq;
       continue;
     }
-    if (offline_fields(found->second) != row.estimate_fields && ++mismatches < 5) {
+    if (!same_fields(offline_fields(found->second), row.estimate_fields) && ++mismatches < 5) {
       ADD_FAILURE() << row.estimator_id << " seq " << row.seq << " differs from grindid-offline";
     }
   }
   EXPECT_EQ(mismatches, 0u);
 
-  // 2. Bit for bit against the estimation core run here on the same rows and tuning (the CSV
-  //    above prints 10 digits; this proves the DDS path keeps all 17).
+  // 2. Bit for bit against the estimation core run here on the same rows and tuning, so the
+  //    check does not depend on grindid-offline's own reading of the file.
   const auto document = config::YamlDocument::load(test_config("offline_pair.yaml"));
   const config::MappingReader root(document, document.root(), "");
   const auto mapping = config::parse_input_mapping(root.child("input"));

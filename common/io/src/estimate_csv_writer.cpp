@@ -1,6 +1,7 @@
 #include "grindid/io/estimate_csv_writer.hpp"
 
 #include <cerrno>
+#include <charconv>
 #include <cstring>
 #include <stdexcept>
 
@@ -31,15 +32,44 @@ EstimateCsvWriter::~EstimateCsvWriter() {
   if (file_ != nullptr) std::fclose(file_);
 }
 
+namespace {
+
+// Shortest text that reads back as the same double, so a file of estimates loses no digit.
+void append_number(std::string& line, double value) {
+  char text[32];
+  const auto result = std::to_chars(text, text + sizeof(text), value);
+  line.append(text, result.ptr);
+}
+
+void append_integer(std::string& line, unsigned long long value) {
+  char text[24];
+  const auto result = std::to_chars(text, text + sizeof(text), value);
+  line.append(text, result.ptr);
+}
+
+}  // namespace
+
 void EstimateCsvWriter::write(const EstimateRow& row) {
   if (file_ == nullptr) throw std::runtime_error("'" + path_ + "' is already closed");
   const estimation::Estimate& e = row.estimate;
-  std::fprintf(
-      file_, "%.*s,%llu,%.12g,%.10g,%d,%.10g,%.10g,%.10g,%.6g,%.6g,%.6g,%.10g,%.6g,%.6g,%u\n",
-      static_cast<int>(row.estimator_id.size()), row.estimator_id.data(),
-      static_cast<unsigned long long>(row.seq), row.time_s, row.power_w, row.in_contact ? 1 : 0,
-      e.stiffness, e.damping, e.exponent, e.stiffness_sd, e.damping_sd, e.exponent_sd,
-      e.predicted_force_n, e.innovation_n, e.nis, static_cast<unsigned>(e.flags));
+  line_.clear();
+  line_.append(row.estimator_id);
+  line_.push_back(',');
+  append_integer(line_, row.seq);
+  for (const double value : {row.time_s, row.power_w}) {
+    line_.push_back(',');
+    append_number(line_, value);
+  }
+  line_.append(row.in_contact ? ",1" : ",0");
+  for (const double value : {e.stiffness, e.damping, e.exponent, e.stiffness_sd, e.damping_sd,
+                             e.exponent_sd, e.predicted_force_n, e.innovation_n, e.nis}) {
+    line_.push_back(',');
+    append_number(line_, value);
+  }
+  line_.push_back(',');
+  append_integer(line_, e.flags);
+  line_.push_back('\n');
+  std::fwrite(line_.data(), 1, line_.size(), file_);
   ++rows_;
 }
 

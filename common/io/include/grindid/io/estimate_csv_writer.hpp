@@ -42,6 +42,7 @@ class EstimateCsvWriter {
   std::string path_;
   std::FILE* file_ = nullptr;
   std::size_t rows_ = 0;
+  std::string line_;  // reused between rows to avoid an allocation per row
 };
 
 }  // namespace grindid::io
