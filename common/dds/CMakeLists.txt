@@ -1,0 +1,20 @@
+# Fast DDS plumbing shared by every DDS service: participant from the XML profiles, checked
+# create_* helpers, topic names, typed writers/readers, conversions to the estimation types.
+add_library(grindid_dds
+  src/checked.cpp
+  src/conversions.cpp
+  src/data_waiter.cpp
+  src/log_bridge.cpp
+  src/matching.cpp
+  src/participant.cpp
+  src/qos_profiles.cpp
+  src/reader_event_log.cpp
+  src/settings.cpp
+  src/typed_writer.cpp)
+target_include_directories(grindid_dds PUBLIC include)
+target_link_libraries(grindid_dds
+  PUBLIC grindid_msgs grindid_estimation fastrtps fastcdr
+  PRIVATE grindid_config spdlog::spdlog)
+# The sources' qos.xml is the default profile file (installed copies are found next to the binary).
+target_compile_definitions(grindid_dds PRIVATE
+  GRINDID_DEFAULT_QOS_FILE="${GRINDID_CONFIG_DIR}/qos.xml")

@@ -1,0 +1,41 @@
+// Fast DDS create_* calls that throw DdsError naming what failed instead of returning nullptr.
+#pragma once
+
+#include <fastdds/dds/core/status/StatusMask.hpp>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+#include <string>
+
+namespace grindid::dds {
+
+namespace fdds = eprosima::fastdds::dds;
+using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
+
+// Fast DDS derives UDP ports from the domain id; above 232 they overflow and Fast DDS 2.9 calls
+// exit(1) inside create_participant, so ids are checked before it is called.
+inline constexpr int kMaxDomainId = 232;
+
+// Participant from an XML profile, renamed to name (shown by discovery tools) when not empty.
+// DdsError for a domain id outside 0..kMaxDomainId.
+fdds::DomainParticipant* create_participant_checked(int domain_id, const std::string& profile,
+                                                    const std::string& name);
+void register_type_checked(fdds::DomainParticipant* participant, fdds::TypeSupport type);
+fdds::Topic* create_topic_checked(fdds::DomainParticipant* participant, const std::string& topic,
+                                  const std::string& type_name);
+fdds::Publisher* create_publisher_checked(fdds::DomainParticipant* participant);
+fdds::Subscriber* create_subscriber_checked(fdds::DomainParticipant* participant);
+fdds::DataWriter* create_datawriter_checked(fdds::Publisher* publisher, fdds::Topic* topic,
+                                            const std::string& profile,
+                                            fdds::DataWriterListener* listener = nullptr,
+                                            const fdds::StatusMask& mask = fdds::StatusMask::all());
+fdds::DataReader* create_datareader_checked(fdds::Subscriber* subscriber, fdds::Topic* topic,
+                                            const std::string& profile,
+                                            fdds::DataReaderListener* listener = nullptr,
+                                            const fdds::StatusMask& mask = fdds::StatusMask::all());
+
+}  // namespace grindid::dds

@@ -1,0 +1,37 @@
+// Conversions between the wire types and the estimation core's types.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "grindid/dds/messages.hpp"
+#include "grindid/estimation/estimator.hpp"
+
+namespace grindid::dds {
+
+estimation::ContactMeasurement to_measurement(const msg::ContactSample_& sample);
+
+// The Estimate_ answering sample, from the estimator named estimator_id.
+msg::Estimate_ to_estimate_message(const estimation::Estimate& estimate,
+                                   const std::string& estimator_id, const std::string& algorithm,
+                                   const msg::ContactSample_& sample, std::uint32_t update_ns);
+estimation::Estimate to_estimate(const msg::Estimate_& message);
+
+// What an estimator reports about itself besides its core counters.
+struct StreamCounts {
+  std::string source_id;
+  std::uint64_t samples_received = 0;
+  std::uint64_t samples_missed = 0;           // seq gaps
+  std::uint64_t skipped_outside_contact = 0;  // not fed to the core (--skip-no-contact)
+};
+
+msg::EstimatorStatus_ to_status_message(const estimation::EstimatorConfig& config,
+                                        const estimation::EstimatorCounters& counters,
+                                        const StreamCounts& stream, const std::string& summary,
+                                        bool finished);
+estimation::EstimatorCounters to_counters(const msg::EstimatorStatus_& message);
+
+// "running" / "finished", for logs.
+const char* to_string(msg::SourceState_ state);
+
+}  // namespace grindid::dds

@@ -1,0 +1,46 @@
+// Topic names on the wire and the type support behind each message type.
+// Names follow the ROS 2 convention ("rt/" prefix for topics, grindid::msg::dds_::X_ types), so
+// ROS 2 tools and other vendors see the same names.
+#pragma once
+
+#include "grindid/dds/messages.hpp"
+
+namespace grindid::dds {
+
+inline constexpr const char* kContactSamplesTopic = "rt/grindid/contact_samples";
+inline constexpr const char* kEstimatesTopic = "rt/grindid/estimates";
+inline constexpr const char* kEstimatorStatusTopic = "rt/grindid/estimator_status";
+inline constexpr const char* kSourceStatusTopic = "rt/grindid/source_status";
+inline constexpr const char* kSimTruthTopic = "rt/grindid/sim_truth";
+
+// Maps a message type to its generated type support and its default topic.
+template <class Msg>
+struct MessageTraits;
+
+template <>
+struct MessageTraits<msg::ContactSample_> {
+  using PubSubType = msg::ContactSample_PubSubType;
+  static constexpr const char* topic = kContactSamplesTopic;
+};
+template <>
+struct MessageTraits<msg::Estimate_> {
+  using PubSubType = msg::Estimate_PubSubType;
+  static constexpr const char* topic = kEstimatesTopic;
+};
+template <>
+struct MessageTraits<msg::EstimatorStatus_> {
+  using PubSubType = msg::EstimatorStatus_PubSubType;
+  static constexpr const char* topic = kEstimatorStatusTopic;
+};
+template <>
+struct MessageTraits<msg::SourceStatus_> {
+  using PubSubType = msg::SourceStatus_PubSubType;
+  static constexpr const char* topic = kSourceStatusTopic;
+};
+template <>
+struct MessageTraits<msg::SimTruth_> {
+  using PubSubType = msg::SimTruth_PubSubType;
+  static constexpr const char* topic = kSimTruthTopic;
+};
+
+}  // namespace grindid::dds

@@ -1,0 +1,66 @@
+// A DataWriter of one message type, created from an XML profile, with back-pressure aware writes.
+#pragma once
+
+#include <chrono>
+#include <string>
+
+#include "grindid/dds/error.hpp"
+#include "grindid/dds/matching.hpp"
+#include "grindid/dds/participant.hpp"
+
+namespace grindid::dds {
+
+// Throws DdsError for a write that failed for another reason than a full history.
+void throw_write_error(const fdds::DataWriter* writer, const ReturnCode& code);
+
+template <class Msg>
+class TypedWriter {
+ public:
+  TypedWriter(Participant& participant, const std::string& profile,
+              const std::string& topic = MessageTraits<Msg>::topic)
+      : participant_(participant),
+        writer_(create_datawriter_checked(participant.publisher(), participant.topic<Msg>(topic),
+                                          profile)) {}
+  ~TypedWriter() { participant_.publisher()->delete_datawriter(writer_); }
+  TypedWriter(const TypedWriter&) = delete;
+  TypedWriter& operator=(const TypedWriter&) = delete;
+
+  // Publishes one sample. False when a reliable KEEP_ALL history stayed full for the profile's
+  // max_blocking_time (a reader is behind); the sample was not published and may be retried.
+  bool try_write(const Msg& sample) {
+    const auto code = writer_->write(const_cast<Msg*>(&sample), fdds::HANDLE_NIL);
+    if (code == ReturnCode::RETCODE_OK) return true;
+    if (code == ReturnCode::RETCODE_TIMEOUT) return false;
+    throw_write_error(writer_, code);
+    return false;
+  }
+
+  // Retries while the history is full, until written or keep_waiting says stop (returns false).
+  bool write(const Msg& sample, const KeepWaiting& keep_waiting = {}) {
+    while (!try_write(sample)) {
+      if (keep_waiting && !keep_waiting()) return false;
+    }
+    return true;
+  }
+
+  std::size_t matched_readers() const { return dds::matched_readers(writer_); }
+  bool wait_for_readers(std::size_t count, std::chrono::milliseconds timeout,
+                        const KeepWaiting& keep_waiting = {}) const {
+    return wait_for_matched_readers(writer_, count, timeout, keep_waiting);
+  }
+  // True once every matched reliable reader acknowledged everything written so far.
+  bool wait_for_acknowledgments(std::chrono::milliseconds timeout) {
+    const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(timeout).count();
+    return writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(
+               static_cast<std::int32_t>(ns / 1000000000),
+               static_cast<std::uint32_t>(ns % 1000000000))) == ReturnCode::RETCODE_OK;
+  }
+
+  fdds::DataWriter* get() const { return writer_; }
+
+ private:
+  Participant& participant_;
+  fdds::DataWriter* writer_;
+};
+
+}  // namespace grindid::dds

@@ -1,0 +1,46 @@
+#include "grindid/dds/settings.hpp"
+
+#include <filesystem>
+
+#include "grindid/config/mapping_reader.hpp"
+#include "grindid/dds/checked.hpp"
+#include "grindid/dds/qos_profiles.hpp"
+
+namespace grindid::dds {
+
+DdsSettings default_dds_settings() {
+  DdsSettings settings;
+  settings.participant_profile = kParticipantProfile;
+  return settings;
+}
+
+DdsSettings parse_dds_settings(const config::MappingReader& node) {
+  DdsSettings settings = default_dds_settings();
+  if (node.has("domain")) {
+    const int domain = node.required<int>("domain");
+    if (domain < 0 || domain > kMaxDomainId) {
+      node.fail("domain", "must be within 0.." + std::to_string(kMaxDomainId) + ", got " +
+                              std::to_string(domain));
+    }
+    settings.domain = domain;
+  }
+  settings.qos_file = node.optional<std::string>("qos_file", "");
+  settings.participant_profile =
+      node.optional<std::string>("participant_profile", settings.participant_profile);
+  node.reject_unknown_keys();
+  return settings;
+}
+
+DdsSettings parse_dds_settings_of(const config::MappingReader& root) {
+  if (!root.has("dds")) return default_dds_settings();
+  return parse_dds_settings(root.child("dds"));
+}
+
+std::string resolve_config_path(const std::string& config_file, const std::string& path) {
+  if (path.empty() || config_file.empty()) return path;
+  const std::filesystem::path given(path);
+  if (given.is_absolute()) return path;
+  return (std::filesystem::path(config_file).parent_path() / given).lexically_normal().string();
+}
+
+}  // namespace grindid::dds

@@ -1,0 +1,23 @@
+# grindid-estimator: one estimator instance on rt/grindid/contact_samples.
+# Command-line options override (--domain, --qos, --id, --algorithm, --source-id,
+# --exit-when-finished, --skip-no-contact, --wait-readers, --wait-timeout).
+dds:
+  domain: 0
+  qos_file: qos.xml                   # relative to this file; else FASTRTPS_DEFAULT_PROFILES_FILE
+  participant_profile: grindid_participant
+
+# Keys are the EstimatorConfig field names (see configs/offline.yaml for every tuning key).
+estimator:
+  id: ukf-1
+  algorithm: ukf                      # ukf, ukf-n, rls, rls-log
+  force_noise_sd: 0.02
+
+service:
+  source_id: ""                       # follow only this source; empty: the first one seen
+  exit_when_finished: false           # exit after the source's FINISHED, every sample answered
+  skip_no_contact: false              # answer in_contact=false samples without an update
+  status_period_s: 1.0                # EstimatorStatus_ period
+  progress_period_s: 5.0              # progress log period
+  ack_timeout_s: 10.0                 # wait for acknowledgements before the final status
+  wait_readers: 0                     # estimate readers (e.g. the logger) to wait for first
+  wait_timeout_s: 10.0                # ... and how long (then exit 1)

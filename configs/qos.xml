@@ -1,0 +1,312 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!--
+  Fast DDS QoS profiles of grindid, one data_writer/data_reader pair per topic role.
+  Loaded at start by every grindid executable (DomainParticipantFactory::load_XML_profiles_file).
+  Profile names are constants in common/dds/include/grindid/dds/qos_profiles.hpp.
+
+  Why these values:
+  - Every topic is reliable: an estimate row must exist for every sample, and the logger stores
+    every row. Writers block (max_blocking_time) instead of dropping when a reader falls behind.
+  - KEEP_ALL writers free a sample only once every reader acknowledged it, and readers acknowledge
+    in answer to heartbeats. With the 3 s default heartbeat a full history waits for the next
+    heartbeat, throttling the stream to ~3.4 k samples/s; 10 ms keeps the stream flowing.
+  - Resource limits are sized so the history is never the bottleneck at 512 Hz: several seconds
+    of samples per writer and reader. Topics are keyless (one instance), so max_samples_per_instance
+    equals max_samples.
+  - Estimates, status and truth are TRANSIENT_LOCAL so a logger or monitor that starts late still
+    receives what was published before it joined (estimates: the last 65536, status: the latest).
+  - Writer histories grow on demand (PREALLOCATED_WITH_REALLOC) because the strings in the types
+    are unbounded.
+-->
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <profiles>
+    <!-- Shared memory between processes of one host, UDP for everything else (other hosts,
+         other vendors). A SHM segment holds at most port_queue_capacity buffers (default 512,
+         in 512 KB): a writer bursting at speed 0 runs out of them, Fast DDS then invalidates
+         unread buffers ("Buffer is being invalidated, segment_size may be insufficient") and the
+         reliable protocol has to resend. 4096 buffers in 8 MB hold a burst of several thousand
+         samples (a few hundred bytes each). -->
+    <transport_descriptors>
+      <transport_descriptor>
+        <transport_id>grindid_shm</transport_id>
+        <type>SHM</type>
+        <segment_size>8388608</segment_size>
+        <port_queue_capacity>4096</port_queue_capacity>
+      </transport_descriptor>
+      <transport_descriptor>
+        <transport_id>grindid_udp</transport_id>
+        <type>UDPv4</type>
+      </transport_descriptor>
+    </transport_descriptors>
+
+    <participant profile_name="grindid_participant">
+      <rtps>
+        <name>grindid</name>
+        <userTransports>
+          <transport_id>grindid_shm</transport_id>
+          <transport_id>grindid_udp</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <!-- A participant missing the first replies of the others waits for their next periodic
+             announcement: with the 3 s default a late estimator sometimes joined 2-3 s late. -->
+        <builtin>
+          <discovery_config>
+            <leaseAnnouncement>
+              <sec>0</sec>
+              <nanosec>500000000</nanosec>
+            </leaseAnnouncement>
+          </discovery_config>
+        </builtin>
+      </rtps>
+    </participant>
+
+    <!-- rt/grindid/contact_samples: reliable, KEEP_ALL, volatile, 10 ms heartbeat -->
+    <data_writer profile_name="grindid_samples_writer">
+      <topic>
+        <historyQos>
+          <kind>KEEP_ALL</kind>
+        </historyQos>
+        <resourceLimitsQos>
+          <max_samples>8192</max_samples>
+          <max_instances>1</max_instances>
+          <max_samples_per_instance>8192</max_samples_per_instance>
+          <allocated_samples>1024</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+          <max_blocking_time>
+            <sec>1</sec>
+          </max_blocking_time>
+        </reliability>
+        <durability>
+          <kind>VOLATILE</kind>
+        </durability>
+      </qos>
+      <times>
+        <heartbeatPeriod>
+          <sec>0</sec>
+          <nanosec>10000000</nanosec>
+        </heartbeatPeriod>
+      </times>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_writer>
+    <data_reader profile_name="grindid_samples_reader">
+      <topic>
+        <historyQos>
+          <kind>KEEP_ALL</kind>
+        </historyQos>
+        <resourceLimitsQos>
+          <max_samples>16384</max_samples>
+          <max_instances>1</max_instances>
+          <max_samples_per_instance>16384</max_samples_per_instance>
+          <allocated_samples>1024</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+        </reliability>
+        <durability>
+          <kind>VOLATILE</kind>
+        </durability>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_reader>
+
+    <!-- rt/grindid/estimates: reliable, KEEP_ALL, TRANSIENT_LOCAL (one per sample per estimator) -->
+    <data_writer profile_name="grindid_estimates_writer">
+      <topic>
+        <historyQos>
+          <kind>KEEP_ALL</kind>
+        </historyQos>
+        <resourceLimitsQos>
+          <max_samples>65536</max_samples>
+          <max_instances>1</max_instances>
+          <max_samples_per_instance>65536</max_samples_per_instance>
+          <allocated_samples>1024</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+          <max_blocking_time>
+            <sec>1</sec>
+          </max_blocking_time>
+        </reliability>
+        <durability>
+          <kind>TRANSIENT_LOCAL</kind>
+        </durability>
+      </qos>
+      <times>
+        <heartbeatPeriod>
+          <sec>0</sec>
+          <nanosec>10000000</nanosec>
+        </heartbeatPeriod>
+      </times>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_writer>
+    <data_reader profile_name="grindid_estimates_reader">
+      <topic>
+        <historyQos>
+          <kind>KEEP_ALL</kind>
+        </historyQos>
+        <resourceLimitsQos>
+          <max_samples>65536</max_samples>
+          <max_instances>1</max_instances>
+          <max_samples_per_instance>65536</max_samples_per_instance>
+          <allocated_samples>1024</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+        </reliability>
+        <durability>
+          <kind>TRANSIENT_LOCAL</kind>
+        </durability>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_reader>
+
+    <!-- rt/grindid/estimator_status: reliable, KEEP_LAST 1, TRANSIENT_LOCAL, ~1 Hz -->
+    <data_writer profile_name="grindid_estimator_status_writer">
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>1</depth>
+        </historyQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+        </reliability>
+        <durability>
+          <kind>TRANSIENT_LOCAL</kind>
+        </durability>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_writer>
+    <!-- Several estimators share one (keyless) instance, so the reader keeps more than 1: with
+         depth 1 two estimators' status at the same moment would overwrite each other. -->
+    <data_reader profile_name="grindid_estimator_status_reader">
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>64</depth>
+        </historyQos>
+        <resourceLimitsQos>
+          <max_samples>64</max_samples>
+          <max_instances>1</max_instances>
+          <max_samples_per_instance>64</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+        </reliability>
+        <durability>
+          <kind>TRANSIENT_LOCAL</kind>
+        </durability>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_reader>
+
+    <!-- rt/grindid/source_status: reliable, KEEP_LAST 1, TRANSIENT_LOCAL, ~1 Hz + final FINISHED -->
+    <data_writer profile_name="grindid_source_status_writer">
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>1</depth>
+        </historyQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+        </reliability>
+        <durability>
+          <kind>TRANSIENT_LOCAL</kind>
+        </durability>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_writer>
+    <data_reader profile_name="grindid_source_status_reader">
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>64</depth>
+        </historyQos>
+        <resourceLimitsQos>
+          <max_samples>64</max_samples>
+          <max_instances>1</max_instances>
+          <max_samples_per_instance>64</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+        </reliability>
+        <durability>
+          <kind>TRANSIENT_LOCAL</kind>
+        </durability>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_reader>
+
+    <!-- rt/grindid/sim_truth: reliable, KEEP_ALL, TRANSIENT_LOCAL (one per contact segment) -->
+    <data_writer profile_name="grindid_sim_truth_writer">
+      <topic>
+        <historyQos>
+          <kind>KEEP_ALL</kind>
+        </historyQos>
+        <resourceLimitsQos>
+          <max_samples>1024</max_samples>
+          <max_instances>1</max_instances>
+          <max_samples_per_instance>1024</max_samples_per_instance>
+          <allocated_samples>16</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+          <max_blocking_time>
+            <sec>1</sec>
+          </max_blocking_time>
+        </reliability>
+        <durability>
+          <kind>TRANSIENT_LOCAL</kind>
+        </durability>
+      </qos>
+      <times>
+        <heartbeatPeriod>
+          <sec>0</sec>
+          <nanosec>100000000</nanosec>
+        </heartbeatPeriod>
+      </times>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_writer>
+    <data_reader profile_name="grindid_sim_truth_reader">
+      <topic>
+        <historyQos>
+          <kind>KEEP_ALL</kind>
+        </historyQos>
+        <resourceLimitsQos>
+          <max_samples>1024</max_samples>
+          <max_instances>1</max_instances>
+          <max_samples_per_instance>1024</max_samples_per_instance>
+          <allocated_samples>16</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+        </reliability>
+        <durability>
+          <kind>TRANSIENT_LOCAL</kind>
+        </durability>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_reader>
+  </profiles>
+</dds>

@@ -1,0 +1,131 @@
+#include "acquisition_app.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "grindid/dds/qos_profiles.hpp"
+#include "pacer.hpp"
+#include "replay_source.hpp"
+#include "sim_source.hpp"
+#include "stream_publisher.hpp"
+
+namespace grindid::acquisition {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::chrono::milliseconds to_ms(double seconds) {
+  return std::chrono::milliseconds(static_cast<long long>(std::llround(seconds * 1000.0)));
+}
+
+double seconds_between(Clock::time_point from, Clock::time_point to) {
+  return std::chrono::duration<double>(to - from).count();
+}
+
+// Samples per second over one status period.
+class RateMeter {
+ public:
+  explicit RateMeter(Clock::time_point now) : since_(now) {}
+  double sample(std::uint64_t count, Clock::time_point now) {
+    const double elapsed = seconds_between(since_, now);
+    if (elapsed > 0.0) rate_ = static_cast<double>(count - count_) / elapsed;
+    since_ = now;
+    count_ = count;
+    return rate_;
+  }
+  double last() const { return rate_; }
+
+ private:
+  Clock::time_point since_;
+  std::uint64_t count_ = 0;
+  double rate_ = 0.0;
+};
+
+}  // namespace
+
+std::unique_ptr<SampleSource> make_source(const AcquisitionOptions& options) {
+  if (options.source == "sim") return std::make_unique<SimSource>(options.simulation);
+  if (options.source == "replay") {
+    if (options.input_file.empty()) throw std::invalid_argument("--source replay needs --input");
+    return std::make_unique<ReplaySource>(options.input_file, *options.input);
+  }
+  throw std::invalid_argument("unknown source '" + options.source + "' (expected sim or replay)");
+}
+
+AcquisitionApp::AcquisitionApp(AcquisitionOptions options, const app::StopSignal& signal)
+    : options_(std::move(options)), signal_(signal) {}
+
+int AcquisitionApp::run() {
+  auto source = make_source(options_);
+  StreamIdentity identity{
+      options_.source_id.empty() ? source->default_source_id() : options_.source_id,
+      source->kind()};
+
+  dds::load_qos_profiles(options_.qos_file);
+  StreamPublisher publisher(options_.domain_id, options_.participant_profile, identity,
+                            source->has_truth());
+  const auto keep_waiting = [this] { return !stop_requested(); };
+  spdlog::info("source {} ({}), domain {}, speed {}, QoS {}", identity.source_id,
+               identity.source_kind, options_.domain_id,
+               options_.speed > 0.0 ? std::to_string(options_.speed) : "as fast as readers allow",
+               options_.qos_file);
+
+  if (options_.wait_readers > 0) {
+    spdlog::info("waiting up to {} s for {} sample reader(s)", options_.wait_timeout_s,
+                 options_.wait_readers);
+    if (!publisher.wait_for_readers(options_.wait_readers, to_ms(options_.wait_timeout_s),
+                                    keep_waiting)) {
+      if (stop_requested()) return 0;
+      throw std::runtime_error("only " + std::to_string(publisher.matched_readers()) + " of " +
+                               std::to_string(options_.wait_readers) +
+                               " sample reader(s) matched within " +
+                               std::to_string(options_.wait_timeout_s) + " s");
+    }
+  }
+
+  const auto total = source->total_samples();
+  Pacer pacer(options_.speed, [this] { return stop_requested(); });
+  const auto started = Clock::now();
+  auto next_status = started;
+  auto next_progress = started + to_ms(options_.progress_period_s);
+  RateMeter rate(started);
+  SourceSample last;
+  publisher.publish_status(false, 0.0, last);
+
+  while (auto sample = source->next()) {
+    if (!pacer.wait_until_due(sample->time_s)) break;
+    if (!publisher.publish(*sample, keep_waiting)) break;
+    last = *sample;
+    const auto now = Clock::now();
+    if (now >= next_status) {
+      publisher.publish_status(false, rate.sample(publisher.published(), now), last);
+      next_status = now + to_ms(options_.status_period_s);
+    }
+    if (now >= next_progress) {
+      spdlog::info("{} samples{} at {:.0f}/s, {} W, {}", publisher.published(),
+                   total ? fmt::format(" of {}", *total) : std::string(), rate.last(), last.power_w,
+                   last.in_contact ? "in contact" : "no contact");
+      next_progress = now + to_ms(options_.progress_period_s);
+    }
+  }
+  source->report_end();
+  if (stop_requested()) {
+    spdlog::warn("stopped after {} samples; publishing FINISHED with that count",
+                 publisher.published());
+  }
+
+  const double elapsed = seconds_between(started, Clock::now());
+  const double mean_rate = elapsed > 0.0 ? publisher.published() / elapsed : 0.0;
+  const bool acknowledged = publisher.finish(mean_rate, last, to_ms(options_.ack_timeout_s));
+  // The second figure includes waiting for every reader's acknowledgement: end to end.
+  const double until_acknowledged = seconds_between(started, Clock::now());
+  spdlog::info("finished: {} samples in {:.2f} s ({:.0f} samples/s), {} in {:.2f} s ({:.0f}/s)",
+               publisher.published(), elapsed, mean_rate,
+               acknowledged ? "all acknowledged" : "NOT all acknowledged", until_acknowledged,
+               until_acknowledged > 0.0 ? publisher.published() / until_acknowledged : 0.0);
+  return 0;
+}
+
+}  // namespace grindid::acquisition

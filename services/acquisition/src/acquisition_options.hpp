@@ -1,0 +1,52 @@
+// What grindid-acquisition runs with: the config file (service:, dds:, simulation:, input:)
+// with command-line overrides applied.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "grindid/app/cli.hpp"
+#include "grindid/config/input_mapping.hpp"
+#include "grindid/sim/simulation_config.hpp"
+
+namespace grindid::acquisition {
+
+// Command-line values; unset ones leave the config's value.
+struct CommandLine {
+  app::CommonOptions common;
+  std::optional<std::string> qos_file;
+  std::optional<std::string> source;
+  std::optional<std::string> input_file;
+  std::optional<std::string> source_id;
+  std::optional<std::uint64_t> seed;
+  std::optional<double> speed;
+  std::optional<int> wait_readers;
+  std::optional<double> wait_timeout_s;
+};
+
+void add_command_line(CLI::App& cli, CommandLine& line);
+
+struct AcquisitionOptions {
+  int domain_id = 0;
+  std::string qos_file;  // resolved (see grindid::dds::resolve_qos_file)
+  std::string participant_profile;
+  std::string source = "sim";  // sim or replay
+  std::string input_file;      // replay
+  std::string source_id;       // empty: the source's default
+  double speed = 1.0;          // 0: as fast as the readers allow
+  int wait_readers = 0;        // matched sample readers to wait for before publishing
+  double wait_timeout_s = 10.0;
+  double ack_timeout_s = 10.0;  // for wait_for_acknowledgments at the end
+  double status_period_s = 1.0;
+  double progress_period_s = 2.0;
+  sim::SimulationConfig simulation;
+  std::optional<config::InputMapping> input;  // replay: the config's input: node
+};
+
+// Reads the config (when given) and applies the command line. Throws ConfigError naming
+// file:line:key, or std::invalid_argument for an inconsistent command line.
+AcquisitionOptions load_options(const CommandLine& line);
+
+}  // namespace grindid::acquisition

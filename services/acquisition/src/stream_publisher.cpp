@@ -1,0 +1,87 @@
+#include "stream_publisher.hpp"
+
+#include <spdlog/spdlog.h>
+
+namespace grindid::acquisition {
+
+namespace msg = dds::msg;
+
+StreamPublisher::StreamPublisher(int domain_id, const std::string& participant_profile,
+                                 StreamIdentity identity, bool with_truth)
+    : identity_(std::move(identity)),
+      participant_(dds::ParticipantOptions{domain_id, participant_profile,
+                                           "grindid-acquisition/" + identity_.source_id}),
+      samples_(participant_, dds::kSamplesWriterProfile),
+      status_(participant_, dds::kSourceStatusWriterProfile) {
+  if (with_truth) {
+    truth_ = std::make_unique<dds::TypedWriter<msg::SimTruth_>>(participant_,
+                                                                dds::kSimTruthWriterProfile);
+  }
+}
+
+bool StreamPublisher::wait_for_readers(int count, std::chrono::milliseconds timeout,
+                                       const dds::KeepWaiting& keep_waiting) {
+  return samples_.wait_for_readers(static_cast<std::size_t>(count), timeout, keep_waiting);
+}
+
+bool StreamPublisher::publish(const SourceSample& sample, const dds::KeepWaiting& keep_waiting) {
+  if (truth_ && sample.segment >= 0 && sample.segment != current_segment_) {
+    msg::SimTruth_ truth;
+    truth.source_id(identity_.source_id);
+    truth.seq_begin(published_);
+    truth.stamp_s(sample.time_s);
+    truth.power_setpoint_w(sample.power_w);
+    truth.stiffness(sample.true_stiffness);
+    truth.damping(sample.true_damping);
+    truth.exponent(sample.true_exponent);
+    if (!truth_->write(truth, keep_waiting)) return false;
+    spdlog::info("segment {} begins at seq {}: {} W, true h {:.4g}, b {:.4g}, n {:.3g}",
+                 sample.segment, published_, sample.power_w, sample.true_stiffness,
+                 sample.true_damping, sample.true_exponent);
+  }
+  current_segment_ = sample.segment;
+
+  msg::ContactSample_ out;
+  out.source_id(identity_.source_id);
+  out.seq(published_);
+  out.stamp_s(sample.time_s);
+  out.penetration_m(sample.penetration_m);
+  out.velocity_mps(sample.velocity_mps);
+  out.force_n(sample.force_n);
+  out.power_setpoint_w(sample.power_w);
+  out.in_contact(sample.in_contact);
+  if (!samples_.write(out, keep_waiting)) return false;
+  ++published_;
+  return true;
+}
+
+void StreamPublisher::publish_status(bool finished, double rate_hz, const SourceSample& last) {
+  msg::SourceStatus_ status;
+  status.source_id(identity_.source_id);
+  status.source_kind(identity_.source_kind);
+  status.state(finished ? msg::SOURCE_FINISHED : msg::SOURCE_RUNNING);
+  status.samples_published(published_);
+  status.rate_hz(rate_hz);
+  status.in_contact(last.in_contact);
+  status.power_setpoint_w(last.power_w);
+  // KEEP_LAST 1 never blocks, so a plain write is enough.
+  status_.write(status);
+}
+
+bool StreamPublisher::finish(double rate_hz, const SourceSample& last,
+                             std::chrono::milliseconds ack_timeout) {
+  bool acknowledged = samples_.wait_for_acknowledgments(ack_timeout);
+  if (!acknowledged) {
+    spdlog::warn("not every sample was acknowledged within {} ms ({} reader(s) matched)",
+                 ack_timeout.count(), samples_.matched_readers());
+  }
+  if (truth_ && !truth_->wait_for_acknowledgments(ack_timeout)) acknowledged = false;
+  publish_status(true, rate_hz, last);
+  if (!status_.wait_for_acknowledgments(ack_timeout)) {
+    spdlog::warn("the FINISHED status was not acknowledged within {} ms", ack_timeout.count());
+    acknowledged = false;
+  }
+  return acknowledged;
+}
+
+}  // namespace grindid::acquisition

@@ -1,0 +1,54 @@
+// The DDS side of one acquisition source: participant and the writers of samples, truth and status.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "grindid/dds/participant.hpp"
+#include "grindid/dds/typed_writer.hpp"
+#include "sample_source.hpp"
+
+namespace grindid::acquisition {
+
+struct StreamIdentity {
+  std::string source_id;
+  std::string source_kind;
+};
+
+class StreamPublisher {
+ public:
+  // Throws DdsError naming the entity that could not be created.
+  StreamPublisher(int domain_id, const std::string& participant_profile, StreamIdentity identity,
+                  bool with_truth);
+
+  // Waits until count sample readers matched; false on timeout or stop.
+  bool wait_for_readers(int count, std::chrono::milliseconds timeout,
+                        const dds::KeepWaiting& keep_waiting);
+  std::size_t matched_readers() const { return samples_.matched_readers(); }
+
+  // Publishes the next sample (seq = samples published so far), blocking while the readers are
+  // behind; false when keep_waiting said stop first. Publishes the segment's truth when a
+  // simulated contact segment begins.
+  bool publish(const SourceSample& sample, const dds::KeepWaiting& keep_waiting);
+
+  void publish_status(bool finished, double rate_hz, const SourceSample& last);
+  // Waits for every sample to be acknowledged, then publishes FINISHED with the total and waits
+  // for that to be acknowledged too. False when the acknowledgements timed out.
+  bool finish(double rate_hz, const SourceSample& last, std::chrono::milliseconds ack_timeout);
+
+  std::uint64_t published() const { return published_; }
+  const StreamIdentity& identity() const { return identity_; }
+
+ private:
+  StreamIdentity identity_;
+  dds::Participant participant_;
+  dds::TypedWriter<dds::msg::ContactSample_> samples_;
+  dds::TypedWriter<dds::msg::SourceStatus_> status_;
+  std::unique_ptr<dds::TypedWriter<dds::msg::SimTruth_>> truth_;
+  std::uint64_t published_ = 0;
+  int current_segment_ = -1;
+};
+
+}  // namespace grindid::acquisition

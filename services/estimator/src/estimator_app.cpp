@@ -1,0 +1,135 @@
+#include "estimator_app.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "grindid/dds/conversions.hpp"
+#include "grindid/dds/data_waiter.hpp"
+#include "grindid/dds/participant.hpp"
+#include "grindid/dds/qos_profiles.hpp"
+#include "grindid/dds/typed_reader.hpp"
+#include "grindid/dds/typed_writer.hpp"
+#include "sample_answerer.hpp"
+#include "stream_tracker.hpp"
+
+namespace grindid::estimator {
+namespace {
+
+namespace msg = dds::msg;
+using Clock = std::chrono::steady_clock;
+
+std::chrono::milliseconds to_ms(double seconds) {
+  return std::chrono::milliseconds(static_cast<long long>(std::llround(seconds * 1000.0)));
+}
+
+// Bounds one batch so status and stop requests are handled even under a continuous stream.
+constexpr std::size_t kMaxBatch = 512;
+
+}  // namespace
+
+EstimatorApp::EstimatorApp(EstimatorOptions options, const app::StopSignal& signal)
+    : options_(std::move(options)), signal_(signal) {}
+
+int EstimatorApp::run() {
+  const auto& config = options_.estimator;
+  SampleAnswerer answerer(estimation::make_estimator(config,
+                                                     [&config](std::string_view warning) {
+                                                       spdlog::warn("{}: {}", config.id, warning);
+                                                     }),
+                          options_.skip_no_contact);
+  StreamTracker tracker(options_.source_id);
+
+  dds::load_qos_profiles(options_.qos_file);
+  dds::Participant participant(dds::ParticipantOptions{
+      options_.domain_id, options_.participant_profile, "grindid-estimator/" + config.id});
+  dds::TypedWriter<msg::Estimate_> estimates(participant, dds::kEstimatesWriterProfile);
+  dds::TypedWriter<msg::EstimatorStatus_> status(participant, dds::kEstimatorStatusWriterProfile);
+  dds::TypedReader<msg::SourceStatus_> sources(participant, dds::kSourceStatusReaderProfile);
+  dds::TypedReader<msg::ContactSample_> samples(participant, dds::kSamplesReaderProfile);
+  dds::DataWaiter waiter;
+  waiter.watch(samples.get());
+  waiter.watch(sources.get());
+  spdlog::info("{}: {} on domain {}, QoS {}", config.id, answerer.estimator().summary(),
+               options_.domain_id, options_.qos_file);
+
+  const auto keep_waiting = [this] { return !stop_requested(); };
+  if (options_.wait_readers > 0) {
+    spdlog::info("{}: waiting up to {} s for {} estimate reader(s)", config.id,
+                 options_.wait_timeout_s, options_.wait_readers);
+    if (!estimates.wait_for_readers(static_cast<std::size_t>(options_.wait_readers),
+                                    to_ms(options_.wait_timeout_s), keep_waiting)) {
+      if (stop_requested()) return 0;
+      throw std::runtime_error("only " + std::to_string(estimates.matched_readers()) + " of " +
+                               std::to_string(options_.wait_readers) +
+                               " estimate reader(s) matched within " +
+                               std::to_string(options_.wait_timeout_s) + " s");
+    }
+  }
+  const auto publish_status = [&](bool finished) {
+    dds::StreamCounts counts{tracker.source_id(), tracker.received(), tracker.missed(),
+                             answerer.skipped_outside_contact()};
+    status.write(dds::to_status_message(config, answerer.estimator().counters(), counts,
+                                        answerer.estimator().summary(), finished));
+  };
+  const auto on_source_status = [&](const msg::SourceStatus_& s, const auto&) {
+    if (s.state() == msg::SOURCE_FINISHED)
+      tracker.on_finished(s.source_id(), s.samples_published());
+  };
+  bool interrupted = false;
+  const auto on_sample = [&](const msg::ContactSample_& sample, const auto&) {
+    if (interrupted || !tracker.accept(sample.source_id(), sample.seq())) return;
+    if (!estimates.write(answerer.answer(sample), keep_waiting)) interrupted = true;
+  };
+
+  publish_status(false);
+  auto next_status = Clock::now() + to_ms(options_.status_period_s);
+  auto next_progress = Clock::now() + to_ms(options_.progress_period_s);
+  std::uint64_t received_at_progress = 0;
+  while (!stop_requested()) {
+    waiter.wait(std::chrono::milliseconds(100));
+    sources.take(on_source_status);
+    while (samples.take(on_sample, kMaxBatch) == kMaxBatch && !stop_requested()) {
+      if (Clock::now() >= next_status) break;
+    }
+    const auto now = Clock::now();
+    if (now >= next_status) {
+      publish_status(false);
+      next_status = now + to_ms(options_.status_period_s);
+    }
+    if (now >= next_progress && tracker.received() != received_at_progress) {
+      const auto& last = answerer.last();
+      spdlog::info("{}: {} samples ({:.0f}/s), h {:.5g}, b {:.4g}, n {:.4g}, {}", config.id,
+                   tracker.received(),
+                   (tracker.received() - received_at_progress) / options_.progress_period_s,
+                   last.stiffness, last.damping, last.exponent,
+                   estimation::describe_flags(last.flags));
+      received_at_progress = tracker.received();
+      next_progress = now + to_ms(options_.progress_period_s);
+    }
+    if (options_.exit_when_finished && tracker.complete()) break;
+  }
+
+  const bool complete = tracker.complete();
+  if (!estimates.wait_for_acknowledgments(to_ms(options_.ack_timeout_s))) {
+    spdlog::warn("{}: not every estimate was acknowledged within {} s", config.id,
+                 options_.ack_timeout_s);
+  }
+  publish_status(complete);
+  if (!status.wait_for_acknowledgments(to_ms(options_.ack_timeout_s))) {
+    spdlog::warn("{}: the final status was not acknowledged within {} s", config.id,
+                 options_.ack_timeout_s);
+  }
+  const auto& counters = answerer.estimator().counters();
+  spdlog::info(
+      "{}: {} {}: {} samples answered (first seq {}), {} updates, {} skipped, {} rejected, "
+      "{} repaired, {} missing",
+      config.id, complete ? "stream complete" : "stopped", tracker.source_id(), tracker.received(),
+      tracker.first_seq() ? std::to_string(*tracker.first_seq()) : std::string("-"),
+      counters.updates, counters.skipped + answerer.skipped_outside_contact(), counters.rejected,
+      counters.repaired, tracker.missed());
+  return 0;
+}
+
+}  // namespace grindid::estimator

@@ -1,0 +1,85 @@
+#include "estimator_options.hpp"
+
+#include "grindid/config/estimator_entry.hpp"
+#include "grindid/config/mapping_reader.hpp"
+#include "grindid/config/yaml_document.hpp"
+#include "grindid/dds/qos_profiles.hpp"
+#include "grindid/dds/settings.hpp"
+
+namespace grindid::estimator {
+namespace {
+
+void read_service(const config::MappingReader& node, EstimatorOptions& options) {
+  options.source_id = node.optional<std::string>("source_id", options.source_id);
+  options.exit_when_finished =
+      node.optional<bool>("exit_when_finished", options.exit_when_finished);
+  options.skip_no_contact = node.optional<bool>("skip_no_contact", options.skip_no_contact);
+  options.status_period_s = node.optional<double>("status_period_s", options.status_period_s);
+  if (options.status_period_s <= 0.0) node.fail("status_period_s", "must be > 0");
+  options.progress_period_s = node.optional<double>("progress_period_s", options.progress_period_s);
+  if (options.progress_period_s <= 0.0) node.fail("progress_period_s", "must be > 0");
+  options.ack_timeout_s = node.optional<double>("ack_timeout_s", options.ack_timeout_s);
+  options.wait_readers = node.optional<int>("wait_readers", options.wait_readers);
+  if (options.wait_readers < 0) node.fail("wait_readers", "must be >= 0");
+  options.wait_timeout_s = node.optional<double>("wait_timeout_s", options.wait_timeout_s);
+  if (options.wait_timeout_s <= 0.0) node.fail("wait_timeout_s", "must be > 0");
+  node.reject_unknown_keys();
+}
+
+}  // namespace
+
+void add_command_line(CLI::App& cli, CommandLine& line) {
+  app::add_common_options(cli, line.common);
+  cli.add_option("--qos", line.qos_file,
+                 "Fast DDS XML profiles (default: dds.qos_file, FASTRTPS_DEFAULT_PROFILES_FILE, "
+                 "then configs/qos.xml)")
+      ->check(CLI::ExistingFile);
+  cli.add_option("--id", line.id, "estimator instance name (default: the algorithm)");
+  cli.add_option("--algorithm", line.algorithm,
+                 "ukf, ukf-n, rls or rls-log (overrides the config)");
+  cli.add_option("--source-id", line.source_id,
+                 "follow only this source (default: the first seen)");
+  cli.add_flag("--exit-when-finished", line.exit_when_finished,
+               "exit once the source FINISHED and every sample was answered");
+  cli.add_flag("--skip-no-contact", line.skip_no_contact,
+               "answer samples with in_contact false as skipped without feeding the estimator");
+  cli.add_option("--wait-readers", line.wait_readers,
+                 "wait for this many matched estimate readers before answering samples")
+      ->check(CLI::NonNegativeNumber);
+  cli.add_option("--wait-timeout", line.wait_timeout_s,
+                 "seconds to wait for --wait-readers before giving up")
+      ->check(CLI::PositiveNumber);
+}
+
+EstimatorOptions load_options(const CommandLine& line) {
+  EstimatorOptions options;
+  options.estimator.algorithm = "ukf";
+  dds::DdsSettings dds_settings = dds::default_dds_settings();
+  const std::string& file = line.common.config_file;
+  if (!file.empty()) {
+    const auto doc = config::YamlDocument::load(file);
+    const config::MappingReader root(doc, doc.root(), "");
+    dds_settings = dds::parse_dds_settings_of(root);
+    dds_settings.qos_file = dds::resolve_config_path(file, dds_settings.qos_file);
+    if (root.has("estimator")) options.estimator = config::parse_estimator(root.child("estimator"));
+    if (root.has("service")) read_service(root.child("service"), options);
+    root.reject_unknown_keys();
+  }
+
+  options.domain_id = app::resolve_domain(line.common, dds_settings.domain);
+  options.qos_file = dds::resolve_qos_file(line.qos_file.value_or(""), dds_settings.qos_file);
+  options.participant_profile = dds_settings.participant_profile;
+  if (line.algorithm) options.estimator.algorithm = *line.algorithm;
+  if (line.id) options.estimator.id = *line.id;
+  if (options.estimator.id.empty()) options.estimator.id = options.estimator.algorithm;
+  if (line.source_id) options.source_id = *line.source_id;
+  if (line.exit_when_finished) options.exit_when_finished = true;
+  if (line.skip_no_contact) options.skip_no_contact = true;
+  if (line.wait_readers) options.wait_readers = *line.wait_readers;
+  if (line.wait_timeout_s) options.wait_timeout_s = *line.wait_timeout_s;
+  // Validates the (possibly overridden) algorithm and tuning before any DDS entity exists.
+  estimation::make_estimator(options.estimator);
+  return options;
+}
+
+}  // namespace grindid::estimator

@@ -1,0 +1,50 @@
+// What grindid-estimator runs with: the config file (estimator:, service:, dds:) with
+// command-line overrides applied.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <optional>
+#include <string>
+
+#include "grindid/app/cli.hpp"
+#include "grindid/estimation/estimator.hpp"
+
+namespace grindid::estimator {
+
+// Command-line values; unset ones leave the config's value.
+struct CommandLine {
+  app::CommonOptions common;
+  std::optional<std::string> qos_file;
+  std::optional<std::string> id;
+  std::optional<std::string> algorithm;
+  std::optional<std::string> source_id;
+  bool exit_when_finished = false;
+  bool skip_no_contact = false;
+  std::optional<int> wait_readers;
+  std::optional<double> wait_timeout_s;
+};
+
+void add_command_line(CLI::App& cli, CommandLine& line);
+
+struct EstimatorOptions {
+  int domain_id = 0;
+  std::string qos_file;  // resolved (see grindid::dds::resolve_qos_file)
+  std::string participant_profile;
+  estimation::EstimatorConfig estimator;  // validated by make_estimator
+  std::string source_id;                  // empty: follow the first source seen
+  bool exit_when_finished = false;
+  bool skip_no_contact = false;  // answer in_contact=false samples without feeding the core
+  // Estimate readers (e.g. the logger) to wait for before answering samples, so a short stream
+  // is not answered and gone before they discovered this estimator. Samples wait meanwhile.
+  int wait_readers = 0;
+  double wait_timeout_s = 10.0;
+  double status_period_s = 1.0;
+  double progress_period_s = 5.0;
+  double ack_timeout_s = 10.0;
+};
+
+// Reads the config (when given) and applies the command line. Throws ConfigError naming
+// file:line:key, or std::invalid_argument naming the bad estimator field.
+EstimatorOptions load_options(const CommandLine& line);
+
+}  // namespace grindid::estimator

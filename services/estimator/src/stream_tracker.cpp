@@ -1,0 +1,65 @@
+#include "stream_tracker.hpp"
+
+#include <spdlog/spdlog.h>
+
+namespace grindid::estimator {
+
+StreamTracker::StreamTracker(std::string source_id) : source_id_(std::move(source_id)) {}
+
+bool StreamTracker::accept(const std::string& source_id, std::uint64_t seq) {
+  if (source_id_.empty()) {
+    source_id_ = source_id;
+    spdlog::info("following source {}", source_id_);
+  }
+  if (source_id != source_id_) {
+    // One estimator state per stream: mixing two sources would corrupt it.
+    if (ignored_++ % 1000 == 0) {
+      spdlog::warn("ignoring samples of source {} (following {}; {} ignored so far)", source_id,
+                   source_id_, ignored_);
+    }
+    return false;
+  }
+  if (!first_seq_) {
+    first_seq_ = seq;
+    next_seq_ = seq;
+    if (seq > 0) spdlog::info("joined {} at seq {}", source_id_, seq);
+  }
+  if (seq > next_seq_) {
+    missed_ += seq - next_seq_;
+    spdlog::warn("seq gap in {}: expected {}, got {} ({} sample(s) missing, {} in total)",
+                 source_id_, next_seq_, seq, seq - next_seq_, missed_);
+  } else if (seq < next_seq_) {
+    ++out_of_order_;
+    spdlog::warn("seq {} of {} arrived after {} (out of order or repeated, {} so far)", seq,
+                 source_id_, next_seq_ - 1, out_of_order_);
+  }
+  if (seq >= next_seq_) next_seq_ = seq + 1;
+  ++received_;
+  return true;
+}
+
+void StreamTracker::on_finished(const std::string& source_id, std::uint64_t samples_published) {
+  const auto [it, inserted] = finished_totals_.emplace(source_id, samples_published);
+  if (inserted || it->second != samples_published) {
+    it->second = samples_published;
+    spdlog::info("source {} finished with {} samples", source_id, samples_published);
+  }
+}
+
+std::optional<std::uint64_t> StreamTracker::total() const {
+  if (source_id_.empty()) return std::nullopt;
+  const auto found = finished_totals_.find(source_id_);
+  if (found == finished_totals_.end()) return std::nullopt;
+  return found->second;
+}
+
+bool StreamTracker::source_finished() const {
+  return total().has_value();
+}
+
+bool StreamTracker::complete() const {
+  const auto n = total();
+  return n && first_seq_ && next_seq_ >= *n;
+}
+
+}  // namespace grindid::estimator

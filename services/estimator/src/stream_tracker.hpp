@@ -1,0 +1,45 @@
+// Follows one source's sample stream: which source (the first seen, unless one was named), seq
+// gaps (logged and counted, never silent), and whether the stream is complete (FINISHED seen and
+// every sample up to seq N-1 answered).
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+
+namespace grindid::estimator {
+
+class StreamTracker {
+ public:
+  // An empty source_id follows the first source a sample arrives from.
+  explicit StreamTracker(std::string source_id);
+
+  // False for a sample of another source (ignored, counted, logged now and then).
+  bool accept(const std::string& source_id, std::uint64_t seq);
+  // Records a FINISHED status with the source's total sample count.
+  void on_finished(const std::string& source_id, std::uint64_t samples_published);
+
+  // The followed source finished and its last sample (seq N-1) was accepted.
+  bool complete() const;
+  bool source_finished() const;
+
+  const std::string& source_id() const { return source_id_; }
+  std::uint64_t received() const { return received_; }
+  std::uint64_t missed() const { return missed_; }
+  std::uint64_t ignored() const { return ignored_; }
+  std::optional<std::uint64_t> first_seq() const { return first_seq_; }
+  std::optional<std::uint64_t> total() const;
+
+ private:
+  std::string source_id_;
+  std::optional<std::uint64_t> first_seq_;
+  std::uint64_t next_seq_ = 0;
+  std::uint64_t received_ = 0;
+  std::uint64_t missed_ = 0;
+  std::uint64_t out_of_order_ = 0;
+  std::uint64_t ignored_ = 0;
+  std::map<std::string, std::uint64_t> finished_totals_;
+};
+
+}  // namespace grindid::estimator

@@ -1,0 +1,48 @@
+# Tests of the DDS layer (grindid_msgs, grindid_dds) and of grindid-acquisition/grindid-estimator.
+#
+# DDS domain ids: every test that creates a participant uses its own id (tests/dds/test_domains.hpp),
+# so `ctest -j` never mixes two tests' traffic. This suite owns 40-59:
+#   40 wire names            41 checked create_* helpers   42 QoS profiles
+#   43 typed pub/sub         44 listener + late reader     45 wait-for-readers timeout
+#   50 pipeline (2 estimators)  51 mid-run join  52 bad profile  53 replay  55 no readers
+#   58 Cyclone DDS interop (tests/interop)
+if(NOT (TARGET grindid-acquisition AND TARGET grindid-estimator))
+  message(STATUS "tests/dds skipped: grindid-acquisition/grindid-estimator not available yet")
+  return()
+endif()
+find_program(FASTDDS_TOOL fastdds REQUIRED)
+
+add_executable(grindid_dds_unit_tests
+  test_checked_helpers.cpp
+  test_conversions.cpp
+  test_pacer.cpp
+  test_qos_profiles.cpp
+  test_service_options.cpp
+  test_stream_tracker.cpp
+  test_typed_pubsub.cpp
+  test_wire_names.cpp)
+target_link_libraries(grindid_dds_unit_tests PRIVATE
+  grindid_dds grindid_acquisition_service grindid_estimator_service GTest::gtest_main)
+target_compile_definitions(grindid_dds_unit_tests PRIVATE
+  GRINDID_EXPECTED_QOS_FILE="${GRINDID_CONFIG_DIR}/qos.xml")
+gtest_discover_tests(grindid_dds_unit_tests TEST_PREFIX "dds." DISCOVERY_TIMEOUT 30
+  PROPERTIES TIMEOUT 30)
+
+add_executable(grindid_dds_blackbox_tests
+  support/child_process.cpp
+  support/stream_collector.cpp
+  test_pipeline_blackbox.cpp)
+target_include_directories(grindid_dds_blackbox_tests PRIVATE support .)
+target_link_libraries(grindid_dds_blackbox_tests PRIVATE grindid_dds grindid_sim GTest::gtest_main)
+target_compile_definitions(grindid_dds_blackbox_tests PRIVATE
+  GRINDID_ACQUISITION_EXE="$<TARGET_FILE:grindid-acquisition>"
+  GRINDID_ESTIMATOR_EXE="$<TARGET_FILE:grindid-estimator>"
+  GRINDID_FASTDDS_TOOL="${FASTDDS_TOOL}"
+  GRINDID_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+add_dependencies(grindid_dds_blackbox_tests grindid-acquisition grindid-estimator)
+gtest_discover_tests(grindid_dds_blackbox_tests TEST_PREFIX "dds.blackbox." DISCOVERY_TIMEOUT 30
+  PROPERTIES TIMEOUT 60)
+
+foreach(_exe grindid-acquisition grindid-estimator)
+  add_test(NAME dds.${_exe}.help COMMAND ${_exe} --help)
+endforeach()

@@ -1,0 +1,2 @@
+dds:
+  participant_profile: no_such_participant_profile

@@ -1,0 +1,98 @@
+#include "stream_collector.hpp"
+
+#include <gtest/gtest.h>
+
+namespace grindid::test {
+
+namespace msg = dds::msg;
+using Info = eprosima::fastdds::dds::SampleInfo;
+
+StreamCollector::StreamCollector(int domain_id)
+    : participant_(dds::ParticipantOptions{domain_id, dds::kParticipantProfile, "test-collector"}),
+      sample_reader_(participant_, dds::kSamplesReaderProfile,
+                     [this](const msg::ContactSample_& s, const Info&) {
+                       std::lock_guard<std::mutex> lock(mutex_);
+                       samples_.push_back(s);
+                     }),
+      estimate_reader_(participant_, dds::kEstimatesReaderProfile,
+                       [this](const msg::Estimate_& e, const Info&) {
+                         std::lock_guard<std::mutex> lock(mutex_);
+                         estimates_[e.estimator_id()].push_back(e);
+                       }),
+      source_reader_(participant_, dds::kSourceStatusReaderProfile,
+                     [this](const msg::SourceStatus_& s, const Info&) {
+                       if (s.state() != msg::SOURCE_FINISHED) return;
+                       std::lock_guard<std::mutex> lock(mutex_);
+                       finished_[s.source_id()] = s;
+                     }),
+      status_reader_(participant_, dds::kEstimatorStatusReaderProfile,
+                     [this](const msg::EstimatorStatus_& s, const Info&) {
+                       std::lock_guard<std::mutex> lock(mutex_);
+                       status_[s.estimator_id()] = s;
+                     }),
+      truth_reader_(participant_, dds::kSimTruthReaderProfile,
+                    [this](const msg::SimTruth_& t, const Info&) {
+                      std::lock_guard<std::mutex> lock(mutex_);
+                      truths_.push_back(t);
+                    }) {}
+
+std::vector<msg::Estimate_> StreamCollector::estimates(const std::string& estimator_id) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto found = estimates_.find(estimator_id);
+  return found == estimates_.end() ? std::vector<msg::Estimate_>{} : found->second;
+}
+
+std::vector<std::uint64_t> StreamCollector::estimate_seqs(const std::string& estimator_id) const {
+  std::vector<std::uint64_t> seqs;
+  for (const auto& e : estimates(estimator_id)) seqs.push_back(e.seq());
+  return seqs;
+}
+
+std::vector<msg::ContactSample_> StreamCollector::samples() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return samples_;
+}
+
+std::vector<std::uint64_t> StreamCollector::sample_seqs() const {
+  std::vector<std::uint64_t> seqs;
+  for (const auto& s : samples()) seqs.push_back(s.seq());
+  return seqs;
+}
+
+std::optional<msg::SourceStatus_> StreamCollector::finished(const std::string& source_id) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto found = finished_.find(source_id);
+  if (found == finished_.end()) return std::nullopt;
+  return found->second;
+}
+
+std::optional<msg::EstimatorStatus_> StreamCollector::last_status(
+    const std::string& estimator_id) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto found = status_.find(estimator_id);
+  if (found == status_.end()) return std::nullopt;
+  return found->second;
+}
+
+std::vector<msg::SimTruth_> StreamCollector::truths() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return truths_;
+}
+
+::testing::AssertionResult is_contiguous(const std::vector<std::uint64_t>& seqs,
+                                         std::uint64_t first, std::uint64_t last) {
+  if (last < first) return ::testing::AssertionFailure() << "empty range " << first << ".." << last;
+  if (seqs.size() != last - first + 1) {
+    return ::testing::AssertionFailure() << seqs.size() << " seqs for the " << (last - first + 1)
+                                         << " of " << first << ".." << last;
+  }
+  for (std::size_t i = 0; i < seqs.size(); ++i) {
+    if (seqs[i] != first + i) {
+      return ::testing::AssertionFailure()
+             << "position " << i << " holds seq " << seqs[i] << ", expected " << first + i;
+    }
+  }
+  return ::testing::AssertionSuccess();
+}
+
+}  // namespace grindid::test

@@ -1,0 +1,157 @@
+// configs/qos.xml loads and gives every topic role the QoS of the design.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fstream>
+
+#include "grindid/dds/error.hpp"
+#include "grindid/dds/participant.hpp"
+#include "grindid/dds/qos_profiles.hpp"
+#include "test_domains.hpp"
+
+namespace grindid::dds {
+namespace {
+
+using fdds::DataReaderQos;
+using fdds::DataWriterQos;
+
+class QosProfiles : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { load_qos_profiles(default_qos_file()); }
+  void SetUp() override {
+    participant_ = std::make_unique<Participant>(ParticipantOptions{test::domains::kQosProfiles});
+  }
+
+  DataWriterQos writer(const char* profile) {
+    DataWriterQos qos;
+    EXPECT_EQ(participant_->publisher()->get_datawriter_qos_from_profile(profile, qos),
+              ReturnCode::RETCODE_OK)
+        << profile;
+    return qos;
+  }
+  DataReaderQos reader(const char* profile) {
+    DataReaderQos qos;
+    EXPECT_EQ(participant_->subscriber()->get_datareader_qos_from_profile(profile, qos),
+              ReturnCode::RETCODE_OK)
+        << profile;
+    return qos;
+  }
+
+  std::unique_ptr<Participant> participant_;
+};
+
+double heartbeat_s(const DataWriterQos& qos) {
+  return qos.reliable_writer_qos().times.heartbeatPeriod.to_ns() * 1e-9;
+}
+
+// What every KEEP_ALL history must hold for several seconds of a 512 Hz stream.
+constexpr int kMinKeepAllSamples = 5 * 512;
+
+TEST_F(QosProfiles, SamplesAreReliableKeepAllVolatileWithFastHeartbeat) {
+  const auto w = writer(kSamplesWriterProfile);
+  EXPECT_EQ(w.reliability().kind, fdds::RELIABLE_RELIABILITY_QOS);
+  EXPECT_EQ(w.history().kind, fdds::KEEP_ALL_HISTORY_QOS);
+  EXPECT_EQ(w.durability().kind, fdds::VOLATILE_DURABILITY_QOS);
+  // The 3 s default heartbeat throttles KEEP_ALL writers to ~3.4 k/s.
+  EXPECT_NEAR(heartbeat_s(w), 0.010, 1e-9);
+  EXPECT_GE(w.resource_limits().max_samples, kMinKeepAllSamples);
+  EXPECT_EQ(w.resource_limits().max_samples_per_instance, w.resource_limits().max_samples);
+
+  const auto r = reader(kSamplesReaderProfile);
+  EXPECT_EQ(r.reliability().kind, fdds::RELIABLE_RELIABILITY_QOS);
+  EXPECT_EQ(r.history().kind, fdds::KEEP_ALL_HISTORY_QOS);
+  EXPECT_EQ(r.durability().kind, fdds::VOLATILE_DURABILITY_QOS);
+  EXPECT_GE(r.resource_limits().max_samples, w.resource_limits().max_samples);
+}
+
+TEST_F(QosProfiles, EstimatesAreReliableKeepAllTransientLocal) {
+  const auto w = writer(kEstimatesWriterProfile);
+  EXPECT_EQ(w.reliability().kind, fdds::RELIABLE_RELIABILITY_QOS);
+  EXPECT_EQ(w.history().kind, fdds::KEEP_ALL_HISTORY_QOS);
+  EXPECT_EQ(w.durability().kind, fdds::TRANSIENT_LOCAL_DURABILITY_QOS);
+  EXPECT_NEAR(heartbeat_s(w), 0.010, 1e-9);
+  EXPECT_GE(w.resource_limits().max_samples, kMinKeepAllSamples);
+
+  const auto r = reader(kEstimatesReaderProfile);
+  EXPECT_EQ(r.reliability().kind, fdds::RELIABLE_RELIABILITY_QOS);
+  EXPECT_EQ(r.history().kind, fdds::KEEP_ALL_HISTORY_QOS);
+  EXPECT_EQ(r.durability().kind, fdds::TRANSIENT_LOCAL_DURABILITY_QOS);
+  EXPECT_GE(r.resource_limits().max_samples, kMinKeepAllSamples);
+}
+
+TEST_F(QosProfiles, StatusTopicsKeepTheLatestTransientLocal) {
+  for (const char* profile : {kEstimatorStatusWriterProfile, kSourceStatusWriterProfile}) {
+    const auto w = writer(profile);
+    EXPECT_EQ(w.reliability().kind, fdds::RELIABLE_RELIABILITY_QOS) << profile;
+    EXPECT_EQ(w.history().kind, fdds::KEEP_LAST_HISTORY_QOS) << profile;
+    EXPECT_EQ(w.history().depth, 1) << profile;
+    EXPECT_EQ(w.durability().kind, fdds::TRANSIENT_LOCAL_DURABILITY_QOS) << profile;
+  }
+  for (const char* profile : {kEstimatorStatusReaderProfile, kSourceStatusReaderProfile}) {
+    const auto r = reader(profile);
+    EXPECT_EQ(r.reliability().kind, fdds::RELIABLE_RELIABILITY_QOS) << profile;
+    EXPECT_EQ(r.durability().kind, fdds::TRANSIENT_LOCAL_DURABILITY_QOS) << profile;
+    // Several writers share the keyless instance: a depth of 1 would overwrite one with another.
+    EXPECT_GT(r.history().depth, 1) << profile;
+  }
+}
+
+TEST_F(QosProfiles, TruthIsReliableKeepAllTransientLocal) {
+  const auto w = writer(kSimTruthWriterProfile);
+  EXPECT_EQ(w.reliability().kind, fdds::RELIABLE_RELIABILITY_QOS);
+  EXPECT_EQ(w.history().kind, fdds::KEEP_ALL_HISTORY_QOS);
+  EXPECT_EQ(w.durability().kind, fdds::TRANSIENT_LOCAL_DURABILITY_QOS);
+  const auto r = reader(kSimTruthReaderProfile);
+  EXPECT_EQ(r.history().kind, fdds::KEEP_ALL_HISTORY_QOS);
+  EXPECT_EQ(r.durability().kind, fdds::TRANSIENT_LOCAL_DURABILITY_QOS);
+}
+
+TEST_F(QosProfiles, ParticipantProfileExists) {
+  fdds::DomainParticipantQos qos;
+  EXPECT_EQ(fdds::DomainParticipantFactory::get_instance()->get_participant_qos_from_profile(
+                kParticipantProfile, qos),
+            ReturnCode::RETCODE_OK);
+}
+
+TEST_F(QosProfiles, LoadingTheSameFileTwiceIsHarmless) {
+  EXPECT_NO_THROW(load_qos_profiles(default_qos_file()));
+}
+
+TEST(QosFile, MissingFileIsNamed) {
+  try {
+    load_qos_profiles("/nonexistent/qos.xml");
+    FAIL() << "no error";
+  } catch (const DdsError& error) {
+    EXPECT_NE(std::string(error.what()).find("/nonexistent/qos.xml"), std::string::npos);
+  }
+}
+
+TEST(QosFile, MalformedFileIsNamed) {
+  const std::string path = ::testing::TempDir() + "grindid_bad_qos.xml";
+  std::ofstream(path) << "<dds><profiles><data_writer profile_name=\"x\"><qos>";
+  try {
+    load_qos_profiles(path);
+    FAIL() << "no error";
+  } catch (const DdsError& error) {
+    EXPECT_NE(std::string(error.what()).find(path), std::string::npos) << error.what();
+  }
+}
+
+TEST(QosFile, ResolutionOrderIsCliConfigEnvironmentDefault) {
+  ::unsetenv("FASTRTPS_DEFAULT_PROFILES_FILE");
+  EXPECT_EQ(resolve_qos_file("cli.xml", "config.xml"), "cli.xml");
+  EXPECT_EQ(resolve_qos_file("", "config.xml"), "config.xml");
+  EXPECT_EQ(resolve_qos_file("", ""), default_qos_file());
+  ::setenv("FASTRTPS_DEFAULT_PROFILES_FILE", "env.xml", 1);
+  EXPECT_EQ(resolve_qos_file("", ""), "env.xml");
+  EXPECT_EQ(resolve_qos_file("", "config.xml"), "config.xml");
+  ::unsetenv("FASTRTPS_DEFAULT_PROFILES_FILE");
+}
+
+TEST(QosFile, DefaultIsTheSourceTreeQosXml) {
+  EXPECT_EQ(default_qos_file(), GRINDID_EXPECTED_QOS_FILE);
+}
+
+}  // namespace
+}  // namespace grindid::dds

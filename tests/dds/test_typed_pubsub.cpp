@@ -1,0 +1,128 @@
+// TypedWriter/TypedReader/DataWaiter in one process: matching, back-pressure free delivery of a
+// burst larger than the writer history, and both ways of consuming (poll and listener).
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "grindid/dds/data_waiter.hpp"
+#include "grindid/dds/participant.hpp"
+#include "grindid/dds/typed_reader.hpp"
+#include "grindid/dds/typed_writer.hpp"
+#include "test_domains.hpp"
+
+namespace grindid::dds {
+namespace {
+
+using namespace std::chrono_literals;
+
+// More than the samples writer history (8192): the writer must wait for acknowledgements.
+constexpr std::uint64_t kBurst = 20000;
+
+msg::ContactSample_ sample(std::uint64_t seq) {
+  msg::ContactSample_ s;
+  s.source_id("test");
+  s.seq(seq);
+  s.stamp_s(seq / 512.0);
+  s.force_n(static_cast<double>(seq));
+  return s;
+}
+
+class TypedPubSub : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { load_qos_profiles(default_qos_file()); }
+};
+
+TEST_F(TypedPubSub, PollingReaderGetsEveryReliableSampleInOrder) {
+  Participant pub_side(ParticipantOptions{test::domains::kTypedPubSub, kParticipantProfile, "pub"});
+  Participant sub_side(ParticipantOptions{test::domains::kTypedPubSub, kParticipantProfile, "sub"});
+  TypedWriter<msg::ContactSample_> writer(pub_side, kSamplesWriterProfile);
+  TypedReader<msg::ContactSample_> reader(sub_side, kSamplesReaderProfile);
+  ASSERT_TRUE(writer.wait_for_readers(1, 5s));
+  ASSERT_TRUE(reader.wait_for_writers(1, 5s));
+
+  std::vector<std::uint64_t> received;
+  std::thread consumer([&] {
+    DataWaiter waiter;
+    waiter.watch(reader.get());
+    const auto deadline = std::chrono::steady_clock::now() + 20s;
+    while (received.size() < kBurst && std::chrono::steady_clock::now() < deadline) {
+      waiter.wait(100ms);
+      reader.take([&](const msg::ContactSample_& s, const fdds::SampleInfo&) {
+        received.push_back(s.seq());
+      });
+    }
+  });
+  for (std::uint64_t seq = 0; seq < kBurst; ++seq) ASSERT_TRUE(writer.write(sample(seq)));
+  EXPECT_TRUE(writer.wait_for_acknowledgments(10s));
+  consumer.join();
+
+  ASSERT_EQ(received.size(), kBurst);
+  for (std::uint64_t seq = 0; seq < kBurst; ++seq) ASSERT_EQ(received[seq], seq);
+  EXPECT_EQ(reader.lost(), 0u);
+}
+
+TEST_F(TypedPubSub, ListenerReaderAndLateTransientLocalReader) {
+  Participant pub_side(ParticipantOptions{test::domains::kListenerReader});
+  Participant sub_side(ParticipantOptions{test::domains::kListenerReader});
+  TypedWriter<msg::Estimate_> writer(pub_side, kEstimatesWriterProfile);
+
+  std::mutex mutex;
+  std::vector<std::uint64_t> live;
+  TypedReader<msg::Estimate_> listener(sub_side, kEstimatesReaderProfile,
+                                       [&](const msg::Estimate_& e, const fdds::SampleInfo&) {
+                                         std::lock_guard<std::mutex> lock(mutex);
+                                         live.push_back(e.seq());
+                                       });
+  ASSERT_TRUE(writer.wait_for_readers(1, 5s));
+  constexpr std::uint64_t kCount = 3000;
+  for (std::uint64_t seq = 0; seq < kCount; ++seq) {
+    msg::Estimate_ e;
+    e.estimator_id("ukf-1");
+    e.seq(seq);
+    ASSERT_TRUE(writer.write(e));
+  }
+  EXPECT_TRUE(writer.wait_for_acknowledgments(10s));
+
+  // TRANSIENT_LOCAL: a reader created after the fact still receives the history.
+  TypedReader<msg::Estimate_> late(sub_side, kEstimatesReaderProfile);
+  std::vector<std::uint64_t> history;
+  const auto deadline = std::chrono::steady_clock::now() + 10s;
+  while (history.size() < kCount && std::chrono::steady_clock::now() < deadline) {
+    late.take(
+        [&](const msg::Estimate_& e, const fdds::SampleInfo&) { history.push_back(e.seq()); });
+    std::this_thread::sleep_for(10ms);
+  }
+  ASSERT_EQ(history.size(), kCount);
+  for (std::uint64_t seq = 0; seq < kCount; ++seq) ASSERT_EQ(history[seq], seq);
+  std::lock_guard<std::mutex> lock(mutex);
+  ASSERT_EQ(live.size(), kCount);
+  for (std::uint64_t seq = 0; seq < kCount; ++seq) ASSERT_EQ(live[seq], seq);
+}
+
+TEST_F(TypedPubSub, WaitForReadersTimesOutWithoutReaders) {
+  Participant participant(ParticipantOptions{test::domains::kNoReaders});
+  TypedWriter<msg::SourceStatus_> writer(participant, kSourceStatusWriterProfile);
+  const auto started = std::chrono::steady_clock::now();
+  EXPECT_FALSE(writer.wait_for_readers(1, 200ms));
+  EXPECT_GE(std::chrono::steady_clock::now() - started, 200ms);
+  EXPECT_EQ(writer.matched_readers(), 0u);
+}
+
+TEST_F(TypedPubSub, DataWaiterWakeReturnsEarly) {
+  DataWaiter waiter;
+  std::thread waker([&] {
+    std::this_thread::sleep_for(50ms);
+    waiter.wake();
+  });
+  const auto started = std::chrono::steady_clock::now();
+  EXPECT_TRUE(waiter.wait(5s));
+  EXPECT_LT(std::chrono::steady_clock::now() - started, 2s);
+  waker.join();
+  EXPECT_FALSE(waiter.wait(20ms));  // the wake was consumed
+}
+
+}  // namespace
+}  // namespace grindid::dds
