@@ -69,7 +69,8 @@ int AcquisitionApp::run() {
   const auto keep_waiting = [this] { return !stop_requested(); };
   spdlog::info("source {} ({}), domain {}, speed {}, QoS {}", identity.source_id,
                identity.source_kind, options_.domain_id,
-               options_.speed > 0.0 ? std::to_string(options_.speed) : "as fast as readers allow",
+               options_.speed > 0.0 ? fmt::format("x{:g}", options_.speed)
+                                    : std::string("0 (as fast as readers allow)"),
                options_.qos_file);
 
   if (options_.wait_readers > 0) {

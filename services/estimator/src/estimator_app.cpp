@@ -125,7 +125,9 @@ int EstimatorApp::run() {
   spdlog::info(
       "{}: {} {}: {} samples answered (first seq {}), {} updates, {} skipped, {} rejected, "
       "{} repaired, {} missing",
-      config.id, complete ? "stream complete" : "stopped", tracker.source_id(), tracker.received(),
+      config.id, complete ? "stream complete" : "stopped",
+      tracker.source_id().empty() ? std::string("(no source)") : tracker.source_id(),
+      tracker.received(),
       tracker.first_seq() ? std::to_string(*tracker.first_seq()) : std::string("-"),
       counters.updates, counters.skipped + answerer.skipped_outside_contact(), counters.rejected,
       counters.repaired, tracker.missed());
