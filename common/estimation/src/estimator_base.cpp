@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "grindid/estimation/hunt_crossley.hpp"
+
 namespace grindid::estimation {
 namespace {
 
@@ -25,6 +27,11 @@ EstimatorBase::EstimatorBase(EstimatorConfig config, WarningSink warn)
 
 void EstimatorBase::warn(const std::string& message) const {
   if (warn_) warn_(message);
+}
+
+double EstimatorBase::predicted_force(const ContactMeasurement& m) const {
+  const Estimate e = current();
+  return hunt_crossley_force(e.stiffness, e.damping, e.exponent, m.penetration_m, m.velocity_mps);
 }
 
 Estimate EstimatorBase::update(const ContactMeasurement& m) {

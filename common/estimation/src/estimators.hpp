@@ -13,6 +13,10 @@ std::unique_ptr<EstimatorBase> make_ukf_exponent(const EstimatorConfig& config,
 std::unique_ptr<EstimatorBase> make_rls(const EstimatorConfig& config, const WarningSink& warn);
 std::unique_ptr<EstimatorBase> make_log_rls(const EstimatorConfig& config, const WarningSink& warn);
 
+inline double square(double v) {
+  return v * v;
+}
+
 // Scale of b for the internal normalisation: b0, or its sd when the initial b is zero.
 inline double damping_scale(const EstimatorConfig& c) {
   return c.initial_damping > 0.0 ? c.initial_damping : c.initial_damping_sd;

@@ -110,20 +110,7 @@ class LogRlsEstimator final : public EstimatorBase {
       const double lambda = config().forgetting_factor;
       variance_scale_ = lambda * variance_scale_ + (1.0 - lambda) * step.nis;
     }
-    e = current();
-    e.predicted_force_n = predicted;
-    e.innovation_n = m.force_n - predicted;
-    e.nis = step.nis;
-    Fused out;
-    out.fused = step.fused;
-    out.gated = step.gated;
-    out.repaired = step.repaired;
-    return out;
-  }
-
-  double predicted_force(const ContactMeasurement& m) const override {
-    const Estimate e = current();
-    return hunt_crossley_force(e.stiffness, e.damping, e.exponent, m.penetration_m, m.velocity_mps);
+    return report(step, predicted, m.force_n - predicted, e);
   }
 
  private:

@@ -26,7 +26,8 @@ class RlsEstimator final : public EstimatorBase {
         b0_(damping_scale(c)),
         noise_variance_(c.force_noise_sd * c.force_noise_sd),
         rls_(Vector2(c.initial_stiffness / h0_, c.initial_damping / b0_),
-             Vector2(sq(c.initial_stiffness_sd / h0_), sq(c.initial_damping_sd / b0_)).asDiagonal(),
+             Vector2(square(c.initial_stiffness_sd / h0_), square(c.initial_damping_sd / b0_))
+                 .asDiagonal(),
              Vector2::Constant(c.forgetting_factor), ForgettingMode::kUniform,
              c.max_covariance_trace) {}
 
@@ -67,25 +68,10 @@ class RlsEstimator final : public EstimatorBase {
       const double lambda = config().forgetting_factor;
       variance_scale_ = lambda * variance_scale_ + (1.0 - lambda) * step.nis;
     }
-    e = current();
-    e.predicted_force_n = step.predicted;
-    e.innovation_n = step.innovation;
-    e.nis = step.nis;
-    Fused out;
-    out.fused = step.fused;
-    out.gated = step.gated;
-    out.repaired = step.repaired;
-    return out;
-  }
-
-  double predicted_force(const ContactMeasurement& m) const override {
-    const Estimate e = current();
-    return hunt_crossley_force(e.stiffness, e.damping, e.exponent, m.penetration_m, m.velocity_mps);
+    return report(step, step.predicted, step.innovation, e);
   }
 
  private:
-  static double sq(double v) { return v * v; }
-
   double h0_;
   double b0_;
   double noise_variance_;

@@ -39,11 +39,11 @@ class UkfEstimator final : public EstimatorBase {
       : EstimatorBase(c, warn),
         h0_(c.initial_stiffness),
         b0_(damping_scale(c)),
-        filter_(
-            Vector2(c.initial_stiffness / h0_, c.initial_damping / b0_),
-            Vector2(sq(c.initial_stiffness_sd / h0_), sq(c.initial_damping_sd / b0_)).asDiagonal(),
-            Vector2(sq(c.stiffness_process_sd / h0_), sq(c.damping_process_sd / b0_)),
-            sq(c.force_noise_sd), make_sigma_weights(5, c.alpha, c.beta, c.kappa, warn)) {}
+        filter_(Vector2(c.initial_stiffness / h0_, c.initial_damping / b0_),
+                Vector2(square(c.initial_stiffness_sd / h0_), square(c.initial_damping_sd / b0_))
+                    .asDiagonal(),
+                Vector2(square(c.stiffness_process_sd / h0_), square(c.damping_process_sd / b0_)),
+                square(c.force_noise_sd), make_sigma_weights(5, c.alpha, c.beta, c.kappa, warn)) {}
 
   Estimate current() const override {
     const auto& s = filter_.state();
@@ -78,25 +78,10 @@ class UkfEstimator final : public EstimatorBase {
   Fused fuse(const ContactMeasurement& m, bool rescue, Estimate& e) override {
     model_.prepare(penetration_power(m.penetration_m, config().exponent), m.velocity_mps, h0_, b0_);
     const UnscentedStep step = filter_.update(model_, m.force_n, config().nis_gate, rescue);
-    e = current();
-    e.predicted_force_n = step.predicted;
-    e.innovation_n = step.innovation;
-    e.nis = step.nis;
-    Fused out;
-    out.fused = step.fused;
-    out.gated = step.gated;
-    out.repaired = step.repaired;
-    return out;
-  }
-
-  double predicted_force(const ContactMeasurement& m) const override {
-    const Estimate e = current();
-    return hunt_crossley_force(e.stiffness, e.damping, e.exponent, m.penetration_m, m.velocity_mps);
+    return report(step, step.predicted, step.innovation, e);
   }
 
  private:
-  static double sq(double v) { return v * v; }
-
   double h0_;
   double b0_;
   FixedExponentModel model_;

@@ -112,10 +112,10 @@ class UkfExponentEstimator final : public EstimatorBase {
         b0_(damping_scale(c)),
         model_(h0_, b0_, c.exponent_min, c.exponent_max),
         filter_(Vector3(0.0, std::max(c.initial_damping / b0_, kPositiveFloor), c.exponent),
-                Vector3(sq(c.initial_stiffness_sd / h0_), sq(c.initial_damping_sd / b0_),
-                        sq(c.initial_exponent_sd))
+                Vector3(square(c.initial_stiffness_sd / h0_), square(c.initial_damping_sd / b0_),
+                        square(c.initial_exponent_sd))
                     .asDiagonal(),
-                process_variance(c.initial_stiffness), sq(c.force_noise_sd),
+                process_variance(c.initial_stiffness), square(c.force_noise_sd),
                 make_sigma_weights(7, c.alpha, c.beta, c.kappa, warn)) {}
 
   Estimate current() const override {
@@ -154,30 +154,15 @@ class UkfExponentEstimator final : public EstimatorBase {
     filter_.set_process_variance(process_variance(h0_ * std::exp(filter_.state()(0))));
     model_.prepare(m.penetration_m, m.velocity_mps);
     const UnscentedStep step = filter_.update(model_, m.force_n, config().nis_gate, rescue);
-    e = current();
-    e.predicted_force_n = step.predicted;
-    e.innovation_n = step.innovation;
-    e.nis = step.nis;
-    Fused out;
-    out.fused = step.fused;
-    out.gated = step.gated;
-    out.repaired = step.repaired;
-    return out;
-  }
-
-  double predicted_force(const ContactMeasurement& m) const override {
-    const Estimate e = current();
-    return hunt_crossley_force(e.stiffness, e.damping, e.exponent, m.penetration_m, m.velocity_mps);
+    return report(step, step.predicted, step.innovation, e);
   }
 
  private:
-  static double sq(double v) { return v * v; }
-
   // Random walk of [ln h, b/b0, n] per sample at stiffness h.
   Vector3 process_variance(double stiffness) const {
     const auto& c = config();
-    return Vector3(sq(c.stiffness_process_sd / stiffness), sq(c.damping_process_sd / b0_),
-                   sq(c.exponent_process_sd));
+    return Vector3(square(c.stiffness_process_sd / stiffness), square(c.damping_process_sd / b0_),
+                   square(c.exponent_process_sd));
   }
 
   double h0_;

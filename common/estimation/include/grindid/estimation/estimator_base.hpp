@@ -39,7 +39,18 @@ class EstimatorBase : public Estimator {
   // rescue: the gate rejected max_consecutive_rejections samples in a row; admit this one.
   virtual Fused fuse(const ContactMeasurement& measurement, bool rescue, Estimate& estimate) = 0;
   // Model force from the current state (for skipped samples).
-  virtual double predicted_force(const ContactMeasurement& measurement) const = 0;
+  virtual double predicted_force(const ContactMeasurement& measurement) const;
+
+  // The estimate after a filter step: the state now, with the step's prediction and NIS.
+  template <class Step>
+  Fused report(const Step& step, double predicted_n, double innovation_n,
+               Estimate& estimate) const {
+    estimate = current();
+    estimate.predicted_force_n = predicted_n;
+    estimate.innovation_n = innovation_n;
+    estimate.nis = step.nis;
+    return Fused{step.fused, step.gated, step.repaired};
+  }
 
   void warn(const std::string& message) const;
 
