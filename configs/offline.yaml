@@ -13,7 +13,8 @@ input:
     force:       {name: F_N,  scale: 1.0}    # N, normal contact force
     power:       {name: P_W}                 # W; optional, labels the table rows
     in_contact:  {name: contact}             # 0/1; optional: absent -> x > x_min and F > F_min
-    # Optional truth (simulated files): adds a truth column and errors to the table.
+    # Truth, used when the file has these columns (simulated files): adds a truth column and
+    # the errors to the table. A recording without them is read as usual.
     true_stiffness: {name: h_true}
     true_damping:   {name: b_true}
     true_exponent:  {name: n_true}

@@ -122,5 +122,24 @@ TEST(ContactCsvReader, MissingColumnNamesItAndItsRole) {
   EXPECT_THROW(ContactCsvReader("/nonexistent/file.csv", mm_mapping()), CsvError);
 }
 
+TEST(ContactCsvReader, TruthColumnsAreUsedOnlyWhenTheFileHasThem) {
+  InputMapping mapping = mm_mapping();
+  mapping.true_stiffness = ColumnSpec{"h_true", 1.0};
+  test::TempFile recording("grindid_reader_no_truth", "t_ms,x_mm,v_mm_s,F_kN\n0,1,2,0.003\n");
+  ContactCsvReader plain(recording.path(), mapping);
+  EXPECT_FALSE(plain.has_truth());
+  const auto row = plain.next();
+  ASSERT_TRUE(row);
+  EXPECT_TRUE(std::isnan(row->true_stiffness));
+
+  test::TempFile simulated("grindid_reader_truth",
+                           "t_ms,x_mm,v_mm_s,F_kN,h_true\n0,1,2,0.003,16400\n");
+  ContactCsvReader with_truth(simulated.path(), mapping);
+  EXPECT_TRUE(with_truth.has_truth());
+  const auto truth_row = with_truth.next();
+  ASSERT_TRUE(truth_row);
+  EXPECT_DOUBLE_EQ(truth_row->true_stiffness, 16400.0);
+}
+
 }  // namespace
 }  // namespace grindid::io

@@ -47,7 +47,7 @@ bool ContactCsvReader::read_line(std::string& line) {
 
 std::optional<ContactCsvReader::Column> ContactCsvReader::locate(
     const std::optional<config::ColumnSpec>& spec, const char* role,
-    const std::vector<std::string>& header) const {
+    const std::vector<std::string>& header, bool required) const {
   if (!spec) return std::nullopt;
   std::optional<Column> found;
   for (std::size_t i = 0; i < header.size(); ++i) {
@@ -58,7 +58,7 @@ std::optional<ContactCsvReader::Column> ContactCsvReader::locate(
     }
     found = Column{i, spec->scale, spec->name};
   }
-  if (!found) {
+  if (!found && required) {
     throw CsvError(path_, line_number_,
                    "column '" + spec->name + "' (" + role +
                        ") is not in the header (columns: " + join(header) + ")");
@@ -81,9 +81,9 @@ void ContactCsvReader::read_header() {
   velocity_ = locate(mapping_.velocity, "velocity", header);
   power_ = locate(mapping_.power, "power", header);
   in_contact_ = locate(mapping_.in_contact, "in_contact", header);
-  true_stiffness_ = locate(mapping_.true_stiffness, "true_stiffness", header);
-  true_damping_ = locate(mapping_.true_damping, "true_damping", header);
-  true_exponent_ = locate(mapping_.true_exponent, "true_exponent", header);
+  true_stiffness_ = locate(mapping_.true_stiffness, "true_stiffness", header, false);
+  true_damping_ = locate(mapping_.true_damping, "true_damping", header, false);
+  true_exponent_ = locate(mapping_.true_exponent, "true_exponent", header, false);
 }
 
 bool ContactCsvReader::has_truth() const {

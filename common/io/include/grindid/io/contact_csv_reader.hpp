@@ -60,8 +60,10 @@ class ContactCsvReader {
 
   bool read_line(std::string& line);
   void read_header();
+  // A mapped column that is not in the header is an error, unless it is not required (truth
+  // columns: a recording from the plant has none, a simulated one has them).
   std::optional<Column> locate(const std::optional<config::ColumnSpec>& spec, const char* role,
-                               const std::vector<std::string>& header) const;
+                               const std::vector<std::string>& header, bool required = true) const;
   // Parses one data row; returns the reason it is malformed, or "" when it is fine.
   std::string parse_row(const std::string& text, ContactRecord& record) const;
   void reject(const std::string& reason);
