@@ -4,10 +4,10 @@
 #
 #   grindid-launch configs/demo.yaml                      # as fast as the estimators keep up
 #   grindid-launch configs/demo.yaml --set speed=1        # real time (about 65 s)
-#   grindid-launch configs/demo.yaml --set db=/tmp/x.db --domain 7
+#   grindid-launch configs/demo.yaml --set db=/tmp/x.db --domain 9
 #
 # Relative executables are found next to grindid-launch; ${CONFIG_DIR} is this folder.
-domain: 42                  # every child gets --domain 42 (grindid-launch --domain overrides)
+domain: 7                   # every child gets --domain 7 (grindid-launch --domain overrides)
 stop_timeout_s: 10          # SIGTERM -> SIGKILL grace on Ctrl-C
 finish_timeout_s: 120       # estimators must finish this soon after the acquisition ended
 vars:
