@@ -31,7 +31,9 @@ StopSignal::~StopSignal() {
   std::signal(SIGTERM, SIG_DFL);
 }
 
-bool StopSignal::requested() const { return g_requested.load(); }
+bool StopSignal::requested() const {
+  return g_requested.load();
+}
 
 bool StopSignal::wait_for(std::chrono::milliseconds timeout) const {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
@@ -44,8 +46,12 @@ bool StopSignal::wait_for(std::chrono::milliseconds timeout) const {
   return true;
 }
 
-void StopSignal::request() { g_requested.store(true); }
+void StopSignal::request() {
+  g_requested.store(true);
+}
 
-int StopSignal::signal_number() const { return g_signal.load(); }
+int StopSignal::signal_number() const {
+  return g_signal.load();
+}
 
 }  // namespace grindid::app
