@@ -21,8 +21,7 @@ int main(int argc, char** argv) {
   std::string db_path;
   std::string qos_file;
   cli.add_option("--db", db_path, "SQLite database file (overrides logger.db)");
-  cli.add_option("--qos", qos_file, "Fast DDS XML profiles file (overrides dds.qos_file)")
-      ->check(CLI::ExistingFile);
+  grindid::app::add_qos_option(cli, qos_file);
   bool overwrite = false;
   cli.add_flag("--overwrite", overwrite,
                "start a new database file (delete FILE and its -wal/-shm) instead of appending");

@@ -36,10 +36,7 @@ void read_service(const config::MappingReader& node, AcquisitionOptions& options
 
 void add_command_line(CLI::App& cli, CommandLine& line) {
   app::add_common_options(cli, line.common);
-  cli.add_option("--qos", line.qos_file,
-                 "Fast DDS XML profiles (default: dds.qos_file, FASTRTPS_DEFAULT_PROFILES_FILE, "
-                 "then configs/qos.xml)")
-      ->check(CLI::ExistingFile);
+  app::add_qos_option(cli, line.qos_file);
   cli.add_option("--source", line.source, "sim or replay")->check(CLI::IsMember({"sim", "replay"}));
   cli.add_option("--input", line.input_file, "CSV file to replay (columns per the config's input:)")
       ->check(CLI::ExistingFile);

@@ -30,10 +30,7 @@ void read_service(const config::MappingReader& node, EstimatorOptions& options) 
 
 void add_command_line(CLI::App& cli, CommandLine& line) {
   app::add_common_options(cli, line.common);
-  cli.add_option("--qos", line.qos_file,
-                 "Fast DDS XML profiles (default: dds.qos_file, FASTRTPS_DEFAULT_PROFILES_FILE, "
-                 "then configs/qos.xml)")
-      ->check(CLI::ExistingFile);
+  app::add_qos_option(cli, line.qos_file);
   cli.add_option("--id", line.id, "estimator instance name (default: the algorithm)");
   cli.add_option("--algorithm", line.algorithm,
                  "ukf, ukf-n, rls or rls-log (overrides the config)");

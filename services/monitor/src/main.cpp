@@ -116,8 +116,7 @@ int main(int argc, char** argv) {
       "grindid-monitor: live view of every estimator and source on a DDS domain "
       "(latest h, b, n +- sd, rates, rejected/repaired counts, ages, presence)"};
   app::add_common_options(cli, options.common);
-  cli.add_option("--qos", options.qos_file, "Fast DDS XML profiles file (overrides dds.qos_file)")
-      ->check(CLI::ExistingFile);
+  app::add_qos_option(cli, options.qos_file);
   cli.add_flag("--once", options.once,
                "print one plain snapshot after discovery (at most --wait seconds) and exit");
   cli.add_option("--wait", options.wait_s, "--once: longest discovery wait in seconds (default 3)")

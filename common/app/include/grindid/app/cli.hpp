@@ -16,6 +16,16 @@ struct CommonOptions {
 // Adds --config, --log-level and (when with_domain) --domain to app.
 void add_common_options(CLI::App& app, CommonOptions& options, bool with_domain = true);
 
+// Adds --qos FILE (Fast DDS XML profiles) for the executables that join a DDS domain.
+// Target: std::string or std::optional<std::string>.
+template <class Target>
+void add_qos_option(CLI::App& app, Target& qos_file) {
+  app.add_option("--qos", qos_file,
+                 "Fast DDS XML profiles (default: the config's dds.qos_file, "
+                 "FASTRTPS_DEFAULT_PROFILES_FILE, then configs/qos.xml)")
+      ->check(CLI::ExistingFile);
+}
+
 // The DDS domain to use: --domain if given, else the config's value, else the default.
 int resolve_domain(const CommonOptions& options, std::optional<int> from_config, int fallback = 0);
 
