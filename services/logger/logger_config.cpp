@@ -27,9 +27,8 @@ LoggerConfig parse_logger_config(const config::YamlDocument& document) {
     const auto logger = root.child("logger");
     config.db_path = logger.optional<std::string>("db", config.db_path);
     if (config.db_path.empty()) logger.fail("db", "must not be empty");
-    const auto batch_rows =
-        logger.optional<long long>("batch_rows", static_cast<long long>(config.writer.batch_rows));
-    if (batch_rows <= 0) logger.fail("batch_rows", "must be > 0");
+    const auto batch_rows = logger.optional_positive<long long>(
+        "batch_rows", static_cast<long long>(config.writer.batch_rows));
     config.writer.batch_rows = static_cast<std::size_t>(batch_rows);
     config.writer.batch_interval =
         positive_ms(logger, "batch_interval_ms", config.writer.batch_interval);

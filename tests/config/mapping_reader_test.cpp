@@ -34,6 +34,21 @@ TEST(MappingReader, MissingKeyNamesFileLineAndKey) {
   EXPECT_EQ(message, "test.yaml:2: top.absent: missing required key");
 }
 
+TEST(MappingReader, SignedRangesNameTheKey) {
+  EXPECT_EQ(error_of("a: 1\nperiod: 0\n",
+                     [](const MappingReader& r) { r.optional_positive<double>("period", 1.0); }),
+            "test.yaml:2: period: must be > 0");
+  EXPECT_EQ(error_of("count: -1\n",
+                     [](const MappingReader& r) { r.optional_non_negative<int>("count", 0); }),
+            "test.yaml:1: count: must be >= 0");
+  EXPECT_EQ(error_of("count: 0\n",
+                     [](const MappingReader& r) {
+                       EXPECT_EQ(r.optional_non_negative<int>("count", 3), 0);
+                       EXPECT_EQ(r.optional_positive<double>("absent", 2.5), 2.5);
+                     }),
+            "");
+}
+
 TEST(MappingReader, WrongTypeNamesTheValueLine) {
   const std::string message = error_of("a: 1\nrate: fast\n", [](const MappingReader& r) {
     r.required<double>("a");

@@ -59,8 +59,7 @@ InputMapping parse_input_mapping(const MappingReader& input) {
     input.fail("on_malformed", "expected skip or fail, got '" + policy + "'");
   }
   m.velocity_filter_cutoff_hz =
-      input.optional<double>("velocity_filter_cutoff_hz", m.velocity_filter_cutoff_hz);
-  if (m.velocity_filter_cutoff_hz <= 0.0) input.fail("velocity_filter_cutoff_hz", "must be > 0");
+      input.optional_positive<double>("velocity_filter_cutoff_hz", m.velocity_filter_cutoff_hz);
   m.contact_min_penetration_m =
       input.optional<double>("contact_min_penetration_m", m.contact_min_penetration_m);
   m.contact_min_force_n = input.optional<double>("contact_min_force_n", m.contact_min_force_n);

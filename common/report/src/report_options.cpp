@@ -15,12 +15,6 @@ double fraction(const config::MappingReader& m, const std::string& key, double f
   return v;
 }
 
-double positive(const config::MappingReader& m, const std::string& key, double fallback) {
-  const double v = m.optional<double>(key, fallback);
-  if (!(v > 0.0)) m.fail(key, "must be > 0");
-  return v;
-}
-
 ReportOptions parse(const config::YamlDocument& doc) {
   ReportOptions o;
   if (!doc.root() || doc.root().IsNull()) return o;  // an empty file keeps every default
@@ -29,9 +23,8 @@ ReportOptions parse(const config::YamlDocument& doc) {
   a.settled_fraction = fraction(root, "settled_fraction", a.settled_fraction, true);
   a.settling_band = fraction(root, "settling_band", a.settling_band, false);
   a.confidence = fraction(root, "confidence", a.confidence, false);
-  a.jitter_window_s = positive(root, "jitter_window_s", a.jitter_window_s);
-  a.min_segment_s = root.optional<double>("min_segment_s", a.min_segment_s);
-  if (a.min_segment_s < 0.0) root.fail("min_segment_s", "must be >= 0");
+  a.jitter_window_s = root.optional_positive<double>("jitter_window_s", a.jitter_window_s);
+  a.min_segment_s = root.optional_non_negative<double>("min_segment_s", a.min_segment_s);
   if (const auto plots = root.optional_child("plots")) {
     PlotOptions& p = o.plots;
     p.enabled = plots->optional<bool>("enabled", p.enabled);
@@ -46,7 +39,7 @@ ReportOptions parse(const config::YamlDocument& doc) {
     if (p.height < 150 || p.height > 8000) plots->fail("height", "must be in 150..8000 pixels");
     p.max_points = plots->optional<std::size_t>("max_points", p.max_points);
     if (p.max_points < 100) plots->fail("max_points", "must be >= 100");
-    p.nis_window_s = positive(*plots, "nis_window_s", p.nis_window_s);
+    p.nis_window_s = plots->optional_positive<double>("nis_window_s", p.nis_window_s);
   }
   root.reject_unknown_keys();
   return o;

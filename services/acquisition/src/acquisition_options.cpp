@@ -21,14 +21,13 @@ void read_service(const config::MappingReader& node, AcquisitionOptions& options
   options.source_id = node.optional<std::string>("source_id", options.source_id);
   options.speed = node.optional<double>("speed", options.speed);
   if (options.speed < 0.0) node.fail("speed", "must be >= 0 (0: as fast as the readers allow)");
-  options.wait_readers = node.optional<int>("wait_readers", options.wait_readers);
-  if (options.wait_readers < 0) node.fail("wait_readers", "must be >= 0");
-  options.wait_timeout_s = node.optional<double>("wait_timeout_s", options.wait_timeout_s);
-  options.ack_timeout_s = node.optional<double>("ack_timeout_s", options.ack_timeout_s);
-  options.status_period_s = node.optional<double>("status_period_s", options.status_period_s);
-  if (options.status_period_s <= 0.0) node.fail("status_period_s", "must be > 0");
-  options.progress_period_s = node.optional<double>("progress_period_s", options.progress_period_s);
-  if (options.progress_period_s <= 0.0) node.fail("progress_period_s", "must be > 0");
+  options.wait_readers = node.optional_non_negative<int>("wait_readers", options.wait_readers);
+  options.wait_timeout_s = node.optional_positive<double>("wait_timeout_s", options.wait_timeout_s);
+  options.ack_timeout_s = node.optional_positive<double>("ack_timeout_s", options.ack_timeout_s);
+  options.status_period_s =
+      node.optional_positive<double>("status_period_s", options.status_period_s);
+  options.progress_period_s =
+      node.optional_positive<double>("progress_period_s", options.progress_period_s);
   node.reject_unknown_keys();
 }
 

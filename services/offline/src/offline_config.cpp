@@ -25,8 +25,8 @@ OfflineConfig load_offline_config(const std::string& path) {
     }
   }
   if (const auto run = root.optional_child("run")) {
-    c.progress_interval_s = run->optional<double>("progress_interval_s", c.progress_interval_s);
-    if (c.progress_interval_s <= 0.0) run->fail("progress_interval_s", "must be > 0");
+    c.progress_interval_s =
+        run->optional_positive<double>("progress_interval_s", c.progress_interval_s);
     c.skip_no_contact = run->optional<bool>("skip_no_contact", c.skip_no_contact);
   }
   root.reject_unknown_keys();

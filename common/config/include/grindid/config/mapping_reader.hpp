@@ -29,6 +29,11 @@ class MappingReader {
   T required(const std::string& key) const;
   template <class T>
   T optional(const std::string& key, T fallback) const;
+  // optional() for numbers that must be > 0 / >= 0: a ConfigError at the key otherwise.
+  template <class T>
+  T optional_positive(const std::string& key, T fallback) const;
+  template <class T>
+  T optional_non_negative(const std::string& key, T fallback) const;
   bool has(const std::string& key) const;
 
   // A nested mapping (required / optional).
@@ -123,6 +128,20 @@ T MappingReader::optional(const std::string& key, T fallback) const {
   const YAML::Node value = lookup(key);
   if (!value.IsDefined()) return fallback;
   return convert<T>(key, value);
+}
+
+template <class T>
+T MappingReader::optional_positive(const std::string& key, T fallback) const {
+  const T value = optional<T>(key, fallback);
+  if (!(value > T{0})) fail(key, "must be > 0");
+  return value;
+}
+
+template <class T>
+T MappingReader::optional_non_negative(const std::string& key, T fallback) const {
+  const T value = optional<T>(key, fallback);
+  if (value < T{0}) fail(key, "must be >= 0");
+  return value;
 }
 
 }  // namespace grindid::config
