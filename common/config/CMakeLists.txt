@@ -8,4 +8,4 @@ add_library(grindid_config
   src/input_mapping.cpp
   src/simulation_entry.cpp)
 target_include_directories(grindid_config PUBLIC include)
-target_link_libraries(grindid_config PUBLIC yaml-cpp grindid_estimation grindid_sim)
+target_link_libraries(grindid_config PUBLIC yaml-cpp grindid_estimation grindid_sim grindid_preprocess)

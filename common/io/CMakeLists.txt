@@ -2,8 +2,8 @@
 # the estimate CSV writer.
 add_library(grindid_io
   src/csv_fields.cpp
-  src/velocity_differentiator.cpp
+  src/contact_line_decoder.cpp
   src/contact_csv_reader.cpp
   src/estimate_csv_writer.cpp)
 target_include_directories(grindid_io PUBLIC include)
-target_link_libraries(grindid_io PUBLIC grindid_config)
+target_link_libraries(grindid_io PUBLIC grindid_config grindid_preprocess)

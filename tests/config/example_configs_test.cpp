@@ -28,7 +28,7 @@ TEST(ExampleConfigs, OfflineYamlHasOneEstimatorPerAlgorithm) {
   std::vector<std::string> algorithms;
   for (const auto& e : estimators) algorithms.push_back(e.algorithm);
   EXPECT_EQ(algorithms, estimation::known_algorithms());
-  EXPECT_EQ(input.penetration.name, simulator_input_mapping().penetration.name);
+  EXPECT_EQ(input.penetration->name, simulator_input_mapping().penetration->name);
 }
 
 }  // namespace

@@ -141,5 +141,34 @@ TEST(ContactCsvReader, TruthColumnsAreUsedOnlyWhenTheFileHasThem) {
   EXPECT_DOUBLE_EQ(truth_row->true_stiffness, 16400.0);
 }
 
+constexpr double kTwoPi = 6.283185307179586;
+constexpr double kRate = 512.0;
+
+TEST(ContactCsvReader, DifferentiatesPenetrationWhenVelocityIsNotMapped) {
+  std::string text = "t,x_mm,F\n";
+  const double f = 22.0;
+  const double a_mm = 0.3;
+  for (int i = 0; i < 1024; ++i) {
+    const double t = i / kRate;
+    text +=
+        std::to_string(t) + "," + std::to_string(1.0 + a_mm * std::sin(kTwoPi * f * t)) + ",20\n";
+  }
+  test::TempFile file("grindid_velocity_csv", text);
+  config::InputMapping m;
+  m.time = {"t", 1.0};
+  m.penetration = {"x_mm", 1e-3};
+  m.force = {"F", 1.0};
+  const auto records = read_contact_csv(file.path(), m);
+  ASSERT_EQ(records.size(), 1024u);
+  const double peak = a_mm * 1e-3 * kTwoPi * f;
+  for (std::size_t i = 40; i + 40 < records.size(); ++i) {
+    ASSERT_EQ(records[i].seq, i);
+    // to_string keeps 6 decimals of x (1 nm) and t (1 us): allow for that rounding.
+    EXPECT_NEAR(records[i].velocity_mps, peak * std::cos(kTwoPi * f * records[i].time_s),
+                0.01 * peak)
+        << i;
+  }
+}
+
 }  // namespace
 }  // namespace grindid::io

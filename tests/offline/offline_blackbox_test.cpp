@@ -194,7 +194,8 @@ TEST_F(OfflineBlackbox, MissingKeyIsAnErrorNamingTheKey) {
                                 "estimators:\n  - {algorithm: ukf}\n");
   const Outcome o = run("--config '" + config.string() + "' --input '" + kOfflineYaml + "'");
   EXPECT_NE(o.exit_code, 0);
-  EXPECT_NE(o.err.find(config.string() + ":3: input.columns.penetration: missing required key"),
+  EXPECT_NE(o.err.find(config.string() + ":3: input.columns: grindid-offline needs a motion role "
+                                         "(penetration, displacement or acceleration)"),
             std::string::npos)
       << o.err;
 }

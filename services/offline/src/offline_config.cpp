@@ -10,7 +10,16 @@ OfflineConfig load_offline_config(const std::string& path) {
   const config::YamlDocument doc = config::YamlDocument::load(path);
   const config::MappingReader root(doc, doc.root(), "");
   OfflineConfig c;
-  c.input = config::parse_input_mapping(root.child("input"));
+  const config::MappingReader input = root.child("input");
+  c.input = config::parse_input_mapping(input);
+  // The estimators need both sides of F = h x^n + b x^n x-dot.
+  const auto channels = config::preprocess_config(c.input).channels;
+  if (!channels.force) input.child("columns").fail_here("grindid-offline needs a force role");
+  if (preprocess::select_motion_path(config::preprocess_config(c.input)) ==
+      preprocess::MotionPath::kNone) {
+    input.child("columns").fail_here(
+        "grindid-offline needs a motion role (penetration, displacement or acceleration)");
+  }
   c.estimators = config::parse_estimators(root, "estimators");
 
   if (const auto output = root.optional_child("output")) {

@@ -1,10 +1,10 @@
-#include "grindid/io/velocity_differentiator.hpp"
+#include "grindid/preprocess/velocity_differentiator.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-namespace grindid::io {
+namespace grindid::preprocess {
 namespace {
 
 constexpr double kPi = 3.141592653589793;
@@ -137,4 +137,4 @@ void VelocityDifferentiator::trim() {
   }
 }
 
-}  // namespace grindid::io
+}  // namespace grindid::preprocess

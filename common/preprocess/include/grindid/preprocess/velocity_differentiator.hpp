@@ -20,7 +20,7 @@
 #include <optional>
 #include <vector>
 
-namespace grindid::io {
+namespace grindid::preprocess {
 
 class VelocityDifferentiator {
  public:
@@ -61,4 +61,4 @@ class VelocityDifferentiator {
   std::deque<double> times_, positions_, derivs_;
 };
 
-}  // namespace grindid::io
+}  // namespace grindid::preprocess

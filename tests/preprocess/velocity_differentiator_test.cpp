@@ -1,5 +1,5 @@
 // Accuracy of the velocity derived from penetration, on known sinusoids.
-#include "grindid/io/velocity_differentiator.hpp"
+#include "grindid/preprocess/velocity_differentiator.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,10 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "grindid/io/contact_csv_reader.hpp"
-#include "io_test_support.hpp"
-
-namespace grindid::io {
+namespace grindid::preprocess {
 namespace {
 
 constexpr double kTwoPi = 6.283185307179586;
@@ -106,36 +103,10 @@ TEST(VelocityDifferentiator, LowPassReducesNoise) {
   EXPECT_LT(rms(filtered), 2.5e-4);
 }
 
-TEST(VelocityDifferentiator, CsvReaderUsesItWhenVelocityIsNotMapped) {
-  std::string text = "t,x_mm,F\n";
-  const double f = 22.0;
-  const double a_mm = 0.3;
-  for (int i = 0; i < 1024; ++i) {
-    const double t = i / kRate;
-    text +=
-        std::to_string(t) + "," + std::to_string(1.0 + a_mm * std::sin(kTwoPi * f * t)) + ",20\n";
-  }
-  test::TempFile file("grindid_velocity_csv", text);
-  config::InputMapping m;
-  m.time = {"t", 1.0};
-  m.penetration = {"x_mm", 1e-3};
-  m.force = {"F", 1.0};
-  const auto records = read_contact_csv(file.path(), m);
-  ASSERT_EQ(records.size(), 1024u);
-  const double peak = a_mm * 1e-3 * kTwoPi * f;
-  for (std::size_t i = 40; i + 40 < records.size(); ++i) {
-    ASSERT_EQ(records[i].seq, i);
-    // to_string keeps 6 decimals of x (1 nm) and t (1 us): allow for that rounding.
-    EXPECT_NEAR(records[i].velocity_mps, peak * std::cos(kTwoPi * f * records[i].time_s),
-                0.01 * peak)
-        << i;
-  }
-}
-
 TEST(VelocityDifferentiator, RejectsBadCutoff) {
   EXPECT_THROW(VelocityDifferentiator(0.0), std::invalid_argument);
   EXPECT_THROW(VelocityDifferentiator(-1.0), std::invalid_argument);
 }
 
 }  // namespace
-}  // namespace grindid::io
+}  // namespace grindid::preprocess
