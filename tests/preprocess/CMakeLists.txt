@@ -1,4 +1,5 @@
 add_executable(grindid_preprocess_tests
-  velocity_differentiator_test.cpp)
+  velocity_differentiator_test.cpp
+  complementary_fusion_test.cpp)
 target_link_libraries(grindid_preprocess_tests PRIVATE grindid_preprocess GTest::gtest_main)
 gtest_discover_tests(grindid_preprocess_tests)
