@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "config_test_support.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace grindid::config {
 namespace {
@@ -134,7 +135,8 @@ TEST(YamlDocument, MissingFileIsAConfigError) {
 }
 
 TEST(YamlDocument, LoadKeepsThePathForErrors) {
-  const auto path = std::filesystem::temp_directory_path() / "grindid_mapping_reader_test.yaml";
+  const grindid::test::ScratchDir scratch("mapping-reader");
+  const auto path = scratch.path() / "config.yaml";
   std::ofstream(path) << "# comment\nkey: 1\nextra: 2\n";
   const YamlDocument doc = YamlDocument::load(path.string());
   MappingReader root(doc, doc.root(), "");
@@ -147,7 +149,6 @@ TEST(YamlDocument, LoadKeepsThePathForErrors) {
     EXPECT_EQ(error.line(), 3);
     EXPECT_EQ(error.key_path(), "extra");
   }
-  std::filesystem::remove(path);
 }
 
 TEST(MappingReader, RootMustBeAMapping) {

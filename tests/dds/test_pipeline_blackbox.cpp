@@ -11,6 +11,7 @@
 #include "grindid/sim/grinding_simulator.hpp"
 #include "grindid/sim/simulation_csv.hpp"
 #include "stream_collector.hpp"
+#include "support/scratch_dir.hpp"
 #include "test_domains.hpp"
 
 namespace grindid::test {
@@ -36,7 +37,7 @@ class PipelineBlackbox : public ::testing::Test {
   ChildProcess& start(const std::string& exe, std::vector<std::string> args,
                       const std::string& log_name) {
     args.insert(args.begin(), exe);
-    const std::string log = ::testing::TempDir() + log_name + ".log";
+    const std::string log = grindid::test::process_scratch_dir().file(log_name + ".log");
     children_.push_back(std::make_unique<ChildProcess>(args, log));
     return *children_.back();
   }
@@ -162,7 +163,7 @@ TEST_F(PipelineBlackbox, ReplayPublishesTheCsvRows) {
   config.contact_s = 0.5;
   config.gap_s = 0.2;
   config.seed = 11;
-  const std::string csv = ::testing::TempDir() + "grindid_replay_run.csv";
+  const std::string csv = grindid::test::process_scratch_dir().file("grindid_replay_run.csv");
   sim::write_simulation_csv(config, csv);
   sim::GrindingSimulator simulator(config);
   std::vector<sim::SimSample> expected;
@@ -212,7 +213,8 @@ TEST_P(StartupFailure, ExitsNonzeroNamingTheCause) {
   }
   std::string output;
   const int code =
-      run_to_exit(argv, ::testing::TempDir() + c.name + ".log", std::chrono::seconds(20), output);
+      run_to_exit(argv, grindid::test::process_scratch_dir().file(std::string(c.name) + ".log"),
+                  std::chrono::seconds(20), output);
   EXPECT_NE(code, 0) << output;
   EXPECT_LT(code, 128) << "killed or crashed: " << output;
   EXPECT_NE(output.find(c.message), std::string::npos) << "output lacks '" << c.message << "':\n"

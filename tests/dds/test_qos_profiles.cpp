@@ -8,6 +8,7 @@
 #include "grindid/dds/error.hpp"
 #include "grindid/dds/participant.hpp"
 #include "grindid/dds/qos_profiles.hpp"
+#include "support/scratch_dir.hpp"
 #include "test_domains.hpp"
 
 namespace grindid::dds {
@@ -128,7 +129,7 @@ TEST(QosFile, MissingFileIsNamed) {
 }
 
 TEST(QosFile, MalformedFileIsNamed) {
-  const std::string path = ::testing::TempDir() + "grindid_bad_qos.xml";
+  const std::string path = grindid::test::process_scratch_dir().file("grindid_bad_qos.xml");
   std::ofstream(path) << "<dds><profiles><data_writer profile_name=\"x\"><qos>";
   try {
     load_qos_profiles(path);

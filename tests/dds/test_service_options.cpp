@@ -7,12 +7,13 @@
 #include "acquisition_options.hpp"
 #include "estimator_options.hpp"
 #include "grindid/config/config_error.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace grindid {
 namespace {
 
 std::string write_config(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + name;
+  const std::string path = grindid::test::process_scratch_dir().file(name);
   std::ofstream(path) << text;
   return path;
 }
@@ -39,7 +40,8 @@ TEST(AcquisitionOptions, ConfigValuesAndCommandLineOverrides) {
   line.common.config_file = file;
   auto options = acquisition::load_options(line);
   EXPECT_EQ(options.domain_id, 7);
-  EXPECT_EQ(options.qos_file, ::testing::TempDir() + "my_qos.xml");  // next to the config
+  EXPECT_EQ(options.qos_file,
+            grindid::test::process_scratch_dir().file("my_qos.xml"));  // next to the config
   EXPECT_EQ(options.speed, 0.0);
   EXPECT_EQ(options.wait_readers, 2);
   EXPECT_EQ(options.simulation.seed, 9u);

@@ -6,9 +6,10 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
-#include <random>
 #include <sstream>
 #include <thread>
+
+#include "support/scratch_dir.hpp"
 
 namespace grindid::launch {
 namespace {
@@ -19,9 +20,7 @@ using std::chrono::milliseconds;
 class LauncherTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    std::random_device entropy;
-    dir_ = std::filesystem::temp_directory_path() / ("grindid-launch-" + std::to_string(entropy()));
-    std::filesystem::create_directories(dir_);
+    dir_ = grindid::test::make_scratch_dir("launch");
     events_ = (dir_ / "events").string();
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }

@@ -15,6 +15,7 @@
 #include "grindid/sim/simulation_csv.hpp"
 #include "offline_config.hpp"
 #include "offline_run.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace grindid::offline {
 namespace {
@@ -26,8 +27,8 @@ bool estimates_exponent(const std::string& algorithm) {
 void check_bar(double exponent) {
   sim::SimulationConfig simulation;
   simulation.exponent = exponent;
-  const auto csv = std::filesystem::temp_directory_path() /
-                   ("grindid_bar_" + std::to_string(::getpid()) + ".csv");
+  const grindid::test::ScratchDir scratch("bar");
+  const auto csv = scratch.path() / "bar.csv";
   sim::write_simulation_csv(simulation, csv.string());
 
   OfflineConfig config = load_offline_config(std::string(GRINDID_CONFIG_DIR) + "/offline.yaml");
@@ -35,7 +36,6 @@ void check_bar(double exponent) {
     if (!estimates_exponent(estimator.algorithm)) estimator.exponent = exponent;
   }
   const RunResult result = run_offline(config, {csv.string(), ""});
-  std::filesystem::remove(csv);
   std::cout << "n = " << exponent << "\n" << analysis::format_settled_table(result.table);
 
   const auto& truth = result.table.truth;

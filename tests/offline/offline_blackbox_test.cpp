@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "support/scratch_dir.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -40,9 +42,7 @@ class OfflineBlackbox : public ::testing::Test {
  protected:
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("grindid_offline_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
+    dir_ = grindid::test::make_scratch_dir(std::string("offline-") + info->name());
   }
   void TearDown() override { fs::remove_all(dir_); }
 

@@ -3,7 +3,6 @@
 #include <csignal>
 #include <cstdlib>
 #include <iostream>
-#include <random>
 #include <thread>
 
 #include "grindid/config/mapping_reader.hpp"
@@ -11,15 +10,13 @@
 #include "grindid/config/yaml_document.hpp"
 #include "grindid/sim/grinding_simulator.hpp"
 #include "grindid/store/queries.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace grindid::pipeline_test {
 
 void PipelineTest::SetUp() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  std::random_device entropy;
-  dir_ = std::filesystem::temp_directory_path() /
-         (std::string("grindid-pipeline-") + info->name() + "-" + std::to_string(entropy()));
-  std::filesystem::create_directories(dir_);
+  dir_ = grindid::test::make_scratch_dir(std::string("pipeline-") + info->name());
 }
 
 void PipelineTest::TearDown() {

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "support/scratch_dir.hpp"
 #include "test_database.hpp"
 
 namespace grindid::report {
@@ -36,8 +37,7 @@ Result run_in(const fs::path& folder, const std::string& command) {
 class ReportCli : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    folder_ = fs::temp_directory_path() / ("grindid-report-cli-" + std::to_string(::getpid()));
-    fs::remove_all(folder_);
+    folder_ = grindid::test::make_scratch_dir("report-cli");
     fs::create_directories(folder_ / "cwd");
     db_ = testing::cached_database("cli", [](const std::string& path) {
       testing::TestDatabase db(path);

@@ -14,6 +14,7 @@
 #include "grindid/report/run_report.hpp"
 #include "grindid/store/database.hpp"
 #include "grindid/store/queries.hpp"
+#include "support/scratch_dir.hpp"
 #include "test_database.hpp"
 #include "text_formats.hpp"
 
@@ -22,13 +23,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// One private folder per test process, removed when it ends.
 fs::path scratch_dir() {
-  static const fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("grindid-report-test-" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
+  static const grindid::test::ScratchDir dir("report-run");
+  return dir.path();
 }
 
 std::string read_file(const fs::path& path) {

@@ -15,6 +15,7 @@
 #include "grindid/report/run_report.hpp"
 #include "grindid/sim/grinding_simulator.hpp"
 #include "grindid/store/record_writer.hpp"
+#include "support/scratch_dir.hpp"
 #include "test_database.hpp"
 
 namespace grindid::report {
@@ -158,9 +159,8 @@ TEST_F(SimulatedRun, ErrorColumnsAreAgainstTheTruth) {
 
 TEST_F(SimulatedRun, WritesExponentFiguresAndTheSummary) {
   const RunReport r = analyse();
-  const fs::path out =
-      fs::temp_directory_path() / ("grindid-sim-report-" + std::to_string(::getpid()));
-  fs::remove_all(out);
+  const grindid::test::ScratchDir scratch("sim-report");
+  const fs::path out = scratch.path() / "report";
   ReportOptions options;
   options.plots.width = 700;
   options.plots.height = 350;

@@ -1,15 +1,14 @@
 #include "test_database.hpp"
 
-#include <unistd.h>
-
 #include <cmath>
-#include <filesystem>
 #include <limits>
+#include <map>
 #include <random>
 #include <stdexcept>
 #include <system_error>
 
 #include "grindid/estimation/estimator.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace grindid::report::testing {
 namespace {
@@ -127,34 +126,14 @@ double TestDatabase::query_double(const std::string& sql) {
 
 std::string cached_database(const std::string& name,
                             const std::function<void(const std::string& path)>& build) {
-  namespace fs = std::filesystem;
-  // The raw file-clock count, as an unsigned number (its epoch may make it negative).
-  const auto stamp = static_cast<std::uint64_t>(
-      fs::last_write_time(fs::read_symlink("/proc/self/exe")).time_since_epoch().count());
-  const fs::path dir =
-      fs::temp_directory_path() / ("grindid-report-tests-" + std::to_string(::getuid()));
-  fs::create_directories(dir);
-  const fs::path path = dir / (name + "-" + std::to_string(stamp) + ".db");
-  if (fs::exists(path)) return path.string();
-  const fs::path partial = dir / (name + "-" + std::to_string(::getpid()) + ".partial.db");
-  build(partial.string());
-  // Fold the WAL into the file so the renamed database is complete on its own.
-  sqlite3* db = nullptr;
-  if (sqlite3_open(partial.c_str(), &db) == SQLITE_OK) {
-    sqlite3_exec(db, "PRAGMA journal_mode=DELETE", nullptr, nullptr, nullptr);
-  }
-  sqlite3_close(db);
-  fs::rename(partial, path);
-  // Databases of earlier builds are of no further use.
-  std::error_code ignored;
-  for (const auto& entry : fs::directory_iterator(dir, ignored)) {
-    const std::string file = entry.path().filename().string();
-    if (file.rfind(name + "-", 0) == 0 && entry.path() != path &&
-        file.find(".partial") == std::string::npos) {
-      fs::remove(entry.path(), ignored);
-    }
-  }
-  return path.string();
+  // One private folder per test process; it goes away when the process ends.
+  static const grindid::test::ScratchDir scratch("report-db");
+  static std::map<std::string, std::string> built;
+  auto found = built.find(name);
+  if (found != built.end()) return found->second;
+  const std::string path = scratch.file(name + ".db");
+  build(path);
+  return built.emplace(name, path).first->second;
 }
 
 void fill_synthetic_run(TestDatabase& db, std::int64_t run_id, const SyntheticRun& run) {

@@ -45,9 +45,8 @@ struct SyntheticRun {
   std::uint64_t seed = 7;
 };
 
-// A database built once per test build and shared by the test processes (ctest runs every test
-// case in its own process): path keyed by name and this executable's modification time, built
-// under a temporary name and renamed into place, so parallel builders never see half a file.
+// A database built once per test process by `build` into the process's private scratch folder
+// and returned by name on later calls.
 std::string cached_database(const std::string& name,
                             const std::function<void(const std::string& path)>& build);
 

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "grindid/sim/grinding_simulator.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace grindid::sim {
 namespace {
@@ -17,8 +18,8 @@ TEST(SimulationCsv, HeaderAndOneRowPerSample) {
   SimulationConfig config;
   config.contact_s = 0.5;
   config.levels.resize(2);
-  const auto path = std::filesystem::temp_directory_path() /
-                    ("grindid_sim_csv_" + std::to_string(::getpid()) + ".csv");
+  const grindid::test::ScratchDir scratch("sim-csv");
+  const auto path = scratch.path() / "sim.csv";
   const std::size_t rows = write_simulation_csv(config, path.string());
   EXPECT_EQ(rows, GrindingSimulator(config).total_samples());
 
@@ -36,7 +37,6 @@ TEST(SimulationCsv, HeaderAndOneRowPerSample) {
   EXPECT_EQ(lines, rows);
   EXPECT_EQ(first.substr(0, 2), "0,");
   EXPECT_NE(first.find(",500,0,16400,222.2,1"), std::string::npos) << first;
-  std::filesystem::remove(path);
 }
 
 TEST(SimulationCsv, UnwritablePathThrows) {
