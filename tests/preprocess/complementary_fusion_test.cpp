@@ -27,8 +27,12 @@ TEST(ComplementaryFusion, LowAndHighBandsSumToOneAtEveryFrequency) {
     const auto l = response(f.low, hz / kRate);
     const auto h = response(f.high_identity, hz / kRate);
     worst = std::max(worst, std::abs(l + h - 1.0));
-    if (hz <= 0.5) EXPECT_NEAR(std::abs(l), 1.0, 1e-3) << hz;
-    if (hz >= 4.0) EXPECT_LT(std::abs(l), 5e-4) << hz;
+    if (hz <= 0.5) {
+      EXPECT_NEAR(std::abs(l), 1.0, 1e-3) << hz;
+    }
+    if (hz >= 4.0) {
+      EXPECT_LT(std::abs(l), 5e-4) << hz;
+    }
   }
   EXPECT_LT(worst, 1e-12);
 }
