@@ -205,7 +205,11 @@ void ContactLineDecoder::push_line(std::string_view line) {
 
 void ContactLineDecoder::finish() {
   if (!header_seen_) throw CsvError(source_, line_number_, "no header row");
-  preprocessor_.finish();
+  try {
+    preprocessor_.finish();
+  } catch (const std::runtime_error& error) {
+    throw CsvError(source_, line_number_, error.what());
+  }
   drain();
 }
 

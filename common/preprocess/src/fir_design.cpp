@@ -43,13 +43,20 @@ Kernel fractional_advance(double advance, std::size_t m) {
   if (std::abs(advance) > static_cast<double>(m)) {
     throw std::invalid_argument("fractional_advance: advance beyond the kernel");
   }
+  // The window is centred on the advanced point, with the half-width that still fits whole into
+  // the kernel: a window cut on one side only would tilt the kernel and give it a phase error
+  // (about 1 us at 17 Hz for a 5-sample advance at 512 Hz), which is what this kernel is for.
+  const auto reach = static_cast<std::size_t>(std::ceil(std::abs(advance)));
+  if (reach >= m) throw std::invalid_argument("fractional_advance: no room for the window");
+  const std::size_t window_half_width = m - reach;
   Kernel kernel(2 * m + 1);
   double sum = 0.0;
   for (std::size_t j = 0; j < kernel.size(); ++j) {
     const double k = static_cast<double>(j) - static_cast<double>(m);
-    // The window is centred on the advanced point so the kernel stays a shifted, windowed sinc.
     const double u = k - advance;
-    const double window = std::abs(u) >= static_cast<double>(m + 1) ? 0.0 : blackman(u, m);
+    const double window = std::abs(u) >= static_cast<double>(window_half_width + 1)
+                              ? 0.0
+                              : blackman(u, window_half_width);
     kernel[j] = sinc(u) * window;
     sum += kernel[j];
   }

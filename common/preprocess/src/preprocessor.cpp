@@ -160,11 +160,27 @@ struct Preprocessor::Pipeline {
     }
   }
 
+  // Kernels that do not fit the measured rate (a crossover above a tenth of it, ...) are a
+  // property of the data, not of the program: std::runtime_error like a rate mismatch.
   void design() {
+    try {
+      design_for_measured_rate();
+    } catch (const std::invalid_argument& error) {
+      throw std::runtime_error(error.what());
+    }
+  }
+
+  void design_for_measured_rate() {
     designed = true;
     if (probe.size() >= 2) {
       rate_hz =
           static_cast<double>(probe.size() - 1) / (probe.back().time_s - probe.front().time_s);
+    }
+    const bool needs_rate = path == MotionPath::kDisplacement || path == MotionPath::kFusion ||
+                            path == MotionPath::kAccelerationNominal;
+    if (needs_rate && !(rate_hz > 0.0)) {
+      throw std::runtime_error(std::string("the ") + motion_path_name(path) +
+                               " motion path needs at least 2 samples to measure the input rate");
     }
     if (config.output_rate_hz > 0.0 && rate_hz > 0.0) {
       const double ratio = rate_hz / config.output_rate_hz;
@@ -288,6 +304,13 @@ struct Preprocessor::Pipeline {
     s.penetration_m = path == MotionPath::kNone ? kNaN : m.x;
     s.velocity_mps = path == MotionPath::kNone ? kNaN : m.xdot;
     const bool has_force = config.channels.force;
+    // auto: the first sample not known (from x) to be in contact seeds the tare. Without a
+    // seed an offset above contact_min_force_n would look like a contact from the start, and
+    // samples in contact are never used to tare: the offset would never be learnt.
+    if (has_force && tare->tracking() && tare->observations() == 0 &&
+        !(s.penetration_m > config.contact.min_penetration_m)) {
+      tare->observe(s.time_s, m.f);
+    }
     s.force_offset_n = has_force ? tare->offset(s.time_s) : 0.0;
     s.force_n = has_force ? m.f - s.force_offset_n : kNaN;
     if (config.channels.in_contact) {

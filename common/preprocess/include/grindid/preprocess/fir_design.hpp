@@ -18,8 +18,9 @@ Kernel blackman_lowpass(std::size_t half_width, double cutoff_fraction);
 // Half-width for a Blackman low-pass whose transition band is `transition_fraction` wide.
 std::size_t blackman_half_width(double transition_fraction);
 
-// A windowed-sinc (Blackman) kernel that reads `advance` samples ahead (|advance| <=
-// half_width): its output at i is the band-limited value at i + advance. [1] for advance 0.
+// A windowed-sinc (Blackman) kernel that reads `advance` samples ahead (|advance| <
+// half_width): its output at i is the band-limited value at i + advance. The window, centred on
+// i + advance, has half-width half_width - ceil(|advance|). [1] for advance 0.
 Kernel fractional_advance(double advance, std::size_t half_width);
 
 // The identity kernel [0 ... 0 1 0 ... 0].
