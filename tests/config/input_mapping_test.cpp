@@ -172,6 +172,58 @@ TEST(InputMapping, InconsistentRolesNameFileLineAndKey) {
             "and no force role");
 }
 
+TEST(InputMapping, EveryConsistentMotionSubsetSelectsItsPath) {
+  const std::string head = "input:\n  columns:\n    time: {name: t}\n    force: {name: F}\n";
+  const auto path = [&](const std::string& rest) {
+    return preprocess::select_motion_path(preprocess_config(parse(head + rest)));
+  };
+  using preprocess::MotionPath;
+  EXPECT_EQ(path("    penetration: {name: x}\n    velocity: {name: v}\n"),
+            MotionPath::kPenetration);
+  EXPECT_EQ(path("    penetration: {name: x}\n"), MotionPath::kPenetration);
+  EXPECT_EQ(path("    displacement: {name: d}\n"), MotionPath::kDisplacement);
+  EXPECT_EQ(path("    displacement: {name: d}\n    acceleration: {name: a}\n"),
+            MotionPath::kFusion);
+  EXPECT_EQ(path("    acceleration: {name: a}\n  nominal_depth_m: 0.001\n"),
+            MotionPath::kAccelerationNominal);
+  EXPECT_EQ(path(""), MotionPath::kNone);
+}
+
+TEST(InputMapping, MoreInconsistentSubsetsNameTheirKey) {
+  const std::string head = "input:\n  columns:\n    time: {name: t}\n    force: {name: F}\n";
+  EXPECT_EQ(error(head + "    penetration: {name: x}\n    acceleration: {name: a}\n"),
+            "test.yaml:6: input.columns.acceleration: penetration and acceleration are "
+            "alternative motion inputs: map one (acceleration is fused with a displacement)");
+  EXPECT_EQ(error(head + "    penetration: {name: x}\n  nominal_depth_m: 0.001\n"),
+            "test.yaml:6: input.nominal_depth_m: is only used with acceleration and no "
+            "displacement");
+  EXPECT_EQ(error(head + "    acceleration: {name: a}\n    displacement: {name: d}\n"
+                         "  nominal_depth_m: 0.001\n"),
+            "test.yaml:7: input.nominal_depth_m: is not used when a displacement is mapped");
+  EXPECT_EQ(error(head + "    acceleration: {name: a}\n  nominal_depth_m: -0.001\n"),
+            "test.yaml:6: input.nominal_depth_m: must be > 0");
+  EXPECT_EQ(error("input:\n  columns:\n    time: {name: t}\n    penetration: {name: x}\n"
+                  "  force_offset: auto\n"),
+            "test.yaml:5: input.force_offset: there is no force role to tare");
+  EXPECT_EQ(error(head + "    displacement: {name: d}\n"
+                         "    acceleration_x: {name: ax, delay_s: 0.001}\n"
+                         "    acceleration_y: {name: ay}\n"
+                         "  normal: [1, 1, 0]\n"),
+            "test.yaml:7: input.columns.acceleration_y.delay_s: must equal "
+            "acceleration_x.delay_s (the components are projected first)");
+  EXPECT_EQ(error(head + "    penetration: {name: x, delay_s: 2}\n"),
+            "test.yaml:5: input.columns.penetration.delay_s: must be within [0, 1] s");
+  EXPECT_EQ(error("input:\n  columns:\n    time: {name: t}\n    force_z: {name: Fz}\n"
+                  "    penetration: {name: x}\n  normal: [0, 0, 0]\n"),
+            "test.yaml:6: input.normal: expected 3 numbers [nx, ny, nz] with a non-zero length");
+  const std::string crossover = error(head +
+                                      "    acceleration: {name: a}\n    displacement: {name: d}\n"
+                                      "  crossover_hz: 0\n");
+  EXPECT_EQ(crossover.rfind("test.yaml:7: input.crossover_hz: ", 0), 0u) << crossover;
+  const std::string rate = error(head + "    penetration: {name: x}\n  output_rate_hz: -512\n");
+  EXPECT_EQ(rate.rfind("test.yaml:6: input.output_rate_hz: ", 0), 0u) << rate;
+}
+
 TEST(InputMapping, SimulatorMappingMatchesItsColumns) {
   const InputMapping m = simulator_input_mapping();
   EXPECT_EQ(m.time.name, "t");

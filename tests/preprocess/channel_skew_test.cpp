@@ -169,6 +169,7 @@ TEST(ChannelSkew, LookAheadItAdds) {
       {"fusion, 512 Hz", fusion(), 512.0},
       {"fusion, 512 Hz, delay_s", with_delays(fusion(), kCell), 512.0},
       {"penetration + velocity, 4096 -> 512 Hz", decimating(penetration(true)), 4096.0},
+      {"penetration only, 4096 -> 512 Hz", decimating(penetration(false)), 4096.0},
       {"fusion, 4096 -> 512 Hz", decimating(fusion()), 4096.0},
   };
   for (const Case& k : cases) {

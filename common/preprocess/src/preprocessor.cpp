@@ -45,7 +45,9 @@ class MotionStage {
 // x, F as they are; x-dot from VelocityDifferentiator (today's penetration-only files).
 class DifferentiatedPenetration : public MotionStage {
  public:
-  explicit DifferentiatedPenetration(double cutoff_hz) : differentiator_(cutoff_hz) {}
+  DifferentiatedPenetration(double cutoff_hz, double rate_hz)
+      : differentiator_(cutoff_hz),
+        look_ahead_(3 + VelocityDifferentiator::filter_half_width_for(cutoff_hz, rate_hz)) {}
   void push(double time_s, const std::vector<double>& c) override {
     differentiator_.push(time_s, c[kPen]);
     held_.push_back({pushed_++, c[kPen], kNaN, c[kForce]});
@@ -59,10 +61,12 @@ class DifferentiatedPenetration : public MotionStage {
     out.xdot = *v;
     return out;
   }
-  std::size_t look_ahead() const override { return 3 + differentiator_.filter_half_width(); }
+  // Known from the rate before the differentiator has seen enough samples to design itself.
+  std::size_t look_ahead() const override { return look_ahead_; }
 
  private:
   VelocityDifferentiator differentiator_;
+  std::size_t look_ahead_;
   std::deque<MotionOut> held_;
   std::uint64_t pushed_ = 0;
 };
@@ -221,7 +225,8 @@ struct Preprocessor::Pipeline {
 
     // Stage 2: motion.
     if (path == MotionPath::kPenetration && !config.channels.velocity) {
-      motion = std::make_unique<DifferentiatedPenetration>(config.velocity_filter_cutoff_hz);
+      motion = std::make_unique<DifferentiatedPenetration>(config.velocity_filter_cutoff_hz,
+                                                           output_rate);
     } else {
       std::vector<CenteredFirBank::Output> outputs;
       std::vector<int> output_of(3, -1);

@@ -47,16 +47,21 @@ void VelocityDifferentiator::finish() {
   finished_ = true;
 }
 
+std::size_t VelocityDifferentiator::filter_half_width_for(double cutoff_hz, double rate_hz) {
+  if (!(cutoff_hz < 0.4 * rate_hz)) return 0;
+  // Blackman: main-lobe transition ~ 5.5 * rate / length; make it half the cutoff wide.
+  const double length = 5.5 * rate_hz / (0.5 * cutoff_hz);
+  return std::min(kMaxHalfWidth, static_cast<std::size_t>(std::ceil(length / 2.0)));
+}
+
 void VelocityDifferentiator::design_filter() {
   designed_ = true;
   half_width_ = 0;
   if (times_.size() >= 2) {
     const double dt = (times_.back() - times_.front()) / static_cast<double>(times_.size() - 1);
     const double rate_hz = 1.0 / dt;
-    if (cutoff_hz_ < 0.4 * rate_hz) {
-      // Blackman: main-lobe transition ~ 5.5 * rate / length; make it half the cutoff wide.
-      const double length = 5.5 * rate_hz / (0.5 * cutoff_hz_);
-      half_width_ = std::min(kMaxHalfWidth, static_cast<std::size_t>(std::ceil(length / 2.0)));
+    half_width_ = filter_half_width_for(cutoff_hz_, rate_hz);
+    if (half_width_ > 0) {
       for (std::size_t m = 0; m <= half_width_; ++m) {
         taps_.push_back(lowpass_kernel(m, cutoff_hz_ / rate_hz));
       }

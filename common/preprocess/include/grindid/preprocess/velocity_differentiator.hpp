@@ -36,6 +36,8 @@ class VelocityDifferentiator {
 
   // Low-pass half-width in samples (known after the first samples were pushed).
   std::size_t filter_half_width() const { return half_width_; }
+  // The half-width it will choose for data at rate_hz (0: no low-pass).
+  static std::size_t filter_half_width_for(double cutoff_hz, double rate_hz);
 
  private:
   static constexpr std::size_t kStencilHalf = 3;
