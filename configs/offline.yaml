@@ -18,6 +18,24 @@ input:
     true_stiffness: {name: h_true}
     true_damping:   {name: b_true}
     true_exponent:  {name: n_true}
+    # A cell's raw channels instead of penetration/velocity (README "Preprocessing"). Motion:
+    # penetration [+ velocity] | displacement | acceleration + displacement (fusion) |
+    # acceleration + nominal_depth_m. delay_s: the sensor's known delay, compensated (s, 0..1).
+    # displacement: {name: depth_um, scale: 1.0e-6, delay_s: 0.02}  # gauge / robot position
+    # acceleration: {name: a_g, scale: 9.80665}       # along the contact normal, m/s^2
+    # acceleration_x: {name: ax}                      # ... or components, with `normal`
+    # force_x: {name: Fx, delay_s: 0.001}             # force components, with `normal`
+    # force_y: {name: Fy, delay_s: 0.001}
+    # force_z: {name: Fz, delay_s: 0.001}
+  # normal: [0, 0, 1]            # contact normal in the sensor frame, for the _x/_y/_z roles
+  # nominal_depth_m: 1.0e-3      # static depth when there is an acceleration but no displacement
+  # crossover_hz: 2.0            # fusion: gauge below, accelerometer above (transition 1-3 Hz);
+  #                              # look-ahead ~5.5 s / crossover_hz
+  # output_rate_hz: 512          # decimate a faster sensor (an integer divisor of its rate);
+  #                              # 0 = the input rate
+  # force_offset: none           # none | auto (tare out of contact, follows drift) | <newtons>
+  # tare_memory_s: 4.0           # auto: memory of the offset line fit (s out of contact)
+  # tare_guard_s: 0.2            # auto: samples this soon after a contact are not used
   # Malformed rows (wrong field count, not a number, NaN/Inf, time not increasing, contact not
   # 0/1): skip = log each with its line and count them; fail = stop at the first one.
   on_malformed: skip
@@ -26,6 +44,8 @@ input:
   # Contact rule when there is no in_contact column (also used to find contact segments).
   contact_min_penetration_m: 1.0e-6
   contact_min_force_n: 0.5
+  # contact_release_force_n: 0.5 # hysteresis: contact ends below this (default: min force)
+  # contact_min_duration_s: 0.0  # a change of contact must hold this long
 
 # One entry per estimator instance. Keys are the EstimatorConfig field names; any key left out
 # takes its default (common/estimation/include/grindid/estimation/estimator.hpp explains each).

@@ -18,6 +18,8 @@
 //     normal: [0, 0, 1]                            # with the _x/_y/_z roles
 //     nominal_depth_m: 1.0e-3                      # acceleration without displacement
 //     force_offset: auto                           # auto | none | <newtons>
+//     tare_memory_s: 4.0                           # auto: memory of the offset line fit
+//     tare_guard_s: 0.2                            # auto: wait after a contact before taring
 //     crossover_hz: 2.0                            # of the complementary fusion pair
 //     output_rate_hz: 512                          # decimate a faster sensor (0: input rate)
 //     on_malformed: skip                           # or fail
