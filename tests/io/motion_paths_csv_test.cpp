@@ -245,5 +245,20 @@ TEST(MotionPathsCsv, CrossoverTooHighForTheRateNamesFileLineAndKey) {
   }
 }
 
+TEST(MotionPathsCsv, OneRowIsTooFewToMeasureTheRateOfAFusedFile) {
+  test::TempFile file("grindid_path_one_row", "t,a,d,F\n0,0,0.001,0\n");
+  try {
+    read_contact_csv(file.path(), parse("input:\n  columns:\n    time: {name: t}\n"
+                                        "    acceleration: {name: a}\n"
+                                        "    displacement: {name: d}\n    force: {name: F}\n"));
+    FAIL() << "accepted";
+  } catch (const CsvError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              file.path() +
+                  ":2: the acceleration + displacement fusion motion path needs at "
+                  "least 2 samples to measure the input rate");
+  }
+}
+
 }  // namespace
 }  // namespace grindid::io
