@@ -35,6 +35,17 @@ const std::vector<NumberField>& number_fields() {
       {"force_noise_sd_n", &SimulationConfig::force_noise_sd_n},
       {"penetration_noise_sd_m", &SimulationConfig::penetration_noise_sd_m},
       {"velocity_noise_sd_mps", &SimulationConfig::velocity_noise_sd_mps},
+      {"tool_mass_kg", &SimulationConfig::tool_mass_kg},
+      {"robot_damping_ratio", &SimulationConfig::robot_damping_ratio},
+      {"gauge_bandwidth_hz", &SimulationConfig::gauge_bandwidth_hz},
+      {"gauge_noise_sd_m", &SimulationConfig::gauge_noise_sd_m},
+      {"acceleration_noise_sd_g", &SimulationConfig::acceleration_noise_sd_g},
+      {"transverse_amplitude_m", &SimulationConfig::transverse_amplitude_m},
+      {"tangential_force_ratio", &SimulationConfig::tangential_force_ratio},
+      {"force_offset_n", &SimulationConfig::force_offset_n},
+      {"force_drift_n_per_s", &SimulationConfig::force_drift_n_per_s},
+      {"force_wander_n", &SimulationConfig::force_wander_n},
+      {"force_wander_period_s", &SimulationConfig::force_wander_period_s},
   };
   return fields;
 }
@@ -47,7 +58,7 @@ const std::vector<std::string>& level_keys() {
 
 const std::vector<std::string>& top_keys() {
   static const std::vector<std::string> keys = [] {
-    std::vector<std::string> k = {"levels", "seed"};
+    std::vector<std::string> k = {"levels", "seed", "flexible_manipulator"};
     for (const auto& f : number_fields()) k.emplace_back(f.key);
     return k;
   }();
@@ -85,6 +96,8 @@ sim::SimulationConfig parse_simulation(const MappingReader& simulation) {
     config.*field.member = simulation.optional<double>(field.key, config.*field.member);
   }
   config.seed = simulation.optional<std::uint64_t>("seed", config.seed);
+  config.flexible_manipulator =
+      simulation.optional<bool>("flexible_manipulator", config.flexible_manipulator);
   simulation.reject_unknown_keys();
   try {
     sim::validate_simulation(config);

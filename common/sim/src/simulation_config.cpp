@@ -36,6 +36,13 @@ std::vector<PowerLevel> table2_levels() {
   };
 }
 
+std::vector<PowerLevel> exponent_1_5_levels() {
+  return {
+      {500.0, 5.0e5, 7.0e3, 20.0},   {1500.0, 5.5e5, 8.0e3, 30.0},  {2000.0, 6.0e5, 9.5e3, 40.0},
+      {2500.0, 6.5e5, 1.05e4, 50.0}, {3000.0, 7.0e5, 1.2e4, 60.0},
+  };
+}
+
 double static_penetration_m(const PowerLevel& level, double exponent) {
   return std::pow(level.target_force_n / level.stiffness, 1.0 / exponent);
 }
@@ -68,6 +75,30 @@ void validate_simulation(const SimulationConfig& c) {
   require_finite_at_least("force_noise_sd_n", c.force_noise_sd_n, 0.0);
   require_finite_at_least("penetration_noise_sd_m", c.penetration_noise_sd_m, 0.0);
   require_finite_at_least("velocity_noise_sd_mps", c.velocity_noise_sd_mps, 0.0);
+
+  if (c.flexible_manipulator) {
+    require_positive("tool_mass_kg", c.tool_mass_kg);
+    require_positive("robot_mode_hz", c.robot_mode_hz);
+    if (!std::isfinite(c.robot_damping_ratio) || c.robot_damping_ratio <= 0.0 ||
+        c.robot_damping_ratio >= 1.0) {
+      invalid("robot_damping_ratio", "must be within (0, 1)");
+    }
+  }
+  const double normal_length = std::sqrt(c.sensor_normal[0] * c.sensor_normal[0] +
+                                         c.sensor_normal[1] * c.sensor_normal[1] +
+                                         c.sensor_normal[2] * c.sensor_normal[2]);
+  if (!std::isfinite(normal_length) || normal_length < 1.0e-9) {
+    invalid("sensor_normal", "must be a finite vector of non-zero length");
+  }
+  require_positive("gauge_bandwidth_hz", c.gauge_bandwidth_hz);
+  require_finite_at_least("gauge_noise_sd_m", c.gauge_noise_sd_m, 0.0);
+  require_finite_at_least("acceleration_noise_sd_g", c.acceleration_noise_sd_g, 0.0);
+  require_finite_at_least("transverse_amplitude_m", c.transverse_amplitude_m, 0.0);
+  require_finite_at_least("tangential_force_ratio", c.tangential_force_ratio, 0.0);
+  if (!std::isfinite(c.force_offset_n)) invalid("force_offset_n", "must be finite");
+  if (!std::isfinite(c.force_drift_n_per_s)) invalid("force_drift_n_per_s", "must be finite");
+  require_finite_at_least("force_wander_n", c.force_wander_n, 0.0);
+  require_positive("force_wander_period_s", c.force_wander_period_s);
 
   const double nyquist_hz = 0.5 * c.sample_rate_hz;
   if (c.wheel_rpm / 60.0 >= nyquist_hz) invalid("wheel_rpm", "wheel frequency is above Nyquist");

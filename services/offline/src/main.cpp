@@ -23,7 +23,17 @@ constexpr const char* kDescription =
     "With --write-sim FILE it instead writes a simulated grinding CSV (five power levels, "
     "Table 2 truth) that --input can read with configs/offline.yaml:\n"
     "  grindid-offline --write-sim sim.csv --exponent 1.5 --seed 3\n"
-    "  grindid-offline --config configs/offline.yaml --input sim.csv --output estimates.csv";
+    "  grindid-offline --config configs/offline.yaml --input sim.csv --output estimates.csv\n"
+    "--raw writes the raw sensor channels a rig records instead of (x, x-dot, F): 3-axis "
+    "acceleration in g (ax_g, ay_g, az_g), a depth gauge in um with a first-order lag "
+    "(gauge_um), 3-axis dynamometer forces in N with slowly drifting offsets (Fx_N, Fy_N, Fz_N), "
+    "at --rate Hz; the contact normal is z. configs/offline-rig.yaml maps such a file "
+    "(fusion of acceleration and gauge, automatic force tare).\n"
+    "--flexible makes the motion come from one dynamics: the tool tip as the robot's lightly "
+    "damped mode (mass-spring, robot_mode_hz) in series with the Hunt-Crossley contact, "
+    "excited by process forces, instead of a prescribed penetration:\n"
+    "  grindid-offline --write-sim rig.csv --raw --flexible --rate 2048\n"
+    "  grindid-offline --config configs/offline-rig.yaml --input rig.csv";
 
 }  // namespace
 
@@ -53,7 +63,18 @@ int main(int argc, char** argv) {
     auto* seed = cli.add_option("--seed", simulation.seed, "simulation seed");
     auto* contact = cli.add_option("--contact-s", simulation.contact_s,
                                    "simulated contact duration per power level, s");
-    for (auto* option : {sim_config, exponent, seed, contact}) option->needs(write_sim);
+    auto* raw = cli.add_flag("--raw", simulation.raw,
+                             "write raw sensor channels (acceleration g, gauge um, forces N with "
+                             "drifting offsets) instead of x, x-dot, F");
+    auto* flexible = cli.add_flag("--flexible", simulation.flexible,
+                                  "flexible-manipulator dynamics (robot mode in series with the "
+                                  "contact) instead of a prescribed penetration");
+    auto* rate = cli.add_option("--rate", simulation.sample_rate_hz,
+                                "simulated sensor sample rate, Hz (default 512)")
+                     ->check(CLI::PositiveNumber);
+    for (auto* option : {sim_config, exponent, seed, contact, raw, flexible, rate}) {
+      option->needs(write_sim);
+    }
     write_sim->excludes(input_option)->excludes(output_option)->excludes(decimation_option);
     CLI11_PARSE(cli, argc, argv);
 

@@ -21,11 +21,19 @@ void write_simulation(const SimulationRequest& request) {
   if (request.exponent) config.exponent = *request.exponent;
   if (request.seed) config.seed = *request.seed;
   if (request.contact_s) config.contact_s = *request.contact_s;
+  if (request.sample_rate_hz) config.sample_rate_hz = *request.sample_rate_hz;
+  if (request.flexible) config.flexible_manipulator = true;
   const sim::GrindingSimulator probe(config);  // validates the overridden values
-  spdlog::info("simulating {} power levels, n = {}, seed {}: {} samples ({:.1f} s at {} Hz)",
-               config.levels.size(), config.exponent, config.seed, probe.total_samples(),
-               probe.duration_s(), config.sample_rate_hz);
-  const std::size_t rows = sim::write_simulation_csv(config, request.output_path);
+  spdlog::info(
+      "simulating {} power levels, n = {}, seed {}, {} x, {} channels: {} samples ({:.1f} s at "
+      "{} Hz)",
+      config.levels.size(), config.exponent, config.seed,
+      config.flexible_manipulator ? "flexible-manipulator" : "prescribed",
+      request.raw ? "raw sensor" : "clean", probe.total_samples(), probe.duration_s(),
+      config.sample_rate_hz);
+  const std::size_t rows = sim::write_simulation_csv(
+      config, request.output_path,
+      request.raw ? sim::SimulationCsvFormat::kRaw : sim::SimulationCsvFormat::kClean);
   spdlog::info("wrote {} rows to {}", rows, request.output_path);
 }
 

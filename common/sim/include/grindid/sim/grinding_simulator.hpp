@@ -24,6 +24,16 @@
 // the force sensor only shows its noise.
 // Noise: white Gaussian on F (0.02 N, a dynamometer's resolution), on x (1 um) and on x-dot
 // (0.5 mm/s, about what a differentiated 1 um displacement gives after low-pass filtering).
+//
+// Flexible-manipulator mode (config.flexible_manipulator): the same timeline and depth
+// variation are the quasi-static target, but x comes from ToolDynamics (tool_dynamics.hpp),
+// the robot's mode in series with the contact, driven by process forces at the wheel and mode
+// frequencies whose amplitudes give the configured vibration amplitudes (linearised at x0).
+// The process forces grow with the square of the engagement ramp, so the light initial contact
+// is not shaken off the surface. Integrated at >= 8192 Hz between samples.
+//
+// Every sample also carries the raw sensor channels (raw_sensors.hpp): 3-axis acceleration,
+// a lagging depth gauge, a 3-axis dynamometer with drifting offsets, at the sample rate.
 #pragma once
 
 #include <cstdint>
@@ -31,7 +41,9 @@
 #include <random>
 #include <vector>
 
+#include "grindid/sim/raw_sensors.hpp"
 #include "grindid/sim/simulation_config.hpp"
+#include "grindid/sim/tool_dynamics.hpp"
 
 namespace grindid::sim {
 
@@ -48,6 +60,12 @@ struct SimSample {
   double true_stiffness = 0.0;
   double true_damping = 0.0;
   double true_exponent = 1.0;
+  // The truth behind the measurements, along the normal.
+  double true_penetration_m = 0.0;
+  double true_velocity_mps = 0.0;
+  double true_acceleration_mps2 = 0.0;
+  double true_force_n = 0.0;
+  RawChannels raw;  // the raw sensors (sensor frame, SI)
 };
 
 class GrindingSimulator {
@@ -66,6 +84,7 @@ class GrindingSimulator {
   struct Kinematics {
     double x = 0.0;
     double xdot = 0.0;
+    double xddot = 0.0;
     bool in_contact = false;
   };
   // Random phases of the vibration components of one pass.
@@ -76,17 +95,40 @@ class GrindingSimulator {
     double depth = 0.0;
   };
 
-  Kinematics true_motion(std::size_t level, double pass_time_s, double time_s) const;
+  // Pass index and time within the pass at time t.
+  std::size_t level_at(double time_s) const;
+  // Prescribed x, x-dot (vibration: with the contact vibration; else the quasi-static target).
+  Kinematics true_motion(std::size_t level, double pass_time_s, double time_s,
+                         bool vibration = true) const;
   // Loaded penetration (x0 with its slow variation, plus vibration) and its derivative.
-  void loaded_penetration(std::size_t level, double time_s, double& x, double& xdot) const;
+  void loaded_penetration(std::size_t level, double time_s, bool vibration, double& x,
+                          double& xdot) const;
+  // Prescribed mode: x'' by a central difference of the analytic x-dot.
+  double prescribed_acceleration(std::size_t level, double pass_time_s, double time_s) const;
+  // Flexible mode: the robot command and process force at time t, and the motion.
+  ToolInput tool_input(double time_s) const;
+  Kinematics flexible_motion(double time_s);
+
+  // Flexible mode: process-force amplitudes per level (wheel, mode), from the configured
+  // vibration amplitudes through the linearised dynamic stiffness at x0.
+  struct ProcessForce {
+    double wheel_n = 0.0;
+    double mode_n = 0.0;
+  };
 
   SimulationConfig config_;
   double pass_duration_s_ = 0.0;
   std::uint64_t total_samples_ = 0;
   std::uint64_t next_seq_ = 0;
   std::vector<PassPhases> phases_;
+  std::optional<ToolDynamics> tool_;
+  std::vector<ProcessForce> process_;
+  ToolState tool_state_;
+  double tool_time_s_ = 0.0;
+  double tool_step_s_ = 0.0;
   std::mt19937_64 rng_;
   std::normal_distribution<double> unit_normal_{0.0, 1.0};
+  RawSensorModel sensors_;
 };
 
 }  // namespace grindid::sim
