@@ -18,3 +18,11 @@ add_executable(grindid_bar_test bar_test.cpp)
 target_link_libraries(grindid_bar_test PRIVATE grindid_offline_service GTest::gtest_main)
 target_compile_definitions(grindid_bar_test PRIVATE GRINDID_CONFIG_DIR="${GRINDID_CONFIG_DIR}")
 gtest_discover_tests(grindid_bar_test)
+
+# The same bar on raw rig recordings (flexible-manipulator simulation, raw sensor channels,
+# configs/offline-rig.yaml's input on configs/offline.yaml).
+add_executable(grindid_raw_rig_bar_test raw_rig_bar_test.cpp)
+target_link_libraries(grindid_raw_rig_bar_test PRIVATE grindid_offline_service GTest::gtest_main)
+target_compile_definitions(grindid_raw_rig_bar_test PRIVATE
+  GRINDID_CONFIG_DIR="${GRINDID_CONFIG_DIR}")
+gtest_discover_tests(grindid_raw_rig_bar_test)

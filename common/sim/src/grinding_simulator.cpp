@@ -149,9 +149,9 @@ ToolInput GrindingSimulator::tool_input(double t) const {
   const double release_begin = contact_begin + c.contact_s;
   const double gap_begin = release_begin + c.disengagement_s;
   // Quasi-static target: the pass timeline without vibration, except at its end: the robot
-  // dwells at the depth through the disengagement while the process forces die out (spark-out),
-  // and lifts the tool to the clearance during the gap, so the tool leaves the surface once,
-  // not bouncing as a vibrating tool on a slow retract would.
+  // lifts the tool to the clearance slowly, over the disengagement and the gap, while the
+  // process forces die out in the disengagement (spark-out); the tool leaves the surface once
+  // the vibration has decayed, instead of bouncing as a vibrating tool on a retract would.
   // Command: where the robot must aim so that the spring balances the contact force at the
   // target: u = x_s + h x_s^n / k.
   const auto command = [&](double time_s) {
@@ -163,8 +163,8 @@ ToolInput GrindingSimulator::tool_input(double t) const {
       double loaded = 0.0;
       double loaded_rate = 0.0;
       loaded_penetration(level, time_s, /*vibration=*/false, loaded, loaded_rate);
-      const double lift =
-          pass_time < gap_begin ? 0.0 : ramp(c.gap_s > 0.0 ? (pass_time - gap_begin) / c.gap_s : 1.0);
+      const double lift_s = c.disengagement_s + c.gap_s;
+      const double lift = lift_s > 0.0 ? ramp((pass_time - release_begin) / lift_s) : 1.0;
       x = (1.0 - lift) * loaded - lift * c.clearance_m;
     }
     return x + (x > 0.0 ? truth.stiffness * std::pow(x, c.exponent) / k : 0.0);

@@ -76,7 +76,7 @@ struct SimulationConfig {
   double gauge_bandwidth_hz = 5.0;
   double gauge_noise_sd_m = 1.0e-6;
   // Accelerometer: the tool's acceleration, white noise per axis in g.
-  double acceleration_noise_sd_g = 1.0e-3;
+  double acceleration_noise_sd_g = 2.0e-4;
   // Transverse tool motion: the spindle's rotating imbalance, a circle of this radius at the
   // wheel frequency in the plane normal to the contact, present whenever the spindle turns.
   double transverse_amplitude_m = 2.0e-5;
@@ -88,8 +88,8 @@ struct SimulationConfig {
   double tangential_force_ratio = 0.4;
   double force_offset_n = 3.0;
   double force_drift_n_per_s = 0.02;
-  double force_wander_n = 0.5;
-  double force_wander_period_s = 200.0;
+  double force_wander_n = 0.2;
+  double force_wander_period_s = 300.0;
 
   std::uint64_t seed = 1;
 };
