@@ -14,7 +14,10 @@ input:
     # variation), the accelerometer above it (the vibration that makes b visible), through an
     # exactly complementary filter pair; x-dot comes from the same pair.
     acceleration: {name: az_g,     scale: 9.80665}  # g -> m/s^2, along the normal (into the part)
-    displacement: {name: gauge_um, scale: 1.0e-6, delay_s: 0.0318}  # um -> m; see below
+    # um -> m: the penetration seen through the gauge's first-order lag (5 Hz bandwidth). Below
+    # the crossover that lag acts as a delay of its time constant 1 / (2 pi 5 Hz) = 31.8 ms,
+    # which delay_s compensates (the gauge is read that much later, aligned with the others).
+    displacement: {name: gauge_um, scale: 1.0e-6, delay_s: 0.0318}
     # The dynamometer's normal axis, N. Its drifting offset is removed by force_offset below.
     force:        {name: Fz_N,     scale: 1.0}
     power:        {name: P_W}                       # W; labels the table rows

@@ -99,6 +99,55 @@ TEST_F(OfflineBlackbox, WriteSimProducesTheSimulatorCsv) {
   EXPECT_EQ(slurp(csv), slurp(again));
 }
 
+TEST_F(OfflineBlackbox, HelpDescribesTheRawAndFlexibleModes) {
+  const Outcome o = run("--help");
+  EXPECT_EQ(o.exit_code, 0);
+  for (const char* text : {"--raw", "--flexible", "--rate", "offline-rig.yaml", "gauge_um"}) {
+    EXPECT_NE(o.out.find(text), std::string::npos) << text;
+  }
+}
+
+TEST_F(OfflineBlackbox, WriteSimRawWritesTheRawChannelsAtTheSensorRate) {
+  const fs::path csv = simulate("--raw --flexible");
+  const auto lines = lines_of(csv);
+  ASSERT_EQ(lines.size(), kSimRows + 1);
+  EXPECT_EQ(lines[0], "t,ax_g,ay_g,az_g,gauge_um,Fx_N,Fy_N,Fz_N,P_W,h_true,b_true,n_true");
+  // Before the first pass the gauge reads the 2 mm clearance, in micrometres.
+  const std::string first = lines[1];
+  const auto gauge_at = [](const std::string& row) {
+    std::size_t at = 0;
+    for (int comma = 0; comma < 4; ++comma) at = row.find(',', at) + 1;
+    return std::stod(row.substr(at));
+  };
+  EXPECT_NEAR(gauge_at(first), -2000.0, 10.0) << first;
+
+  const fs::path fast = file("fast.csv");
+  ASSERT_EQ(run("--write-sim '" + fast.string() + "' --contact-s 2 --seed 5 --raw --rate 2048")
+                .exit_code,
+            0);
+  const auto fast_lines = lines_of(fast);
+  ASSERT_EQ(fast_lines.size(), 4 * kSimRows + 1);
+  EXPECT_EQ(fast_lines[2].rfind("0.00048828125,", 0), 0u) << fast_lines[2];
+}
+
+TEST_F(OfflineBlackbox, RawOptionsNeedWriteSim) {
+  for (const char* option : {"--raw", "--flexible", "--rate 2048"}) {
+    const Outcome o = run(std::string("--config '") + kOfflineYaml + "' --input x.csv " + option);
+    EXPECT_NE(o.exit_code, 0) << option;
+  }
+}
+
+TEST_F(OfflineBlackbox, RigConfigReadsARawRecording) {
+  const fs::path csv = simulate("--raw --flexible");
+  const Outcome o = run("--config '" + std::string(GRINDID_CONFIG_DIR) +
+                        "/offline-rig.yaml' --input '" + csv.string() + "'");
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  for (const char* text : {"Stiffness h", "truth", "ukf-n", "rls-log"}) {
+    EXPECT_NE(o.out.find(text), std::string::npos) << text << "\n" << o.out;
+  }
+  EXPECT_NE(o.out.find("16400.0"), std::string::npos) << o.out;  // truth h at 500 W
+}
+
 TEST_F(OfflineBlackbox, RunsEveryEstimatorAndPrintsTheTable) {
   const fs::path csv = simulate();
   const fs::path out = file("estimates.csv");
