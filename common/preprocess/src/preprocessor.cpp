@@ -300,11 +300,10 @@ struct Preprocessor::Pipeline {
     // force is the raw one, so with motion only x decides then: an offset above
     // contact_min_force_n would otherwise keep the tare from ever starting.
     const bool force_quiet = !(s.force_n > config.contact.min_force_n);
-    const bool off_the_part =
-        path == MotionPath::kNone
-            ? force_quiet
-            : !(s.penetration_m > config.contact.min_penetration_m) &&
-                  (force_quiet || tare->observations() == 0);
+    const bool off_the_part = path == MotionPath::kNone
+                                  ? force_quiet
+                                  : !(s.penetration_m > config.contact.min_penetration_m) &&
+                                        (force_quiet || tare->observations() == 0);
     if (has_force && tare->tracking() && !s.in_contact &&
         s.time_s - contact.last_change_s() >= config.tare_guard_s && off_the_part) {
       tare->observe(s.time_s, m.f);
