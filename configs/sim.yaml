@@ -42,4 +42,23 @@ simulation:
   penetration_noise_sd_m: 1.0e-6
   velocity_noise_sd_mps: 5.0e-4
 
+  # Flexible-manipulator mode (--flexible): the tool tip as the robot's mode (free frequency
+  # robot_mode_hz) in series with the contact; x, x-dot and F come from that dynamics.
+  flexible_manipulator: false
+  tool_mass_kg: 10.0            # modal mass of the tool tip
+  robot_damping_ratio: 0.05     # of the free mode
+
+  # Raw sensor channels (--raw; the contact normal is the sensors' z axis).
+  gauge_bandwidth_hz: 5.0       # depth gauge: first-order lag of the penetration ...
+  gauge_noise_sd_m: 1.0e-6      # ... plus this noise
+  acceleration_noise_sd_g: 2.0e-4  # accelerometer noise per axis
+  transverse_amplitude_m: 2.0e-5   # spindle imbalance: circle across the normal, wheel frequency
+  tangential_force_ratio: 0.4   # grinding force along the feed, per N of normal force
+  # Dynamometer offset per axis: w_i (force_offset_n + force_drift_n_per_s t) + force_wander_n
+  # sin(2 pi t / force_wander_period_s + 2 pi i / 3), w = 0.5, -0.8, 1 (force_noise_sd_n noise).
+  force_offset_n: 3.0
+  force_drift_n_per_s: 0.02
+  force_wander_n: 0.2
+  force_wander_period_s: 300.0
+
   seed: 1                       # same seed, same file

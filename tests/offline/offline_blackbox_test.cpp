@@ -122,12 +122,38 @@ TEST_F(OfflineBlackbox, WriteSimRawWritesTheRawChannelsAtTheSensorRate) {
   EXPECT_NEAR(gauge_at(first), -2000.0, 10.0) << first;
 
   const fs::path fast = file("fast.csv");
-  ASSERT_EQ(run("--write-sim '" + fast.string() + "' --contact-s 2 --seed 5 --raw --rate 2048")
-                .exit_code,
-            0);
+  ASSERT_EQ(
+      run("--write-sim '" + fast.string() + "' --contact-s 2 --seed 5 --raw --rate 2048").exit_code,
+      0);
   const auto fast_lines = lines_of(fast);
   ASSERT_EQ(fast_lines.size(), 4 * kSimRows + 1);
   EXPECT_EQ(fast_lines[2].rfind("0.00048828125,", 0), 0u) << fast_lines[2];
+}
+
+TEST_F(OfflineBlackbox, SimConfigSetsTheFlexibleAndRawKeys) {
+  // The shipped sim.yaml (every key at its default) gives the same raw file as no config.
+  const fs::path csv = simulate("--raw --flexible");
+  const fs::path shipped = file("shipped.csv");
+  ASSERT_EQ(run("--write-sim '" + shipped.string() + "' --contact-s 2 --seed 5 --raw --flexible " +
+                "--sim-config '" + std::string(GRINDID_CONFIG_DIR) + "/sim.yaml'")
+                .exit_code,
+            0);
+  EXPECT_EQ(slurp(csv), slurp(shipped));
+  // A key changes the file; a bad value is an error naming it.
+  const fs::path yaml = write("quiet.yaml",
+                              "simulation:\n  flexible_manipulator: true\n  force_offset_n: 0\n"
+                              "  force_drift_n_per_s: 0\n  force_wander_n: 0\n");
+  const fs::path quiet = file("quiet.csv");
+  ASSERT_EQ(run("--write-sim '" + quiet.string() + "' --contact-s 2 --seed 5 --raw --sim-config '" +
+                yaml.string() + "'")
+                .exit_code,
+            0);
+  EXPECT_NE(slurp(csv), slurp(quiet));
+  const fs::path bad = write("bad.yaml", "simulation:\n  gauge_bandwidth_hz: -1\n");
+  const Outcome o =
+      run("--write-sim '" + file("x.csv").string() + "' --raw --sim-config '" + bad.string() + "'");
+  EXPECT_NE(o.exit_code, 0);
+  EXPECT_NE(o.err.find("gauge_bandwidth_hz"), std::string::npos) << o.err;
 }
 
 TEST_F(OfflineBlackbox, RawOptionsNeedWriteSim) {

@@ -66,10 +66,10 @@ TEST(FlexibleManipulator, ContactStiffensTheMode) {
     const Ringing r = ring(tool, law, command, x0, 1.0e-5);  // small: the linearised mode
     const double expected = tool.contact_mode_hz(law, x0);
     EXPECT_GT(expected, 22.5) << n;
-    const double zeta = tool.damping_ns_per_m() /
-                        (2.0 * std::sqrt((tool.stiffness_n_per_m() +
-                                          n * law.stiffness * std::pow(x0, n - 1.0)) *
-                                         tool.mass_kg()));
+    const double zeta =
+        tool.damping_ns_per_m() /
+        (2.0 * std::sqrt((tool.stiffness_n_per_m() + n * law.stiffness * std::pow(x0, n - 1.0)) *
+                         tool.mass_kg()));
     EXPECT_NEAR(r.frequency_hz, expected * std::sqrt(1.0 - zeta * zeta), 0.002 * expected) << n;
   }
 }
@@ -82,8 +82,7 @@ TEST(FlexibleManipulator, DynamicStiffnessPeaksAtTheContactMode) {
   // At resonance only the damping resists; away from it, stiffness or mass.
   EXPECT_LT(tool.dynamic_stiffness(w, law, x0), 0.5 * tool.dynamic_stiffness(0.5 * w, law, x0));
   EXPECT_LT(tool.dynamic_stiffness(w, law, x0), 0.5 * tool.dynamic_stiffness(2.0 * w, law, x0));
-  EXPECT_NEAR(tool.dynamic_stiffness(0.0, law, x0), tool.stiffness_n_per_m() + law.stiffness,
-              1e-6);
+  EXPECT_NEAR(tool.dynamic_stiffness(0.0, law, x0), tool.stiffness_n_per_m() + law.stiffness, 1e-6);
 }
 
 SimulationConfig flexible(double exponent) {
@@ -106,8 +105,7 @@ TEST(FlexibleManipulator, ForceAndMotionSatisfyTheContactLaw) {
         continue;
       }
       ++in_contact;
-      const double law =
-          std::pow(x, n) * (s.true_stiffness + s.true_damping * s.true_velocity_mps);
+      const double law = std::pow(x, n) * (s.true_stiffness + s.true_damping * s.true_velocity_mps);
       ASSERT_NEAR(s.force_n, law, 1e-12 * law) << s.time_s;
     }
     EXPECT_GT(in_contact, samples.size() / 2);
@@ -123,7 +121,8 @@ TEST(FlexibleManipulator, VelocityIsTheDerivativeOfThePenetration) {
   const double dt = 1.0 / config.sample_rate_hz;
   double worst = 0.0;
   for (std::size_t i = 1; i + 1 < s.size(); ++i) {
-    const double difference = (s[i + 1].true_penetration_m - s[i - 1].true_penetration_m) / (2 * dt);
+    const double difference =
+        (s[i + 1].true_penetration_m - s[i - 1].true_penetration_m) / (2 * dt);
     worst = std::max(worst, std::abs(difference - s[i].true_velocity_mps));
   }
   EXPECT_LT(worst, 1.0e-4);  // of ~0.1 m/s peaks: the central difference's own error

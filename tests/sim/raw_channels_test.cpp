@@ -102,9 +102,9 @@ void expect_acceleration_is_second_derivative(bool flexible) {
   double peak = 0.0;
   for (std::size_t i = 1; i + 1 < s.size(); ++i) {
     if (!s[i].in_contact || !s[i - 1].in_contact || !s[i + 1].in_contact) continue;
-    const double second_difference = (s[i + 1].true_penetration_m -
-                                      2.0 * s[i].true_penetration_m +
-                                      s[i - 1].true_penetration_m) / (dt * dt);
+    const double second_difference = (s[i + 1].true_penetration_m - 2.0 * s[i].true_penetration_m +
+                                      s[i - 1].true_penetration_m) /
+                                     (dt * dt);
     const double measured = s[i].raw.acceleration_mps2[2];
     worst = std::max(worst, std::abs(measured - second_difference));
     peak = std::max(peak, std::abs(measured));
@@ -197,11 +197,11 @@ TEST(RawChannels, ForceOffsetDriftsSlowly) {
   EXPECT_NEAR(end - start, config.force_drift_n_per_s * duration, 2.0 * config.force_wander_n);
   EXPECT_GT(end - start, 0.5);
   // ... and slowly: never more than drift + wander rate per second.
-  const double max_rate = config.force_drift_n_per_s +
-                          config.force_wander_n * kTwoPi / config.force_wander_period_s;
+  const double max_rate =
+      config.force_drift_n_per_s + config.force_wander_n * kTwoPi / config.force_wander_period_s;
   for (std::size_t i = 1; i < s.size(); ++i) {
-    const double rate = (s[i].raw.force_offset_n - s[i - 1].raw.force_offset_n) /
-                        (s[i].time_s - s[i - 1].time_s);
+    const double rate =
+        (s[i].raw.force_offset_n - s[i - 1].raw.force_offset_n) / (s[i].time_s - s[i - 1].time_s);
     ASSERT_LE(std::abs(rate), 1.01 * max_rate) << s[i].time_s;
   }
   // Each axis has its own offset.

@@ -50,9 +50,9 @@ GrindingSimulator::GrindingSimulator(SimulationConfig config)
     for (const PowerLevel& level : config_.levels) {
       const ContactLaw law{level.stiffness, level.damping, config_.exponent};
       const double x0 = static_penetration_m(level, config_.exponent);
-      process_.push_back({config_.wheel_amplitude_m * tool_->dynamic_stiffness(w_wheel, law, x0),
-                          config_.robot_mode_amplitude_m *
-                              tool_->dynamic_stiffness(w_mode, law, x0)});
+      process_.push_back(
+          {config_.wheel_amplitude_m * tool_->dynamic_stiffness(w_wheel, law, x0),
+           config_.robot_mode_amplitude_m * tool_->dynamic_stiffness(w_mode, law, x0)});
     }
     const double period = 1.0 / config_.sample_rate_hz;
     tool_step_s_ = period / std::ceil(period / kMaxToolStep_s);
@@ -70,8 +70,8 @@ double GrindingSimulator::duration_s() const {
   return static_cast<double>(total_samples_) / config_.sample_rate_hz;
 }
 
-void GrindingSimulator::loaded_penetration(std::size_t level, double t, bool vibration,
-                                           double& x, double& xdot) const {
+void GrindingSimulator::loaded_penetration(std::size_t level, double t, bool vibration, double& x,
+                                           double& xdot) const {
   const PassPhases& p = phases_[level];
   const double x0 = static_penetration_m(config_.levels[level], config_.exponent);
   const double w_depth = kTwoPi * config_.depth_variation_hz;
@@ -238,10 +238,10 @@ std::optional<SimSample> GrindingSimulator::next() {
     k.xddot = prescribed_acceleration(level, tau, s.time_s);
   }
   const ContactLaw law{truth.stiffness, truth.damping, config_.exponent};
-  const double force = tool_ ? law.force(k.x, k.xdot)
-                       : k.in_contact
-                           ? std::pow(k.x, config_.exponent) * (truth.stiffness + truth.damping * k.xdot)
-                           : 0.0;
+  const double force =
+      tool_          ? law.force(k.x, k.xdot)
+      : k.in_contact ? std::pow(k.x, config_.exponent) * (truth.stiffness + truth.damping * k.xdot)
+                     : 0.0;
   // Always three draws in the same order, so the noise sequence depends only on the seed.
   const double force_noise = unit_normal_(rng_);
   const double penetration_noise = unit_normal_(rng_);

@@ -87,9 +87,9 @@ RawChannels RawSensorModel::measure(double t, double x, double xddot, double for
   for (std::size_t i = 0; i < 3; ++i) {
     const double transverse =
         radial * (std::cos(w * t) * tangent_[i] + std::sin(w * t) * binormal_[i]);
-    raw.acceleration_mps2[i] = xddot * normal_[i] + transverse +
-                               config_.acceleration_noise_sd_g * kStandardGravity *
-                                   acceleration_noise[i];
+    raw.acceleration_mps2[i] =
+        xddot * normal_[i] + transverse +
+        config_.acceleration_noise_sd_g * kStandardGravity * acceleration_noise[i];
     raw.force_n[i] = force * (normal_[i] + config_.tangential_force_ratio * tangent_[i]) +
                      offsets[i] + config_.force_noise_sd_n * force_noise[i];
   }

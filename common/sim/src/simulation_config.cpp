@@ -38,7 +38,7 @@ std::vector<PowerLevel> table2_levels() {
 
 std::vector<PowerLevel> exponent_1_5_levels() {
   return {
-      {500.0, 5.0e5, 7.0e3, 20.0},   {1500.0, 5.5e5, 8.0e3, 30.0},  {2000.0, 6.0e5, 9.5e3, 40.0},
+      {500.0, 5.0e5, 7.0e3, 20.0},   {1500.0, 5.5e5, 8.0e3, 30.0}, {2000.0, 6.0e5, 9.5e3, 40.0},
       {2500.0, 6.5e5, 1.05e4, 50.0}, {3000.0, 7.0e5, 1.2e4, 60.0},
   };
 }
@@ -84,9 +84,9 @@ void validate_simulation(const SimulationConfig& c) {
       invalid("robot_damping_ratio", "must be within (0, 1)");
     }
   }
-  const double normal_length = std::sqrt(c.sensor_normal[0] * c.sensor_normal[0] +
-                                         c.sensor_normal[1] * c.sensor_normal[1] +
-                                         c.sensor_normal[2] * c.sensor_normal[2]);
+  const double normal_length =
+      std::sqrt(c.sensor_normal[0] * c.sensor_normal[0] + c.sensor_normal[1] * c.sensor_normal[1] +
+                c.sensor_normal[2] * c.sensor_normal[2]);
   if (!std::isfinite(normal_length) || normal_length < 1.0e-9) {
     invalid("sensor_normal", "must be a finite vector of non-zero length");
   }

@@ -17,9 +17,9 @@ const std::vector<std::string>& simulation_csv_columns() {
 }
 
 const std::vector<std::string>& raw_simulation_csv_columns() {
-  static const std::vector<std::string> columns = {
-      "t", "ax_g", "ay_g", "az_g", "gauge_um", "Fx_N", "Fy_N", "Fz_N", "P_W", "h_true", "b_true",
-      "n_true"};
+  static const std::vector<std::string> columns = {"t",        "ax_g",   "ay_g",   "az_g",
+                                                   "gauge_um", "Fx_N",   "Fy_N",   "Fz_N",
+                                                   "P_W",      "h_true", "b_true", "n_true"};
   return columns;
 }
 
@@ -39,9 +39,9 @@ void write_row(std::FILE* file, const SimSample& s, SimulationCsvFormat format) 
   const auto& f = s.raw.force_n;
   // %.15g: sample times stay exact at any sensor rate (k/2048 needs 13 digits).
   std::fprintf(file, "%.15g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n",
-               s.time_s, a[0] / kStandardGravity, a[1] / kStandardGravity,
-               a[2] / kStandardGravity, s.raw.gauge_m * 1.0e6, f[0], f[1], f[2], s.power_w,
-               s.true_stiffness, s.true_damping, s.true_exponent);
+               s.time_s, a[0] / kStandardGravity, a[1] / kStandardGravity, a[2] / kStandardGravity,
+               s.raw.gauge_m * 1.0e6, f[0], f[1], f[2], s.power_w, s.true_stiffness, s.true_damping,
+               s.true_exponent);
 }
 
 }  // namespace

@@ -21,7 +21,8 @@ ToolDynamics::ToolDynamics(double mass_kg, double mode_hz, double damping_ratio)
 
 double ToolDynamics::acceleration(const ToolState& s, const ToolInput& in,
                                   const ContactLaw& law) const {
-  const double spring = stiffness_ * (in.command_m - s.x) + damping_ * (in.command_rate_mps - s.xdot);
+  const double spring =
+      stiffness_ * (in.command_m - s.x) + damping_ * (in.command_rate_mps - s.xdot);
   return (spring + in.process_force_n - law.force(s.x, s.xdot)) / mass_;
 }
 

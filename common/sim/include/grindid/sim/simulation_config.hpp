@@ -66,8 +66,8 @@ struct SimulationConfig {
   // has wheel_amplitude_m / robot_mode_amplitude_m at x0) excites the vibration. Force and
   // motion then come from one dynamics.
   bool flexible_manipulator = false;
-  double tool_mass_kg = 10.0;          // modal mass of the tool tip
-  double robot_damping_ratio = 0.05;   // of the free mode: lightly damped
+  double tool_mass_kg = 10.0;         // modal mass of the tool tip
+  double robot_damping_ratio = 0.05;  // of the free mode: lightly damped
 
   // Raw sensor channels (GrindingSimulator fills them in every mode; the raw CSV writes them).
   // Sensor frame: `sensor_normal` is the contact normal (into the workpiece) in that frame.

@@ -25,9 +25,9 @@ struct ToolState {
 
 // What drives the tool at one instant.
 struct ToolInput {
-  double command_m = 0.0;        // u
-  double command_rate_mps = 0.0; // u'
-  double process_force_n = 0.0;  // f_process, along the normal
+  double command_m = 0.0;         // u
+  double command_rate_mps = 0.0;  // u'
+  double process_force_n = 0.0;   // f_process, along the normal
 };
 
 class ToolDynamics {
