@@ -43,9 +43,13 @@ input:
   output_rate_hz: 0
   on_malformed: skip
   # Contact rule (no in_contact column): on above contact_min_force_n of tared force with
-  # x > contact_min_penetration_m.
+  # x > contact_min_penetration_m, off below contact_release_force_n. The hysteresis matters on
+  # a raw recording: as the tool lifts off, the tared force crosses the threshold with the
+  # dynamometer's noise and the last ringing of the robot's mode on it, and without it about
+  # one lift in ten splits off a few-sample "contact" of its own.
   contact_min_penetration_m: 1.0e-6
   contact_min_force_n: 0.5
+  contact_release_force_n: 0.3
 
 # One entry per estimator instance. Keys are the EstimatorConfig field names; any key left out
 # takes its default (common/estimation/include/grindid/estimation/estimator.hpp explains each).

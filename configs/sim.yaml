@@ -21,6 +21,7 @@ simulation:
   disengagement_s: 0.5
   gap_s: 1.0
   clearance_m: 0.002            # tool distance from the surface between passes
+  lead_in_s: 0.0                # free air before the first approach (a rig recording: a few s)
 
   # Slow variation of the static penetration along the pass (surface form, path tracking):
   # x0 * (1 + depth_variation * sin(2 pi depth_variation_hz t)). It spreads log x, which is

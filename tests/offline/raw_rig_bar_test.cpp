@@ -2,7 +2,8 @@
 // written as a rig records it (normal acceleration in g, a 5 Hz depth gauge in um, a
 // dynamometer in N with a few N of drifting offset; no penetration or velocity column), read
 // with configs/offline.yaml whose input is replaced by configs/offline-rig.yaml's (roles time,
-// force, acceleration, displacement, power, truth; force_offset auto). Every estimator settles
+// force, acceleration, displacement, power, truth; force_offset auto; contact release
+// hysteresis). The recording starts with 4 s of free air. Every estimator settles
 // within 1 % of h (and of n where estimated) and 25 % of b, for n = 1 and n = 1.5, at 512 Hz and
 // at 2048 Hz decimated to 512 Hz. Fixed-n estimators are told n, as in bar_test.cpp.
 #include <gtest/gtest.h>
@@ -55,6 +56,7 @@ void check_raw_bar(double exponent, double sensor_rate_hz) {
   simulation.flexible_manipulator = true;
   simulation.exponent = exponent;
   simulation.sample_rate_hz = sensor_rate_hz;
+  simulation.lead_in_s = 4.0;  // the recording starts in free air, as a rig's does
   if (exponent != 1.0) simulation.levels = sim::exponent_1_5_levels();
   const grindid::test::ScratchDir scratch("raw-bar");
   const auto csv = scratch.path() / "rig.csv";

@@ -210,6 +210,27 @@ TEST(RawChannels, ForceOffsetDriftsSlowly) {
   EXPECT_NE(o[1], o[2]);
 }
 
+TEST(RawChannels, LeadInHoldsTheToolAtRestInFreeAir) {
+  for (const bool flexible : {false, true}) {
+    SimulationConfig config = quiet_raw(short_run());
+    config.flexible_manipulator = flexible;
+    const std::uint64_t plain = GrindingSimulator(config).total_samples();
+    config.lead_in_s = 2.0;
+    const auto s = test::run_all(config);
+    ASSERT_EQ(s.size(), plain + 1024u);
+    for (std::size_t i = 0; i < 1024; ++i) {
+      ASSERT_NEAR(s[i].true_penetration_m, -config.clearance_m, 1e-12) << i;
+      ASSERT_NEAR(s[i].true_acceleration_mps2, 0.0, 1e-9) << i;
+      ASSERT_FALSE(s[i].in_contact);
+    }
+    // The first pass still has its contact, after the lead-in.
+    const auto first =
+        std::find_if(s.begin(), s.end(), [](const SimSample& x) { return x.in_contact; });
+    ASSERT_NE(first, s.end());
+    EXPECT_NEAR(first->time_s, config.lead_in_s + config.approach_s, 0.01) << flexible;
+  }
+}
+
 TEST(RawChannels, InvalidSensorSettingsAreRejected) {
   SimulationConfig config;
   config.sensor_normal = {0.0, 0.0, 0.0};
@@ -219,6 +240,9 @@ TEST(RawChannels, InvalidSensorSettingsAreRejected) {
   EXPECT_THROW(GrindingSimulator{config}, std::invalid_argument);
   config = SimulationConfig{};
   config.force_wander_period_s = -1.0;
+  EXPECT_THROW(GrindingSimulator{config}, std::invalid_argument);
+  config = SimulationConfig{};
+  config.lead_in_s = -1.0;
   EXPECT_THROW(GrindingSimulator{config}, std::invalid_argument);
 }
 

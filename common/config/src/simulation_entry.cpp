@@ -24,6 +24,7 @@ const std::vector<NumberField>& number_fields() {
       {"disengagement_s", &SimulationConfig::disengagement_s},
       {"gap_s", &SimulationConfig::gap_s},
       {"clearance_m", &SimulationConfig::clearance_m},
+      {"lead_in_s", &SimulationConfig::lead_in_s},
       {"depth_variation", &SimulationConfig::depth_variation},
       {"depth_variation_hz", &SimulationConfig::depth_variation_hz},
       {"wheel_rpm", &SimulationConfig::wheel_rpm},

@@ -32,7 +32,8 @@ GrindingSimulator::GrindingSimulator(SimulationConfig config)
   pass_duration_s_ = config_.approach_s + config_.engagement_s + config_.contact_s +
                      config_.disengagement_s + config_.gap_s;
   total_samples_ = static_cast<std::uint64_t>(std::llround(
-      pass_duration_s_ * static_cast<double>(config_.levels.size()) * config_.sample_rate_hz));
+      (config_.lead_in_s + pass_duration_s_ * static_cast<double>(config_.levels.size())) *
+      config_.sample_rate_hz));
   // Phases are drawn up front, before any noise, so a pass looks the same whatever is read.
   std::uniform_real_distribution<double> phase(0.0, kTwoPi);
   for (std::size_t i = 0; i < config_.levels.size(); ++i) {
@@ -62,8 +63,15 @@ GrindingSimulator::GrindingSimulator(SimulationConfig config)
 }
 
 std::size_t GrindingSimulator::level_at(double t) const {
-  if (!(t > 0.0)) return 0;
-  return std::min(static_cast<std::size_t>(t / pass_duration_s_), config_.levels.size() - 1);
+  const double since_lead_in = t - config_.lead_in_s;
+  if (!(since_lead_in > 0.0)) return 0;
+  return std::min(static_cast<std::size_t>(since_lead_in / pass_duration_s_),
+                  config_.levels.size() - 1);
+}
+
+double GrindingSimulator::pass_time(std::size_t level, double t) const {
+  // The lead-in holds the start of the first approach (the tool at rest in free air).
+  return std::max(0.0, t - config_.lead_in_s - static_cast<double>(level) * pass_duration_s_);
 }
 
 double GrindingSimulator::duration_s() const {
@@ -141,7 +149,7 @@ double GrindingSimulator::prescribed_acceleration(std::size_t level, double tau,
 ToolInput GrindingSimulator::tool_input(double t) const {
   const SimulationConfig& c = config_;
   const std::size_t level = level_at(t);
-  const double tau = t - static_cast<double>(level) * pass_duration_s_;
+  const double tau = pass_time(level, t);
   const PowerLevel& truth = c.levels[level];
   const double k = tool_->stiffness_n_per_m();
   const double engage_begin = c.approach_s;
@@ -155,16 +163,16 @@ ToolInput GrindingSimulator::tool_input(double t) const {
   // Command: where the robot must aim so that the spring balances the contact force at the
   // target: u = x_s + h x_s^n / k.
   const auto command = [&](double time_s) {
-    const double pass_time = time_s - static_cast<double>(level) * pass_duration_s_;
+    const double tau_at = pass_time(level, time_s);
     double x = 0.0;
-    if (pass_time < release_begin) {
-      x = true_motion(level, pass_time, time_s, /*vibration=*/false).x;
+    if (tau_at < release_begin) {
+      x = true_motion(level, tau_at, time_s, /*vibration=*/false).x;
     } else {
       double loaded = 0.0;
       double loaded_rate = 0.0;
       loaded_penetration(level, time_s, /*vibration=*/false, loaded, loaded_rate);
       const double lift_s = c.disengagement_s + c.gap_s;
-      const double lift = lift_s > 0.0 ? ramp((pass_time - release_begin) / lift_s) : 1.0;
+      const double lift = lift_s > 0.0 ? ramp((tau_at - release_begin) / lift_s) : 1.0;
       x = (1.0 - lift) * loaded - lift * c.clearance_m;
     }
     return x + (x > 0.0 ? truth.stiffness * std::pow(x, c.exponent) / k : 0.0);
@@ -228,14 +236,15 @@ std::optional<SimSample> GrindingSimulator::next() {
   s.seq = next_seq_++;
   s.time_s = static_cast<double>(s.seq) / config_.sample_rate_hz;
   const std::size_t level = level_at(s.time_s);
-  const double tau = s.time_s - static_cast<double>(level) * pass_duration_s_;
+  const double tau = pass_time(level, s.time_s);
   const PowerLevel& truth = config_.levels[level];
   Kinematics k;
   if (tool_) {
     k = flexible_motion(s.time_s);
   } else {
     k = true_motion(level, tau, s.time_s);
-    k.xddot = prescribed_acceleration(level, tau, s.time_s);
+    // At rest during the lead-in (the held start of the approach).
+    k.xddot = s.time_s < config_.lead_in_s ? 0.0 : prescribed_acceleration(level, tau, s.time_s);
   }
   const ContactLaw law{truth.stiffness, truth.damping, config_.exponent};
   const double force =

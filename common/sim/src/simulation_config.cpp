@@ -59,6 +59,7 @@ void validate_simulation(const SimulationConfig& c) {
   require_finite_at_least("disengagement_s", c.disengagement_s, 0.0);
   require_finite_at_least("gap_s", c.gap_s, 0.0);
   require_finite_at_least("clearance_m", c.clearance_m, 0.0);
+  require_finite_at_least("lead_in_s", c.lead_in_s, 0.0);
   if (!std::isfinite(c.depth_variation) || c.depth_variation < 0.0 || c.depth_variation > 0.5) {
     invalid("depth_variation", "must be within [0, 0.5]");
   }

@@ -32,7 +32,7 @@ constexpr const char* kDescription =
     "--flexible makes the motion come from one dynamics: the tool tip as the robot's lightly "
     "damped mode (mass-spring, robot_mode_hz) in series with the Hunt-Crossley contact, "
     "excited by process forces, instead of a prescribed penetration:\n"
-    "  grindid-offline --write-sim rig.csv --raw --flexible --rate 2048\n"
+    "  grindid-offline --write-sim rig.csv --raw --flexible --lead-in 4 --rate 2048\n"
     "  grindid-offline --config configs/offline-rig.yaml --input rig.csv";
 
 }  // namespace
@@ -72,7 +72,11 @@ int main(int argc, char** argv) {
     auto* rate = cli.add_option("--rate", simulation.sample_rate_hz,
                                 "simulated sensor sample rate, Hz (default 512)")
                      ->check(CLI::PositiveNumber);
-    for (auto* option : {sim_config, exponent, seed, contact, raw, flexible, rate}) {
+    auto* lead_in = cli.add_option("--lead-in", simulation.lead_in_s,
+                                   "free air before the first pass, s (default 0; a rig "
+                                   "recording starts with a few seconds of it)")
+                        ->check(CLI::NonNegativeNumber);
+    for (auto* option : {sim_config, exponent, seed, contact, raw, flexible, rate, lead_in}) {
       option->needs(write_sim);
     }
     write_sim->excludes(input_option)->excludes(output_option)->excludes(decimation_option);

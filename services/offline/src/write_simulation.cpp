@@ -23,6 +23,7 @@ void write_simulation(const SimulationRequest& request) {
   if (request.contact_s) config.contact_s = *request.contact_s;
   if (request.sample_rate_hz) config.sample_rate_hz = *request.sample_rate_hz;
   if (request.flexible) config.flexible_manipulator = true;
+  if (request.lead_in_s) config.lead_in_s = *request.lead_in_s;
   const sim::GrindingSimulator probe(config);  // validates the overridden values
   spdlog::info(
       "simulating {} power levels, n = {}, seed {}, {} x, {} channels: {} samples ({:.1f} s at "

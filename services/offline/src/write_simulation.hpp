@@ -14,8 +14,9 @@ struct SimulationRequest {
   std::optional<std::uint64_t> seed;
   std::optional<double> contact_s;
   std::optional<double> sample_rate_hz;  // the sensors' rate
-  bool raw = false;                      // raw sensor channels instead of x, x-dot, F
-  bool flexible = false;                 // flexible-manipulator dynamics instead of a prescribed x
+  std::optional<double> lead_in_s;
+  bool raw = false;       // raw sensor channels instead of x, x-dot, F
+  bool flexible = false;  // flexible-manipulator dynamics instead of a prescribed x
 };
 
 // Throws config::ConfigError / std::invalid_argument / std::runtime_error.

@@ -97,6 +97,7 @@ class GrindingSimulator {
 
   // Pass index and time within the pass at time t.
   std::size_t level_at(double time_s) const;
+  double pass_time(std::size_t level, double time_s) const;
   // Prescribed x, x-dot (vibration: with the contact vibration; else the quasi-static target).
   Kinematics true_motion(std::size_t level, double pass_time_s, double time_s,
                          bool vibration = true) const;

@@ -38,6 +38,10 @@ struct SimulationConfig {
   double disengagement_s = 0.5;
   double gap_s = 1.0;
   double clearance_m = 2.0e-3;  // tool distance from the surface between passes
+  // Free air before the first approach, the tool at rest at the clearance: a rig recording
+  // starts like this while the amplifiers settle, and it lets a force tare learn the offset's
+  // drift before the first contact. 0 keeps the files as they always were.
+  double lead_in_s = 0.0;
 
   // Slow variation of the static penetration along the pass (surface form error and path
   // tracking): x0 * (1 + depth_variation * sin(2 pi depth_variation_hz t + phase)).
