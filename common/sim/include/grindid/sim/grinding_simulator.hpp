@@ -30,7 +30,11 @@
 // the robot's mode in series with the contact, driven by process forces at the wheel and mode
 // frequencies whose amplitudes give the configured vibration amplitudes (linearised at x0).
 // The process forces grow with the square of the engagement ramp, so the light initial contact
-// is not shaken off the surface. Integrated at >= 8192 Hz between samples.
+// is not shaken off the surface, and die out the same way in the disengagement (spark-out)
+// while the robot lifts the tool slowly over the disengagement and the gap: the vibration has
+// decayed when the tool leaves, so it leaves once instead of bouncing. (A faster lift leaves
+// a depth gauge's lag error on the last, lightly loaded samples of the contact.) Integrated by
+// RK4 at >= 8192 Hz between samples.
 //
 // Every sample also carries the raw sensor channels (raw_sensors.hpp): 3-axis acceleration,
 // a lagging depth gauge, a 3-axis dynamometer with drifting offsets, at the sample rate.
