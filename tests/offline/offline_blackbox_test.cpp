@@ -99,6 +99,81 @@ TEST_F(OfflineBlackbox, WriteSimProducesTheSimulatorCsv) {
   EXPECT_EQ(slurp(csv), slurp(again));
 }
 
+TEST_F(OfflineBlackbox, HelpDescribesTheRawAndFlexibleModes) {
+  const Outcome o = run("--help");
+  EXPECT_EQ(o.exit_code, 0);
+  for (const char* text : {"--raw", "--flexible", "--rate", "offline-rig.yaml", "gauge_um"}) {
+    EXPECT_NE(o.out.find(text), std::string::npos) << text;
+  }
+}
+
+TEST_F(OfflineBlackbox, WriteSimRawWritesTheRawChannelsAtTheSensorRate) {
+  const fs::path csv = simulate("--raw --flexible");
+  const auto lines = lines_of(csv);
+  ASSERT_EQ(lines.size(), kSimRows + 1);
+  EXPECT_EQ(lines[0], "t,ax_g,ay_g,az_g,gauge_um,Fx_N,Fy_N,Fz_N,P_W,h_true,b_true,n_true");
+  // Before the first pass the gauge reads the 2 mm clearance, in micrometres.
+  const std::string first = lines[1];
+  const auto gauge_at = [](const std::string& row) {
+    std::size_t at = 0;
+    for (int comma = 0; comma < 4; ++comma) at = row.find(',', at) + 1;
+    return std::stod(row.substr(at));
+  };
+  EXPECT_NEAR(gauge_at(first), -2000.0, 10.0) << first;
+
+  const fs::path fast = file("fast.csv");
+  ASSERT_EQ(
+      run("--write-sim '" + fast.string() + "' --contact-s 2 --seed 5 --raw --rate 2048").exit_code,
+      0);
+  const auto fast_lines = lines_of(fast);
+  ASSERT_EQ(fast_lines.size(), 4 * kSimRows + 1);
+  EXPECT_EQ(fast_lines[2].rfind("0.00048828125,", 0), 0u) << fast_lines[2];
+}
+
+TEST_F(OfflineBlackbox, SimConfigSetsTheFlexibleAndRawKeys) {
+  // The shipped sim.yaml (every key at its default) gives the same raw file as no config.
+  const fs::path csv = simulate("--raw --flexible");
+  const fs::path shipped = file("shipped.csv");
+  ASSERT_EQ(run("--write-sim '" + shipped.string() + "' --contact-s 2 --seed 5 --raw --flexible " +
+                "--sim-config '" + std::string(GRINDID_CONFIG_DIR) + "/sim.yaml'")
+                .exit_code,
+            0);
+  EXPECT_EQ(slurp(csv), slurp(shipped));
+  // A key changes the file; a bad value is an error naming it.
+  const fs::path yaml = write("quiet.yaml",
+                              "simulation:\n  flexible_manipulator: true\n  force_offset_n: 0\n"
+                              "  force_drift_n_per_s: 0\n  force_wander_n: 0\n");
+  const fs::path quiet = file("quiet.csv");
+  ASSERT_EQ(run("--write-sim '" + quiet.string() + "' --contact-s 2 --seed 5 --raw --sim-config '" +
+                yaml.string() + "'")
+                .exit_code,
+            0);
+  EXPECT_NE(slurp(csv), slurp(quiet));
+  const fs::path bad = write("bad.yaml", "simulation:\n  gauge_bandwidth_hz: -1\n");
+  const Outcome o =
+      run("--write-sim '" + file("x.csv").string() + "' --raw --sim-config '" + bad.string() + "'");
+  EXPECT_NE(o.exit_code, 0);
+  EXPECT_NE(o.err.find("gauge_bandwidth_hz"), std::string::npos) << o.err;
+}
+
+TEST_F(OfflineBlackbox, RawOptionsNeedWriteSim) {
+  for (const char* option : {"--raw", "--flexible", "--rate 2048"}) {
+    const Outcome o = run(std::string("--config '") + kOfflineYaml + "' --input x.csv " + option);
+    EXPECT_NE(o.exit_code, 0) << option;
+  }
+}
+
+TEST_F(OfflineBlackbox, RigConfigReadsARawRecording) {
+  const fs::path csv = simulate("--raw --flexible");
+  const Outcome o = run("--config '" + std::string(GRINDID_CONFIG_DIR) +
+                        "/offline-rig.yaml' --input '" + csv.string() + "'");
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  for (const char* text : {"Stiffness h", "truth", "ukf-n", "rls-log"}) {
+    EXPECT_NE(o.out.find(text), std::string::npos) << text << "\n" << o.out;
+  }
+  EXPECT_NE(o.out.find("16400.0"), std::string::npos) << o.out;  // truth h at 500 W
+}
+
 TEST_F(OfflineBlackbox, RunsEveryEstimatorAndPrintsTheTable) {
   const fs::path csv = simulate();
   const fs::path out = file("estimates.csv");

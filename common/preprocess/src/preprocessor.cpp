@@ -323,9 +323,14 @@ struct Preprocessor::Pipeline {
     } else {
       s.in_contact = contact.update(s.time_s, s.penetration_m, s.force_n);
     }
+    // Evidence that the tool is really off the part: a tared force below the contact threshold
+    // and, with motion, x at or below the contact depth as well.
+    const bool force_quiet = !(s.force_n > config.contact.min_force_n);
+    const bool off_the_part =
+        force_quiet &&
+        (path == MotionPath::kNone || !(s.penetration_m > config.contact.min_penetration_m));
     if (has_force && tare->tracking() && !s.in_contact &&
-        s.time_s - contact.last_change_s() >= config.tare_guard_s &&
-        !(s.force_n > config.contact.min_force_n)) {
+        s.time_s - contact.last_change_s() >= config.tare_guard_s && off_the_part) {
       tare->observe(s.time_s, m.f);
     }
     out.push_back(s);
