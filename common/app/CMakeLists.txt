@@ -3,6 +3,7 @@ add_library(grindid_app
   src/cli.cpp
   src/logging.cpp
   src/stop_signal.cpp
-  src/main_guard.cpp)
+  src/main_guard.cpp
+  src/rate_limited_log.cpp)
 target_include_directories(grindid_app PUBLIC include)
 target_link_libraries(grindid_app PUBLIC CLI11::CLI11 spdlog::spdlog)

@@ -12,6 +12,7 @@ store::SampleRow to_row(const dds::msg::ContactSample_& sample) {
   row.force_n = sample.force_n();
   row.power_setpoint_w = sample.power_setpoint_w();
   row.in_contact = sample.in_contact();
+  row.utc_s = sample.utc_s();
   return row;
 }
 

@@ -81,6 +81,38 @@ TEST(Conversions, StatusCountsSkipsOutsideContactWithTheCore) {
   EXPECT_EQ(back.skipped, 9u);
 }
 
+TEST(Conversions, SourceCountersRoundTripFieldByField) {
+  SourceCounters c;
+  c.received = 1;
+  c.lost = 2;
+  c.duplicated = 3;
+  c.reordered = 4;
+  c.malformed = 5;
+  c.sensor_errors = 6;
+  c.time_backwards = 7;
+  c.stale = 8;
+  c.silences = 9;
+  c.disconnects = 10;
+  msg::SourceStatus_ status;
+  set_counters(status, c);
+  EXPECT_EQ(status.reordered(), 4u);
+  const auto back = counters_of(status);
+  EXPECT_EQ(back.received, 1u);
+  EXPECT_EQ(back.lost, 2u);
+  EXPECT_EQ(back.duplicated, 3u);
+  EXPECT_EQ(back.reordered, 4u);
+  EXPECT_EQ(back.malformed, 5u);
+  EXPECT_EQ(back.sensor_errors, 6u);
+  EXPECT_EQ(back.time_backwards, 7u);
+  EXPECT_EQ(back.stale, 8u);
+  EXPECT_EQ(back.silences, 9u);
+  EXPECT_EQ(back.disconnects, 10u);
+  EXPECT_EQ(back.bad_input(), 54u);  // everything but received
+  SourceCounters sum = back;
+  sum += back;
+  EXPECT_EQ(sum.disconnects, 20u);
+}
+
 TEST(Conversions, SourceStateNames) {
   EXPECT_STREQ(to_string(msg::SOURCE_RUNNING), "running");
   EXPECT_STREQ(to_string(msg::SOURCE_FINISHED), "finished");

@@ -21,6 +21,7 @@ SampleRow sample(const std::string& source, std::uint64_t seq) {
   row.force_n = 20.5;
   row.power_setpoint_w = 1500.0;
   row.in_contact = seq % 2 == 0;
+  row.utc_s = 1.8e9 + 0.001953125 * static_cast<double>(seq);
   return row;
 }
 
@@ -66,6 +67,7 @@ TEST(RecordWriter, StoresRowsAndReadsThemBackExactly) {
   EXPECT_EQ(samples[0].seq, 7u);
   EXPECT_EQ(samples[0].penetration_m, sample("sim-1", 7).penetration_m);  // bitwise
   EXPECT_FALSE(samples[0].in_contact);
+  EXPECT_EQ(samples[0].utc_s, sample("sim-1", 7).utc_s);
   const auto estimates = read_estimates(db);
   ASSERT_EQ(estimates.size(), 1u);
   const auto& out = estimates[0];

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "grindid/store/database.hpp"
 #include "temp_db.hpp"
 
@@ -36,7 +38,8 @@ TEST(Schema, CreatesTheContractTablesAndColumns) {
   EXPECT_EQ(
       columns_of(db, "samples"),
       (std::vector<std::string>{"run_id", "source_id", "seq", "stamp_s", "penetration_m",
-                                "velocity_mps", "force_n", "power_setpoint_w", "in_contact"}));
+                                "velocity_mps", "force_n", "power_setpoint_w", "in_contact",
+                                "utc_s"}));
   EXPECT_EQ(columns_of(db, "truth"),
             (std::vector<std::string>{"run_id", "source_id", "seq_begin", "stamp_s",
                                       "power_setpoint_w", "stiffness", "damping", "exponent"}));
@@ -80,6 +83,26 @@ TEST(Schema, CreatingTwiceKeepsTheData) {
   auto count = db.prepare("SELECT COUNT(*) FROM samples");
   ASSERT_TRUE(count.step());
   EXPECT_EQ(count.column_int64(0), 1);
+}
+
+TEST(Schema, ADatabaseWithoutUtcGetsTheColumnAndKeepsItsRows) {
+  testing::TempDb temp;
+  {
+    Database db(temp.path(), Database::Mode::kReadWriteCreate);
+    // The samples table as grindid wrote it before utc_s existed.
+    db.exec(
+        "CREATE TABLE samples(run_id INTEGER NOT NULL, source_id TEXT NOT NULL, seq INTEGER NOT "
+        "NULL, stamp_s REAL, penetration_m REAL, velocity_mps REAL, force_n REAL, "
+        "power_setpoint_w REAL, in_contact INTEGER, UNIQUE(source_id, seq))");
+    db.exec("INSERT INTO samples(run_id, source_id, seq) VALUES(1, 'old', 0)");
+  }
+  Database db(temp.path(), Database::Mode::kReadWriteCreate);
+  create_schema(db);
+  EXPECT_EQ(columns_of(db, "samples").back(), "utc_s");
+  auto old = db.prepare("SELECT source_id, utc_s FROM samples");
+  ASSERT_TRUE(old.step());
+  EXPECT_EQ(old.column_text(0), "old");
+  EXPECT_TRUE(std::isnan(old.column_double(1)));
 }
 
 TEST(Schema, RejectsAForeignDatabase) {

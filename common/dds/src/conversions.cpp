@@ -77,6 +77,53 @@ estimation::EstimatorCounters to_counters(const msg::EstimatorStatus_& message) 
   return counters;
 }
 
+SourceCounters& SourceCounters::operator+=(const SourceCounters& other) {
+  received += other.received;
+  lost += other.lost;
+  duplicated += other.duplicated;
+  reordered += other.reordered;
+  malformed += other.malformed;
+  sensor_errors += other.sensor_errors;
+  time_backwards += other.time_backwards;
+  stale += other.stale;
+  silences += other.silences;
+  disconnects += other.disconnects;
+  return *this;
+}
+
+std::uint64_t SourceCounters::bad_input() const {
+  return lost + duplicated + reordered + malformed + sensor_errors + time_backwards + stale +
+         silences + disconnects;
+}
+
+void set_counters(msg::SourceStatus_& status, const SourceCounters& c) {
+  status.received(c.received);
+  status.lost(c.lost);
+  status.duplicated(c.duplicated);
+  status.reordered(c.reordered);
+  status.malformed(c.malformed);
+  status.sensor_errors(c.sensor_errors);
+  status.time_backwards(c.time_backwards);
+  status.stale(c.stale);
+  status.silences(c.silences);
+  status.disconnects(c.disconnects);
+}
+
+SourceCounters counters_of(const msg::SourceStatus_& status) {
+  SourceCounters c;
+  c.received = status.received();
+  c.lost = status.lost();
+  c.duplicated = status.duplicated();
+  c.reordered = status.reordered();
+  c.malformed = status.malformed();
+  c.sensor_errors = status.sensor_errors();
+  c.time_backwards = status.time_backwards();
+  c.stale = status.stale();
+  c.silences = status.silences();
+  c.disconnects = status.disconnects();
+  return c;
+}
+
 const char* to_string(msg::SourceState_ state) {
   switch (state) {
     case msg::SOURCE_RUNNING:

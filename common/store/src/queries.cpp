@@ -111,7 +111,7 @@ std::vector<SampleRow> read_samples(Database& db, const RowFilter& filter) {
   auto statement = prepare_filtered(
       db,
       "SELECT run_id, source_id, seq, stamp_s, penetration_m, velocity_mps, force_n, "
-      "power_setpoint_w, in_contact FROM samples" +
+      "power_setpoint_w, in_contact, utc_s FROM samples" +
           where.sql + " ORDER BY source_id, seq",
       filter);
   std::vector<SampleRow> rows;
@@ -126,6 +126,7 @@ std::vector<SampleRow> read_samples(Database& db, const RowFilter& filter) {
     s.force_n = statement.column_double(6);
     s.power_setpoint_w = statement.column_double(7);
     s.in_contact = statement.column_int64(8) != 0;
+    s.utc_s = statement.column_double(9);
     rows.push_back(std::move(s));
   }
   return rows;

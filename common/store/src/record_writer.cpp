@@ -10,7 +10,7 @@ namespace {
 
 constexpr const char* kInsertSample =
     "INSERT OR IGNORE INTO samples(run_id, source_id, seq, stamp_s, penetration_m, velocity_mps, "
-    "force_n, power_setpoint_w, in_contact) VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9)";
+    "force_n, power_setpoint_w, in_contact, utc_s) VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10)";
 constexpr const char* kInsertEstimate =
     "INSERT OR IGNORE INTO estimates(run_id, estimator_id, algorithm, source_id, seq, stamp_s, "
     "stiffness, damping, exponent, stiffness_sd, damping_sd, exponent_sd, predicted_force_n, "
@@ -78,6 +78,7 @@ void RecordWriter::add(const SampleRow& row) {
   s.bind(1, run_id_).bind(2, row.source_id).bind(3, as_int(row.seq)).bind(4, row.stamp_s);
   s.bind(5, row.penetration_m).bind(6, row.velocity_mps).bind(7, row.force_n);
   s.bind(8, row.power_setpoint_w).bind(9, std::int64_t{row.in_contact ? 1 : 0});
+  s.bind(10, row.utc_s);
   s.step();
   s.reset();
   after_insert(db_.changes() > 0, "samples",

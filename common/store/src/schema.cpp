@@ -10,7 +10,7 @@ CREATE TABLE IF NOT EXISTS runs(run_id INTEGER PRIMARY KEY AUTOINCREMENT, starte
   estimates_stored INTEGER, duplicates_ignored INTEGER);
 CREATE TABLE IF NOT EXISTS samples(run_id INTEGER NOT NULL, source_id TEXT NOT NULL,
   seq INTEGER NOT NULL, stamp_s REAL, penetration_m REAL, velocity_mps REAL, force_n REAL,
-  power_setpoint_w REAL, in_contact INTEGER, UNIQUE(source_id, seq));
+  power_setpoint_w REAL, in_contact INTEGER, utc_s REAL, UNIQUE(source_id, seq));
 CREATE TABLE IF NOT EXISTS estimates(run_id INTEGER NOT NULL, estimator_id TEXT NOT NULL,
   algorithm TEXT, source_id TEXT NOT NULL, seq INTEGER NOT NULL, stamp_s REAL, stiffness REAL,
   damping REAL, exponent REAL, stiffness_sd REAL, damping_sd REAL, exponent_sd REAL,
@@ -31,6 +31,15 @@ std::vector<std::string> table_columns(Database& db, const std::string& table) {
   return names;
 }
 
+// A database written before samples.utc_s existed gets the column (NULL in its old rows), so
+// a new logger keeps appending to an old file.
+void add_columns_of_later_versions(Database& db) {
+  const auto samples = table_columns(db, "samples");
+  if (!samples.empty() && samples.back() == "in_contact") {
+    db.exec("ALTER TABLE samples ADD COLUMN utc_s REAL");
+  }
+}
+
 }  // namespace
 
 const std::vector<std::pair<std::string, std::vector<std::string>>>& schema_columns() {
@@ -40,7 +49,7 @@ const std::vector<std::pair<std::string, std::vector<std::string>>>& schema_colu
         "samples_stored", "estimates_stored", "duplicates_ignored"}},
       {"samples",
        {"run_id", "source_id", "seq", "stamp_s", "penetration_m", "velocity_mps", "force_n",
-        "power_setpoint_w", "in_contact"}},
+        "power_setpoint_w", "in_contact", "utc_s"}},
       {"estimates",
        {"run_id", "estimator_id", "algorithm", "source_id", "seq", "stamp_s", "stiffness",
         "damping", "exponent", "stiffness_sd", "damping_sd", "exponent_sd", "predicted_force_n",
@@ -61,6 +70,7 @@ void create_schema(Database& db) {
   db.exec("PRAGMA journal_mode=WAL");
   db.exec("PRAGMA synchronous=NORMAL");
   db.exec(kCreateTables);
+  add_columns_of_later_versions(db);
   check_schema(db);
 }
 

@@ -6,9 +6,14 @@
 #include <stdexcept>
 
 #include "grindid/dds/qos_profiles.hpp"
+#include "live_source.hpp"
+#include "netft_input.hpp"
 #include "pacer.hpp"
 #include "replay_source.hpp"
 #include "sim_source.hpp"
+#ifdef GRINDID_HAS_LINE_DECODER
+#include "stream_input.hpp"
+#endif
 #include "stream_publisher.hpp"
 
 namespace grindid::acquisition {
@@ -45,20 +50,57 @@ class RateMeter {
 
 }  // namespace
 
-std::unique_ptr<SampleSource> make_source(const AcquisitionOptions& options) {
+std::unique_ptr<SampleSource> make_live_source(const AcquisitionOptions& options,
+                                               std::function<bool()> stop_requested) {
+  const auto& live = options.live;
+  const auto start = LiveClock::now();
+  std::vector<std::unique_ptr<LiveInput>> inputs;
+  std::optional<std::size_t> netft_index;
+  std::string default_id;
+  for (const auto& spec : live.inputs) {
+    if (spec.kind == LiveInputSpec::Kind::kNetft) {
+      if (!netft_index) netft_index = inputs.size();
+      inputs.push_back(std::make_unique<NetftInput>(spec.netft, live.policy, start));
+      if (default_id.empty()) default_id = "netft-" + parse_host_port(spec.netft.address, 49152).host;
+    } else {
+#ifndef GRINDID_HAS_LINE_DECODER
+      throw std::invalid_argument("stream inputs need io::ContactLineDecoder (not in this build)");
+#else
+      inputs.push_back(std::make_unique<StreamInput>(StreamConfig{spec.stream.endpoint},
+                                                     *options.input, live.policy, start));
+      if (default_id.empty()) default_id = spec.stream.endpoint == "-" ? "stream-stdin" : "stream";
+#endif
+    }
+  }
+  const bool several = inputs.size() > 1;
+  const std::string kind = several ? "live" : live.inputs.front().kind == LiveInputSpec::Kind::kNetft ? "netft" : "stream";
+  const std::size_t primary = netft_index.value_or(0);
+  if (several) {
+    spdlog::info("{} inputs aligned on {}'s clock; the others' latest values, stale after {} s ({})",
+                 inputs.size(), inputs[primary]->name(), live.aligner.max_staleness_s,
+                 live.aligner.on_stale == AlignerConfig::OnStale::kHoldBack ? "held back" : "published force-only");
+  }
+  return std::make_unique<LiveSource>(std::move(inputs), primary, live.aligner, kind, default_id,
+                                      std::move(stop_requested));
+}
+
+std::unique_ptr<SampleSource> make_source(const AcquisitionOptions& options,
+                                          std::function<bool()> stop_requested) {
   if (options.source == "sim") return std::make_unique<SimSource>(options.simulation);
   if (options.source == "replay") {
     if (options.input_file.empty()) throw std::invalid_argument("--source replay needs --input");
     return std::make_unique<ReplaySource>(options.input_file, *options.input);
   }
-  throw std::invalid_argument("unknown source '" + options.source + "' (expected sim or replay)");
+  if (is_live_source(options.source)) return make_live_source(options, std::move(stop_requested));
+  throw std::invalid_argument("unknown source '" + options.source +
+                              "' (expected sim, replay, netft, stream or live)");
 }
 
 AcquisitionApp::AcquisitionApp(AcquisitionOptions options, const app::StopSignal& signal)
     : options_(std::move(options)), signal_(signal) {}
 
 int AcquisitionApp::run() {
-  auto source = make_source(options_);
+  auto source = make_source(options_, [this] { return stop_requested(); });
   StreamIdentity identity{
       options_.source_id.empty() ? source->default_source_id() : options_.source_id,
       source->kind()};
@@ -87,23 +129,31 @@ int AcquisitionApp::run() {
   }
 
   const auto total = source->total_samples();
-  Pacer pacer(options_.speed, [this] { return stop_requested(); });
+  // A live source arrives in real time: nothing to pace.
+  Pacer pacer(source->live() ? 0.0 : options_.speed, [this] { return stop_requested(); });
   const auto started = Clock::now();
   auto next_status = started;
   auto next_progress = started + to_ms(options_.progress_period_s);
   RateMeter rate(started);
   SourceSample last;
-  publisher.publish_status(false, 0.0, last);
+  publisher.publish_status(false, 0.0, last, source->counters());
+  const auto status_if_due = [&] {
+    const auto now = Clock::now();
+    if (now < next_status) return now;
+    publisher.publish_status(false, rate.sample(publisher.published(), now), last,
+                             source->counters());
+    next_status = now + to_ms(options_.status_period_s);
+    return now;
+  };
+  source->set_idle_callback([&] { status_if_due(); });
 
   while (auto sample = source->next()) {
     if (!pacer.wait_until_due(sample->time_s)) break;
+    // A sample without its own absolute time gets the time it is published.
+    if (std::isnan(sample->utc_s)) sample->utc_s = utc_now_s();
     if (!publisher.publish(*sample, keep_waiting)) break;
     last = *sample;
-    const auto now = Clock::now();
-    if (now >= next_status) {
-      publisher.publish_status(false, rate.sample(publisher.published(), now), last);
-      next_status = now + to_ms(options_.status_period_s);
-    }
+    const auto now = status_if_due();
     if (now >= next_progress) {
       spdlog::info("{} samples{} at {:.0f}/s, {} W, {}", publisher.published(),
                    total ? fmt::format(" of {}", *total) : std::string(), rate.last(), last.power_w,
@@ -111,22 +161,28 @@ int AcquisitionApp::run() {
       next_progress = now + to_ms(options_.progress_period_s);
     }
   }
+  source->set_idle_callback({});
   source->report_end();
-  if (stop_requested()) {
+  const std::string failure = source->failure();
+  if (!failure.empty()) {
+    spdlog::error("the source stopped: {}; publishing FINISHED with {} samples", failure,
+                  publisher.published());
+  } else if (stop_requested()) {
     spdlog::warn("stopped after {} samples; publishing FINISHED with that count",
                  publisher.published());
   }
 
   const double elapsed = seconds_between(started, Clock::now());
   const double mean_rate = elapsed > 0.0 ? publisher.published() / elapsed : 0.0;
-  const bool acknowledged = publisher.finish(mean_rate, last, to_ms(options_.ack_timeout_s));
+  const bool acknowledged =
+      publisher.finish(mean_rate, last, to_ms(options_.ack_timeout_s), source->counters());
   // The second figure includes waiting for every reader's acknowledgement: end to end.
   const double until_acknowledged = seconds_between(started, Clock::now());
   spdlog::info("finished: {} samples in {:.2f} s ({:.0f} samples/s), {} in {:.2f} s ({:.0f}/s)",
                publisher.published(), elapsed, mean_rate,
                acknowledged ? "all acknowledged" : "NOT all acknowledged", until_acknowledged,
                until_acknowledged > 0.0 ? publisher.published() / until_acknowledged : 0.0);
-  return 0;
+  return failure.empty() ? 0 : 1;
 }
 
 }  // namespace grindid::acquisition

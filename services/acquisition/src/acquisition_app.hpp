@@ -1,8 +1,11 @@
 // grindid-acquisition: publishes one source's samples on rt/grindid/contact_samples, the truth of
 // each simulated contact segment, and the source's status (~1 Hz, then FINISHED with the total).
+// A live source that stopped on bad input (a stop policy) still publishes FINISHED; run() then
+// returns 1.
 #pragma once
 
 #include <atomic>
+#include <functional>
 #include <memory>
 
 #include "acquisition_options.hpp"
@@ -28,7 +31,8 @@ class AcquisitionApp {
   std::atomic<bool> stopped_{false};
 };
 
-// The source named by options.source.
-std::unique_ptr<SampleSource> make_source(const AcquisitionOptions& options);
+// The source named by options.source; live sources poll stop_requested while they wait.
+std::unique_ptr<SampleSource> make_source(const AcquisitionOptions& options,
+                                          std::function<bool()> stop_requested = [] { return false; });
 
 }  // namespace grindid::acquisition

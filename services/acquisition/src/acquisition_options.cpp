@@ -12,10 +12,16 @@
 namespace grindid::acquisition {
 namespace {
 
+const char* const kSources = "sim, replay, netft, stream or live";
+
+bool known_source(const std::string& source) {
+  return source == "sim" || source == "replay" || is_live_source(source);
+}
+
 void read_service(const config::MappingReader& node, AcquisitionOptions& options) {
   options.source = node.optional<std::string>("source", options.source);
-  if (options.source != "sim" && options.source != "replay") {
-    node.fail("source", "unknown source '" + options.source + "' (expected sim or replay)");
+  if (!known_source(options.source)) {
+    node.fail("source", "unknown source '" + options.source + "' (expected " + kSources + ")");
   }
   options.input_file = node.optional<std::string>("input_file", options.input_file);
   options.source_id = node.optional<std::string>("source_id", options.source_id);
@@ -31,14 +37,81 @@ void read_service(const config::MappingReader& node, AcquisitionOptions& options
   node.reject_unknown_keys();
 }
 
+bool has_input(const LiveOptions& live, LiveInputSpec::Kind kind) {
+  for (const auto& spec : live.inputs) {
+    if (spec.kind == kind) return true;
+  }
+  return false;
+}
+
+// The command line's --netft-address / --listen / --input - set the first input of their kind,
+// or add one (netft first: it is the force input and sets the clock).
+void apply_live_command_line(const CommandLine& line, AcquisitionOptions& options) {
+  auto& inputs = options.live.inputs;
+  auto first_of = [&](LiveInputSpec::Kind kind) -> LiveInputSpec* {
+    for (auto& spec : inputs) {
+      if (spec.kind == kind) return &spec;
+    }
+    return nullptr;
+  };
+  if (line.netft_address) {
+    if (auto* spec = first_of(LiveInputSpec::Kind::kNetft)) {
+      spec->netft.address = *line.netft_address;
+    } else {
+      LiveInputSpec added;
+      added.kind = LiveInputSpec::Kind::kNetft;
+      added.netft.address = *line.netft_address;
+      inputs.insert(inputs.begin(), added);
+    }
+  }
+  std::optional<std::string> endpoint = line.listen;
+  if (!endpoint && line.input_file && *line.input_file == "-") endpoint = "-";
+  if (endpoint) {
+    if (auto* spec = first_of(LiveInputSpec::Kind::kStream)) {
+      spec->stream.endpoint = *endpoint;
+    } else {
+      LiveInputSpec added;
+      added.kind = LiveInputSpec::Kind::kStream;
+      added.stream.endpoint = *endpoint;
+      inputs.push_back(added);
+    }
+  }
+}
+
+void check_live_inputs(const AcquisitionOptions& options) {
+  const auto& live = options.live;
+  if (options.source == "netft" && !has_input(live, LiveInputSpec::Kind::kNetft)) {
+    throw std::invalid_argument("--source netft needs --netft-address HOST[:PORT] (or a live.inputs entry of kind netft)");
+  }
+  if (options.source == "stream" && !has_input(live, LiveInputSpec::Kind::kStream)) {
+    throw std::invalid_argument("--source stream needs --input - or --listen tcp://HOST:PORT|udp://HOST:PORT (or a live.inputs entry of kind stream)");
+  }
+  if (options.source == "live" && live.inputs.empty()) {
+    throw std::invalid_argument("--source live needs live.inputs in the config (or --netft-address / --listen)");
+  }
+}
+
 }  // namespace
+
+bool is_live_source(const std::string& source) {
+  return source == "netft" || source == "stream" || source == "live";
+}
 
 void add_command_line(CLI::App& cli, CommandLine& line) {
   app::add_common_options(cli, line.common);
   app::add_qos_option(cli, line.qos_file);
-  cli.add_option("--source", line.source, "sim or replay")->check(CLI::IsMember({"sim", "replay"}));
-  cli.add_option("--input", line.input_file, "CSV file to replay (columns per the config's input:)")
-      ->check(CLI::ExistingFile);
+  cli.add_option("--source", line.source,
+                 "sim, replay, netft (ATI Net F/T), stream (CSV lines) or live (live.inputs)")
+      ->check(CLI::IsMember({"sim", "replay", "netft", "stream", "live"}));
+  cli.add_option("--input", line.input_file,
+                 "CSV file to replay, or - : CSV lines from standard input (--source stream); "
+                 "columns per the config's input:")
+      ->check(CLI::ExistingFile | CLI::IsMember({"-"}));
+  cli.add_option("--netft-address", line.netft_address,
+                 "Net F/T sensor HOST[:PORT] (port default 49152) for --source netft");
+  cli.add_option("--listen", line.listen,
+                 "tcp://HOST:PORT or udp://HOST:PORT: accept a CSV line feed (--source stream, or "
+                 "the motion input next to --netft-address)");
   cli.add_option("--source-id", line.source_id, "stream name (default sim-<seed> / replay-<stem>)");
   cli.add_option("--seed", line.seed, "simulation seed (overrides simulation.seed)");
   cli.add_option("--speed", line.speed, "1 real time, 2 twice as fast, 0 as fast as readers allow")
@@ -64,6 +137,7 @@ AcquisitionOptions load_options(const CommandLine& line) {
     if (root.has("simulation"))
       options.simulation = config::parse_simulation(root.child("simulation"));
     if (root.has("input")) options.input = config::parse_input_mapping(root.child("input"));
+    if (root.has("live")) options.live = parse_live_options(root.child("live"));
     options.input_file = dds::resolve_config_path(file, options.input_file);
     root.reject_unknown_keys();
   }
@@ -72,7 +146,7 @@ AcquisitionOptions load_options(const CommandLine& line) {
   options.qos_file = dds::resolve_qos_file(line.qos_file.value_or(""), dds_settings.qos_file);
   options.participant_profile = dds_settings.participant_profile;
   if (line.source) options.source = *line.source;
-  if (line.input_file) options.input_file = *line.input_file;
+  if (line.input_file && *line.input_file != "-") options.input_file = *line.input_file;
   if (line.source_id) options.source_id = *line.source_id;
   if (line.seed) options.simulation.seed = *line.seed;
   if (line.speed) options.speed = *line.speed;
@@ -83,6 +157,11 @@ AcquisitionOptions load_options(const CommandLine& line) {
   if (options.source == "replay" && options.input_file.empty()) {
     throw std::invalid_argument("--source replay needs --input FILE.csv (or service.input_file)");
   }
+  if (line.input_file && *line.input_file == "-" && !is_live_source(options.source)) {
+    throw std::invalid_argument("--input - (standard input) needs --source stream");
+  }
+  apply_live_command_line(line, options);
+  if (is_live_source(options.source)) check_live_inputs(options);
   return options;
 }
 

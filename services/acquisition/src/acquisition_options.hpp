@@ -1,4 +1,4 @@
-// What grindid-acquisition runs with: the config file (service:, dds:, simulation:, input:)
+// What grindid-acquisition runs with: the config file (service:, dds:, simulation:, input:, live:)
 // with command-line overrides applied.
 #pragma once
 
@@ -10,6 +10,7 @@
 #include "grindid/app/cli.hpp"
 #include "grindid/config/input_mapping.hpp"
 #include "grindid/sim/simulation_config.hpp"
+#include "live_options.hpp"
 
 namespace grindid::acquisition {
 
@@ -24,6 +25,8 @@ struct CommandLine {
   std::optional<double> speed;
   std::optional<int> wait_readers;
   std::optional<double> wait_timeout_s;
+  std::optional<std::string> netft_address;
+  std::optional<std::string> listen;
 };
 
 void add_command_line(CLI::App& cli, CommandLine& line);
@@ -32,7 +35,7 @@ struct AcquisitionOptions {
   int domain_id = 0;
   std::string qos_file;  // resolved (see grindid::dds::resolve_qos_file)
   std::string participant_profile;
-  std::string source = "sim";  // sim or replay
+  std::string source = "sim";  // sim, replay, or live: netft, stream, live (several inputs)
   std::string input_file;      // replay
   std::string source_id;       // empty: the source's default
   double speed = 1.0;          // 0: as fast as the readers allow
@@ -42,8 +45,12 @@ struct AcquisitionOptions {
   double status_period_s = 1.0;
   double progress_period_s = 2.0;
   sim::SimulationConfig simulation;
-  std::optional<config::InputMapping> input;  // replay: the config's input: node
+  std::optional<config::InputMapping> input;  // replay and stream: the config's input: node
+  LiveOptions live;                           // netft, stream, live
 };
+
+// netft, stream and live read live inputs (LiveSource).
+bool is_live_source(const std::string& source);
 
 // Reads the config (when given) and applies the command line. Throws ConfigError naming
 // file:line:key, or std::invalid_argument for an inconsistent command line.

@@ -1,9 +1,14 @@
-// Where the acquisition's samples come from (the simulator or a recorded CSV), as one stream.
+// Where the acquisition's samples come from (the simulator, a recorded CSV, live inputs), as one
+// stream.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
+
+#include "grindid/dds/conversions.hpp"
 
 namespace grindid::acquisition {
 
@@ -14,6 +19,7 @@ struct SourceSample {
   double force_n = 0.0;
   double power_w = 0.0;  // NaN when the source has none
   bool in_contact = false;
+  double utc_s = std::nan("");  // absolute UTC seconds; NaN: the publication time is used
   // Simulation only: the contact segment (-1 outside contact) and its true parameters.
   int segment = -1;
   double true_stiffness = 0.0;
@@ -36,6 +42,14 @@ class SampleSource {
   virtual bool has_truth() const = 0;
   // Logs what the source wants known at the end (e.g. skipped CSV rows).
   virtual void report_end() const {}
+  // Live sources deliver in real time: no pacing, and the stream ends on its own or on stop.
+  virtual bool live() const { return false; }
+  // Bad input counted so far (published in SourceStatus_).
+  virtual dds::SourceCounters counters() const { return {}; }
+  // Live sources call it about every 20 ms while they wait for data (status stays current).
+  virtual void set_idle_callback(std::function<void()> /*on_idle*/) {}
+  // Why the stream ended early ("" when it ended normally); the exit code is then non-zero.
+  virtual std::string failure() const { return {}; }
 };
 
 }  // namespace grindid::acquisition

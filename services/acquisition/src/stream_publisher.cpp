@@ -50,12 +50,14 @@ bool StreamPublisher::publish(const SourceSample& sample, const dds::KeepWaiting
   out.force_n(sample.force_n);
   out.power_setpoint_w(sample.power_w);
   out.in_contact(sample.in_contact);
+  out.utc_s(sample.utc_s);
   if (!samples_.write(out, keep_waiting)) return false;
   ++published_;
   return true;
 }
 
-void StreamPublisher::publish_status(bool finished, double rate_hz, const SourceSample& last) {
+void StreamPublisher::publish_status(bool finished, double rate_hz, const SourceSample& last,
+                                     const dds::SourceCounters& counters) {
   msg::SourceStatus_ status;
   status.source_id(identity_.source_id);
   status.source_kind(identity_.source_kind);
@@ -64,19 +66,21 @@ void StreamPublisher::publish_status(bool finished, double rate_hz, const Source
   status.rate_hz(rate_hz);
   status.in_contact(last.in_contact);
   status.power_setpoint_w(last.power_w);
+  dds::set_counters(status, counters);
   // KEEP_LAST 1 never blocks, so a plain write is enough.
   status_.write(status);
 }
 
 bool StreamPublisher::finish(double rate_hz, const SourceSample& last,
-                             std::chrono::milliseconds ack_timeout) {
+                             std::chrono::milliseconds ack_timeout,
+                             const dds::SourceCounters& counters) {
   bool acknowledged = samples_.wait_for_acknowledgments(ack_timeout);
   if (!acknowledged) {
     spdlog::warn("not every sample was acknowledged within {} ms ({} reader(s) matched)",
                  ack_timeout.count(), samples_.matched_readers());
   }
   if (truth_ && !truth_->wait_for_acknowledgments(ack_timeout)) acknowledged = false;
-  publish_status(true, rate_hz, last);
+  publish_status(true, rate_hz, last, counters);
   if (!status_.wait_for_acknowledgments(ack_timeout)) {
     spdlog::warn("the FINISHED status was not acknowledged within {} ms", ack_timeout.count());
     acknowledged = false;

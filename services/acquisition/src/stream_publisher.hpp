@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+#include "grindid/dds/conversions.hpp"
 #include "grindid/dds/participant.hpp"
 #include "grindid/dds/typed_writer.hpp"
 #include "sample_source.hpp"
@@ -33,10 +34,12 @@ class StreamPublisher {
   // simulated contact segment begins.
   bool publish(const SourceSample& sample, const dds::KeepWaiting& keep_waiting);
 
-  void publish_status(bool finished, double rate_hz, const SourceSample& last);
+  void publish_status(bool finished, double rate_hz, const SourceSample& last,
+                      const dds::SourceCounters& counters = {});
   // Waits for every sample to be acknowledged, then publishes FINISHED with the total and waits
   // for that to be acknowledged too. False when the acknowledgements timed out.
-  bool finish(double rate_hz, const SourceSample& last, std::chrono::milliseconds ack_timeout);
+  bool finish(double rate_hz, const SourceSample& last, std::chrono::milliseconds ack_timeout,
+              const dds::SourceCounters& counters = {});
 
   std::uint64_t published() const { return published_; }
   const StreamIdentity& identity() const { return identity_; }

@@ -31,6 +31,27 @@ msg::EstimatorStatus_ to_status_message(const estimation::EstimatorConfig& confi
                                         bool finished);
 estimation::EstimatorCounters to_counters(const msg::EstimatorStatus_& message);
 
+// Bad input an acquisition source counted (SourceStatus_ documents each field).
+struct SourceCounters {
+  std::uint64_t received = 0;
+  std::uint64_t lost = 0;
+  std::uint64_t duplicated = 0;
+  std::uint64_t reordered = 0;
+  std::uint64_t malformed = 0;
+  std::uint64_t sensor_errors = 0;
+  std::uint64_t time_backwards = 0;
+  std::uint64_t stale = 0;
+  std::uint64_t silences = 0;
+  std::uint64_t disconnects = 0;
+
+  SourceCounters& operator+=(const SourceCounters& other);
+  // Everything counted that was not published as data (received is not bad input).
+  std::uint64_t bad_input() const;
+};
+
+void set_counters(msg::SourceStatus_& status, const SourceCounters& counters);
+SourceCounters counters_of(const msg::SourceStatus_& status);
+
 // "running" / "finished", for logs.
 const char* to_string(msg::SourceState_ state);
 

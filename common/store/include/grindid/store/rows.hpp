@@ -21,6 +21,7 @@ struct SampleRow {
   double force_n = kMissing;
   double power_setpoint_w = kMissing;
   bool in_contact = false;
+  double utc_s = kMissing;  // absolute UTC seconds since 1970 (sensor or arrival time)
 };
 
 struct EstimateRow {

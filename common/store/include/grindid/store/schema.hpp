@@ -8,7 +8,8 @@
 
 namespace grindid::store {
 
-// Switches the file to WAL and creates the tables that are missing. Tables that exist must
+// Switches the file to WAL and creates the tables that are missing; a samples table of an older
+// grindid (without utc_s) gets that column. Tables that exist must
 // have exactly the expected columns, otherwise StoreError names the table.
 void create_schema(Database& db);
 
