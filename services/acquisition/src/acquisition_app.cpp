@@ -146,6 +146,7 @@ int AcquisitionApp::run() {
     return now;
   };
   source->set_idle_callback([&] { status_if_due(); });
+  source->start();
 
   while (auto sample = source->next()) {
     if (!pacer.wait_until_due(sample->time_s)) break;

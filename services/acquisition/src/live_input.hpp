@@ -48,6 +48,8 @@ class LiveInput {
   virtual std::vector<int> descriptors() const = 0;
   // Reads what fd has ready (non-blocking) and queues the records.
   virtual void on_readable(int fd, LiveClock::time_point now) = 0;
+  // Called once when publishing begins (a sensor is asked to stream).
+  virtual void start(LiveClock::time_point /*now*/) {}
   // Called at least every poll period: silence detection, periodic requests.
   virtual void on_tick(LiveClock::time_point now) = 0;
   // Next queued record in order.

@@ -23,6 +23,11 @@ LiveSource::LiveSource(std::vector<std::unique_ptr<LiveInput>> inputs, std::size
       default_id_(std::move(default_id)),
       stop_requested_(std::move(stop_requested)) {}
 
+void LiveSource::start() {
+  const auto now = LiveClock::now();
+  for (auto& input : inputs_) input->start(now);
+}
+
 std::optional<SourceSample> LiveSource::next() {
   while (ready_.empty()) {
     if (stop_requested_()) return std::nullopt;

@@ -27,6 +27,7 @@ class LiveSource : public SampleSource {
   std::optional<std::uint64_t> total_samples() const override { return std::nullopt; }
   bool has_truth() const override { return false; }
   bool live() const override { return true; }
+  void start() override;
   dds::SourceCounters counters() const override;
   std::string failure() const override { return failure_; }
   void report_end() const override;

@@ -28,16 +28,23 @@ NetftInput::NetftInput(NetftConfig config, InputPolicy policy, LiveClock::time_p
   const auto where = parse_host_port(config_.address, netft::kDefaultPort);
   name_ = "netft " + where.text();
   socket_ = connect_udp(where, config_.receive_buffer_bytes);
-  send_request(true);
-  last_request_ = start;
-  spdlog::info("{}: start streaming requested ({} counts/N, {} counts/N*m, normal {}{}, {} clock)",
+  spdlog::info("{}: RDT over UDP ({} counts/N, {} counts/N*m, normal {}{}, {} clock)",
                name_, config_.counts_per_force, config_.counts_per_torque,
                config_.normal_sign < 0 ? "-" : "", "xyz"[config_.normal_axis],
                config_.clock == NetftConfig::Clock::kSensor ? "sensor" : "arrival");
 }
 
 NetftInput::~NetftInput() {
-  send_request(false);
+  if (started_) send_request(false);
+}
+
+void NetftInput::start(LiveClock::time_point now) {
+  start_ = now;
+  silence_.data(now);
+  send_request(true);
+  last_request_ = now;
+  started_ = true;
+  spdlog::info("{}: start streaming requested", name_);
 }
 
 void NetftInput::send_request(bool start) {
@@ -159,6 +166,7 @@ void NetftInput::handle_datagram(const std::uint8_t* data, std::size_t size,
 }
 
 void NetftInput::on_tick(LiveClock::time_point now) {
+  if (!started_) return;
   const bool began = silence_.check(now);
   if (!silence_.silent()) return;
   if (began) {

@@ -33,6 +33,7 @@ struct NetftConfig {
 class NetftInput : public LiveInput {
  public:
   // Throws std::runtime_error / std::invalid_argument for a bad address or socket failure.
+  // Nothing is sent before start().
   NetftInput(NetftConfig config, InputPolicy policy, LiveClock::time_point start);
   ~NetftInput() override;  // sends the stop command
 
@@ -40,6 +41,8 @@ class NetftInput : public LiveInput {
   std::vector<int> descriptors() const override { return {socket_.get()}; }
   void on_readable(int fd, LiveClock::time_point now) override;
   void on_tick(LiveClock::time_point now) override;
+  // Sends the start request; the silence timer and the clock count from now.
+  void start(LiveClock::time_point now) override;
 
  private:
   void send_request(bool start);
@@ -55,6 +58,7 @@ class NetftInput : public LiveInput {
   SilenceWatch silence_;
   netft::RdtSequenceTracker tracker_;
   LiveClock::time_point last_request_;
+  bool started_ = false;
   // Sensor clock: time = offset + (ft_sequence - ft_base) / ft_rate_hz, rebased after a
   // silence so that time keeps increasing across a sensor restart.
   std::optional<std::uint32_t> ft_base_;

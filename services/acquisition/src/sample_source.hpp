@@ -42,6 +42,9 @@ class SampleSource {
   virtual bool has_truth() const = 0;
   // Logs what the source wants known at the end (e.g. skipped CSV rows).
   virtual void report_end() const {}
+  // Called once right before the first next(), after the readers matched: a live sensor is
+  // asked to stream only now, so nothing is lost while discovery runs.
+  virtual void start() {}
   // Live sources deliver in real time: no pacing, and the stream ends on its own or on stop.
   virtual bool live() const { return false; }
   // Bad input counted so far (published in SourceStatus_).

@@ -29,6 +29,7 @@ class StreamInput : public LiveInput {
   std::vector<int> descriptors() const override;
   void on_readable(int fd, LiveClock::time_point now) override;
   void on_tick(LiveClock::time_point now) override;
+  void start(LiveClock::time_point now) override { silence_.data(now); }
   // The TCP/UDP port actually bound (for port 0), 0 for stdin.
   std::uint16_t port() const { return port_; }
 
