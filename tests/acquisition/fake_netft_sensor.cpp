@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -37,6 +38,7 @@ struct Tally {
   std::uint64_t reordered = 0;
   std::uint64_t malformed = 0;
   std::uint64_t status_errors = 0;
+  std::uint64_t send_errors = 0;  // datagrams the system refused to send
   bool stop_received = false;
   double seconds = 0.0;
 };
@@ -64,7 +66,8 @@ std::optional<netft::RdtRequest> wait_request(int fd, sockaddr_in& from, int tim
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App cli{"A stand-in ATI Net F/T sensor (RDT over UDP on 127.0.0.1) for tests and benchmarks."};
+  CLI::App cli{
+      "A stand-in ATI Net F/T sensor (RDT over UDP on 127.0.0.1) for tests and benchmarks."};
   std::string port_file, summary_file;
   double rate_hz = 1000.0;
   std::uint64_t count = 1000;
@@ -112,7 +115,14 @@ int main(int argc, char** argv) {
   tally.records = count;
   const auto send = [&](const std::uint8_t* data, std::size_t size) {
     // A full socket buffer (ENOBUFS/EAGAIN) is retried: the sensor's own loss is not the test.
-    while (::send(fd, data, size, 0) < 0) std::this_thread::yield();
+    // Anything else (ECONNREFUSED: the client is gone) is counted, and the datagram not sent.
+    while (::send(fd, data, size, 0) < 0) {
+      if (errno != ENOBUFS && errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR) {
+        ++tally.send_errors;
+        return;
+      }
+      std::this_thread::yield();
+    }
     ++tally.datagrams;
   };
   const auto send_record = [&](std::uint64_t k, bool status_error) {
@@ -124,7 +134,8 @@ int main(int argc, char** argv) {
   const auto period = std::chrono::duration<double>(1.0 / rate_hz);
   const std::uint64_t fifth = inject_every / 5;
   for (std::uint64_t k = 0; k < count; ++k) {
-    const auto due = started + std::chrono::duration_cast<Clock::duration>(period * static_cast<double>(k));
+    const auto due =
+        started + std::chrono::duration_cast<Clock::duration>(period * static_cast<double>(k));
     if (Clock::now() < due) std::this_thread::sleep_until(due);
     // Faults only where the next records are ordinary ones (k + 1 < count for the swap).
     const std::uint64_t phase = inject_every >= 10 && k > 0 && k + 1 < count ? k % inject_every : 1;
@@ -161,8 +172,9 @@ int main(int argc, char** argv) {
     out << "records=" << tally.records << "\ndatagrams=" << tally.datagrams
         << "\ndropped=" << tally.dropped << "\nduplicated=" << tally.duplicated
         << "\nreordered=" << tally.reordered << "\nmalformed=" << tally.malformed
-        << "\nstatus_errors=" << tally.status_errors << "\nseconds=" << tally.seconds
-        << "\nstop_received=" << (tally.stop_received ? 1 : 0) << "\n";
+        << "\nstatus_errors=" << tally.status_errors << "\nsend_errors=" << tally.send_errors
+        << "\nseconds=" << tally.seconds << "\nstop_received=" << (tally.stop_received ? 1 : 0)
+        << "\n";
     out.close();
     std::rename((summary_file + ".tmp").c_str(), summary_file.c_str());
   };

@@ -7,7 +7,7 @@
 #include "acquisition_options.hpp"
 #include "grindid/config/config_error.hpp"
 #include "socket_util.hpp"
-#include "temp_dir.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace grindid::acquisition {
 namespace {
@@ -50,7 +50,7 @@ TEST(LiveOptions, MissingInputsAreClearErrors) {
 }
 
 TEST(LiveOptions, YamlInputsAndPolicies) {
-  test::TempDir dir;
+  test::ScratchDir dir("live-options");
   const auto file = dir.file("live.yaml");
   std::ofstream(file) << "service:\n  source: live\n"
                          "live:\n"
@@ -86,7 +86,7 @@ TEST(LiveOptions, YamlInputsAndPolicies) {
 }
 
 TEST(LiveOptions, BadValuesNameFileLineAndKey) {
-  test::TempDir dir;
+  test::ScratchDir dir("live-options");
   const auto check = [&](const std::string& body, int line_number, const std::string& key) {
     const auto file = dir.file("bad.yaml");
     std::ofstream(file) << "service:\n  source: live\nlive:\n" << body;
@@ -111,6 +111,21 @@ TEST(LiveOptions, BadValuesNameFileLineAndKey) {
         "live.inputs[0].port");
 }
 
+TEST(LiveOptions, TheShippedConfigLoadsWithTheDocumentedDefaults) {
+  CommandLine line;
+  line.common.config_file = std::string(GRINDID_CONFIG_DIR) + "/acquisition.yaml";
+  line.source = "netft";
+  line.netft_address = "127.0.0.1:49152";
+  const auto options = load_options(line);
+  ASSERT_EQ(options.live.inputs.size(), 1u);  // the config lists no input of its own
+  EXPECT_EQ(options.live.aligner.max_staleness_s, 0.05);
+  EXPECT_EQ(options.live.aligner.on_stale, AlignerConfig::OnStale::kPublishForceOnly);
+  EXPECT_FALSE(options.live.policy.stop_on_bad_input);
+  EXPECT_EQ(options.live.policy.silence_timeout_s, 1.0);
+  EXPECT_FALSE(options.live.policy.stop_on_silence);
+  EXPECT_TRUE(options.live.policy.stop_on_disconnect);
+}
+
 TEST(HostPort, ParsesHostsPortsAndRejectsNonsense) {
   EXPECT_EQ(parse_host_port("10.0.0.1", 49152).port, 49152);
   EXPECT_EQ(parse_host_port("10.0.0.1:7", 49152).port, 7);
@@ -121,6 +136,10 @@ TEST(HostPort, ParsesHostsPortsAndRejectsNonsense) {
   EXPECT_THROW(parse_host_port("10.0.0.1:70000", 1), std::invalid_argument);
   EXPECT_THROW(parse_host_port(":5", 1), std::invalid_argument);
   EXPECT_THROW(parse_host_port("::1:5", 1), std::invalid_argument);
+  // Listening: port 0 lets the system choose; a port is still required.
+  EXPECT_EQ(parse_listen_address("127.0.0.1:0").port, 0);
+  EXPECT_EQ(parse_listen_address("0.0.0.0:5000").port, 5000);
+  EXPECT_THROW(parse_listen_address("127.0.0.1"), std::invalid_argument);
 }
 
 }  // namespace

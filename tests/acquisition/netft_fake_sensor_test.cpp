@@ -10,7 +10,8 @@
 #include "fake_netft_pattern.hpp"
 #include "live_source.hpp"
 #include "netft_input.hpp"
-#include "temp_dir.hpp"
+#include "sensor_files.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace grindid::acquisition {
 namespace {
@@ -18,13 +19,13 @@ namespace {
 using namespace std::chrono_literals;
 
 TEST(NetftFakeSensor, SevenKilohertzForTenSecondsWithFaultsBalancesAndPublishesExactForces) {
-  test::TempDir dir;
+  test::ScratchDir dir("netft-sensor");
   const std::uint64_t records = 70000;
-  test::ChildProcess sensor({GRINDID_FAKE_NETFT, "--port-file", dir.file("port"), "--summary",
-                             dir.file("summary"), "--rate", "7000", "--count",
-                             std::to_string(records), "--inject-every", "100", "--ft-step", "1",
-                             "--linger", "5"},
-                            dir.file("sensor.log"));
+  test::ChildProcess sensor(
+      {GRINDID_FAKE_NETFT, "--port-file", dir.file("port"), "--summary", dir.file("summary"),
+       "--rate", "7000", "--count", std::to_string(records), "--inject-every", "100", "--ft-step",
+       "1", "--linger", "5"},
+      dir.file("sensor.log"));
   const std::string port = test::wait_for_file(dir.file("port"), 5s);
   ASSERT_FALSE(port.empty()) << sensor.output();
 
@@ -68,6 +69,7 @@ TEST(NetftFakeSensor, SevenKilohertzForTenSecondsWithFaultsBalancesAndPublishesE
   ASSERT_EQ(sent.at("records"), records);
   const auto count = [&](const char* key) { return static_cast<std::uint64_t>(sent.at(key)); };
   EXPECT_EQ(count("stop_received"), 1u);
+  EXPECT_EQ(count("send_errors"), 0u);
   EXPECT_GT(count("dropped"), 100u);  // the faults really were injected
   // received + counted = sent, class by class.
   EXPECT_EQ(counters.received, count("datagrams"));
@@ -80,18 +82,17 @@ TEST(NetftFakeSensor, SevenKilohertzForTenSecondsWithFaultsBalancesAndPublishesE
   EXPECT_EQ(counters.malformed, count("malformed"));
   EXPECT_EQ(counters.sensor_errors, count("status_errors"));
   EXPECT_EQ(counters.time_backwards, 0u);
-  EXPECT_EQ(published,
-            records - count("dropped") - count("reordered") - count("status_errors"));
-  std::printf("sent %llu datagrams (%llu records) in %.2f s; published %llu; lost %llu, "
-              "duplicated %llu, reordered %llu, malformed %llu, sensor errors %llu\n",
-              static_cast<unsigned long long>(count("datagrams")),
-              static_cast<unsigned long long>(records), sent.at("seconds"),
-              static_cast<unsigned long long>(published),
-              static_cast<unsigned long long>(counters.lost),
-              static_cast<unsigned long long>(counters.duplicated),
-              static_cast<unsigned long long>(counters.reordered),
-              static_cast<unsigned long long>(counters.malformed),
-              static_cast<unsigned long long>(counters.sensor_errors));
+  EXPECT_EQ(published, records - count("dropped") - count("reordered") - count("status_errors"));
+  std::printf(
+      "sent %llu datagrams (%llu records) in %.2f s; published %llu; lost %llu, "
+      "duplicated %llu, reordered %llu, malformed %llu, sensor errors %llu\n",
+      static_cast<unsigned long long>(count("datagrams")), static_cast<unsigned long long>(records),
+      sent.at("seconds"), static_cast<unsigned long long>(published),
+      static_cast<unsigned long long>(counters.lost),
+      static_cast<unsigned long long>(counters.duplicated),
+      static_cast<unsigned long long>(counters.reordered),
+      static_cast<unsigned long long>(counters.malformed),
+      static_cast<unsigned long long>(counters.sensor_errors));
 }
 
 }  // namespace

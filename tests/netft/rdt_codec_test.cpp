@@ -34,9 +34,9 @@ TEST(RdtCodec, RequestRoundTripsAndRejectsWrongHeaderOrSize) {
 
 TEST(RdtCodec, RecordDecodesBigEndianFieldsAndNegativeCounts) {
   // rdt 1, ft 0x01000000, status 0x80000000, Fx -1, Fy 2, Fz INT32_MIN, Tx INT32_MAX, Ty 0, Tz -2
-  const std::vector<std::uint8_t> bytes{
-      0, 0, 0, 1, 1, 0, 0, 0, 0x80, 0, 0, 0, 0xff, 0xff, 0xff, 0xff, 0, 0, 0, 2, 0x80, 0, 0, 0,
-      0x7f, 0xff, 0xff, 0xff, 0, 0, 0, 0, 0xff, 0xff, 0xff, 0xfe};
+  const std::vector<std::uint8_t> bytes{0,    0,    0,    1,    1, 0, 0, 0, 0x80, 0,    0,    0,
+                                        0xff, 0xff, 0xff, 0xff, 0, 0, 0, 2, 0x80, 0,    0,    0,
+                                        0x7f, 0xff, 0xff, 0xff, 0, 0, 0, 0, 0xff, 0xff, 0xff, 0xfe};
   ASSERT_EQ(bytes.size(), kRecordSize);
   const auto record = decode_record(bytes.data(), bytes.size());
   ASSERT_TRUE(record);
@@ -45,11 +45,11 @@ TEST(RdtCodec, RecordDecodesBigEndianFieldsAndNegativeCounts) {
   EXPECT_EQ(record->status, 0x80000000u);
   const std::array<std::int32_t, 6> counts{-1, 2, INT32_MIN, INT32_MAX, 0, -2};
   EXPECT_EQ(record->counts, counts);
-  EXPECT_EQ(encode_record(*record), (std::array<std::uint8_t, 36>{
-                                        0,    0,    0,    1,    1,    0,    0,    0,    0x80,
-                                        0,    0,    0,    0xff, 0xff, 0xff, 0xff, 0,    0,
-                                        0,    2,    0x80, 0,    0,    0,    0x7f, 0xff, 0xff,
-                                        0xff, 0,    0,    0,    0,    0xff, 0xff, 0xff, 0xfe}));
+  EXPECT_EQ(
+      encode_record(*record),
+      (std::array<std::uint8_t, 36>{0,    0,    0,    1,    1, 0, 0, 0, 0x80, 0,    0,    0,
+                                    0xff, 0xff, 0xff, 0xff, 0, 0, 0, 2, 0x80, 0,    0,    0,
+                                    0x7f, 0xff, 0xff, 0xff, 0, 0, 0, 0, 0xff, 0xff, 0xff, 0xfe}));
 }
 
 TEST(RdtCodec, RecordOfAnyOtherSizeIsRejectedWithTheSize) {

@@ -20,15 +20,14 @@ std::uint16_t get_u16(const std::uint8_t* in) {
 }
 
 std::uint32_t get_u32(const std::uint8_t* in) {
-  return (std::uint32_t{in[0]} << 24) | (std::uint32_t{in[1]} << 16) |
-         (std::uint32_t{in[2]} << 8) | std::uint32_t{in[3]};
+  return (std::uint32_t{in[0]} << 24) | (std::uint32_t{in[1]} << 16) | (std::uint32_t{in[2]} << 8) |
+         std::uint32_t{in[3]};
 }
 
 // Two's complement by value, not by reinterpretation, so it is defined for every bit pattern.
 std::int32_t get_i32(const std::uint8_t* in) {
   const std::uint32_t u = get_u32(in);
-  return u <= 0x7fffffffu ? static_cast<std::int32_t>(u)
-                          : -static_cast<std::int32_t>(~u) - 1;
+  return u <= 0x7fffffffu ? static_cast<std::int32_t>(u) : -static_cast<std::int32_t>(~u) - 1;
 }
 
 void fail(std::string* why, std::string reason) {

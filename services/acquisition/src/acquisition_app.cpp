@@ -61,7 +61,8 @@ std::unique_ptr<SampleSource> make_live_source(const AcquisitionOptions& options
     if (spec.kind == LiveInputSpec::Kind::kNetft) {
       if (!netft_index) netft_index = inputs.size();
       inputs.push_back(std::make_unique<NetftInput>(spec.netft, live.policy, start));
-      if (default_id.empty()) default_id = "netft-" + parse_host_port(spec.netft.address, 49152).host;
+      if (default_id.empty())
+        default_id = "netft-" + parse_host_port(spec.netft.address, 49152).host;
     } else {
 #ifndef GRINDID_HAS_LINE_DECODER
       throw std::invalid_argument("stream inputs need io::ContactLineDecoder (not in this build)");
@@ -73,12 +74,16 @@ std::unique_ptr<SampleSource> make_live_source(const AcquisitionOptions& options
     }
   }
   const bool several = inputs.size() > 1;
-  const std::string kind = several ? "live" : live.inputs.front().kind == LiveInputSpec::Kind::kNetft ? "netft" : "stream";
+  const std::string kind = several                                                   ? "live"
+                           : live.inputs.front().kind == LiveInputSpec::Kind::kNetft ? "netft"
+                                                                                     : "stream";
   const std::size_t primary = netft_index.value_or(0);
   if (several) {
-    spdlog::info("{} inputs aligned on {}'s clock; the others' latest values, stale after {} s ({})",
-                 inputs.size(), inputs[primary]->name(), live.aligner.max_staleness_s,
-                 live.aligner.on_stale == AlignerConfig::OnStale::kHoldBack ? "held back" : "published force-only");
+    spdlog::info(
+        "{} inputs aligned on {}'s clock; the others' latest values, stale after {} s ({})",
+        inputs.size(), inputs[primary]->name(), live.aligner.max_staleness_s,
+        live.aligner.on_stale == AlignerConfig::OnStale::kHoldBack ? "held back"
+                                                                   : "published force-only");
   }
   return std::make_unique<LiveSource>(std::move(inputs), primary, live.aligner, kind, default_id,
                                       std::move(stop_requested));

@@ -32,7 +32,7 @@ class AcquisitionApp {
 };
 
 // The source named by options.source; live sources poll stop_requested while they wait.
-std::unique_ptr<SampleSource> make_source(const AcquisitionOptions& options,
-                                          std::function<bool()> stop_requested = [] { return false; });
+std::unique_ptr<SampleSource> make_source(
+    const AcquisitionOptions& options, std::function<bool()> stop_requested = [] { return false; });
 
 }  // namespace grindid::acquisition

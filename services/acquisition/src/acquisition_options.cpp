@@ -81,13 +81,17 @@ void apply_live_command_line(const CommandLine& line, AcquisitionOptions& option
 void check_live_inputs(const AcquisitionOptions& options) {
   const auto& live = options.live;
   if (options.source == "netft" && !has_input(live, LiveInputSpec::Kind::kNetft)) {
-    throw std::invalid_argument("--source netft needs --netft-address HOST[:PORT] (or a live.inputs entry of kind netft)");
+    throw std::invalid_argument(
+        "--source netft needs --netft-address HOST[:PORT] (or a live.inputs entry of kind netft)");
   }
   if (options.source == "stream" && !has_input(live, LiveInputSpec::Kind::kStream)) {
-    throw std::invalid_argument("--source stream needs --input - or --listen tcp://HOST:PORT|udp://HOST:PORT (or a live.inputs entry of kind stream)");
+    throw std::invalid_argument(
+        "--source stream needs --input - or --listen tcp://HOST:PORT|udp://HOST:PORT (or a "
+        "live.inputs entry of kind stream)");
   }
   if (options.source == "live" && live.inputs.empty()) {
-    throw std::invalid_argument("--source live needs live.inputs in the config (or --netft-address / --listen)");
+    throw std::invalid_argument(
+        "--source live needs live.inputs in the config (or --netft-address / --listen)");
   }
 }
 
@@ -122,6 +126,27 @@ void add_command_line(CLI::App& cli, CommandLine& line) {
   cli.add_option("--wait-timeout", line.wait_timeout_s,
                  "seconds to wait for --wait-readers before giving up")
       ->check(CLI::PositiveNumber);
+}
+
+std::string live_help_footer() {
+  return R"(Live sources (a live source runs until Ctrl-C / SIGTERM, then publishes FINISHED):
+  --source netft --netft-address HOST[:PORT]
+      ATI Net F/T raw data transfer over UDP (port default 49152): asks the sensor to stream,
+      publishes each in-order record's normal force (penetration and velocity NaN without a
+      motion input), sends "stop" on exit. Config live.inputs[] kind: netft: counts_per_force,
+      counts_per_torque (default 1000000), normal_axis (x y z -x -y -z, default z),
+      force_offset_n (default 0: the force exactly as sent), clock (sensor|arrival).
+  --source stream --input - | --listen tcp://HOST:PORT | --listen udp://HOST:PORT
+      CSV lines (header first) with the input: column mapping, from standard input, one TCP
+      peer at a time, or datagrams of whole lines. Port 0 picks a free port (logged).
+  --netft-address ... --listen ...
+      Both: force from the sensor, motion from the feed, on the sensor's clock; the feed's
+      latest line is used while it is younger than live.max_staleness_s (default 0.05 s), else
+      the sample is stale: published force-only (live.on_stale: force_only) or held back (hold).
+  Bad input (wrong-size datagram, NaN, time going backwards, sequence gaps, duplicates, late
+  datagrams, sensor status errors, silence, a vanished TCP peer) is counted in
+  rt/grindid/source_status, logged at a limited rate, never published; live.on_bad_input,
+  on_silence, on_disconnect choose skip/wait or stop. See configs/acquisition.yaml.)";
 }
 
 AcquisitionOptions load_options(const CommandLine& line) {

@@ -30,6 +30,8 @@ struct CommandLine {
 };
 
 void add_command_line(CLI::App& cli, CommandLine& line);
+// The end of --help: live sources, their config keys and the alignment rule in brief.
+std::string live_help_footer();
 
 struct AcquisitionOptions {
   int domain_id = 0;

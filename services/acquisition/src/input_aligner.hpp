@@ -9,7 +9,8 @@
 //     the sample is stale (counted) and, by on_stale, either published force-only (motion NaN;
 //     estimators reject it as non-finite, the logger stores NULL) or held back (not published).
 //   - in_contact: the primary's own decision (a stream's in_contact column or contact rule; for
-//     netft F > contact_min_force_n), and with a secondary's motion also x > contact_min_penetration_m.
+//     netft F > contact_min_force_n), and with a secondary's motion also x >
+//     contact_min_penetration_m.
 //   - Last guard before publication: a sample whose time or force is not finite, or whose time
 //     does not increase, is never published (counted malformed / time_backwards).
 #pragma once

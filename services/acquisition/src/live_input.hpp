@@ -33,10 +33,10 @@ struct InputRecord {
 
 // How an input reacts to trouble; one policy for every input of a source.
 struct InputPolicy {
-  bool stop_on_bad_input = false;     // on_bad_input: stop (else skip)
-  double silence_timeout_s = 1.0;     // no data for this long counts a silence
-  bool stop_on_silence = false;       // on_silence: stop (else keep waiting)
-  bool stop_on_disconnect = true;     // on_disconnect: stop (else accept the next peer)
+  bool stop_on_bad_input = false;  // on_bad_input: stop (else skip)
+  double silence_timeout_s = 1.0;  // no data for this long counts a silence
+  bool stop_on_silence = false;    // on_silence: stop (else keep waiting)
+  bool stop_on_disconnect = true;  // on_disconnect: stop (else accept the next peer)
 };
 
 class LiveInput {
@@ -83,8 +83,7 @@ class LiveInput {
 
 // Wall-clock now as UTC seconds since 1970.
 inline double utc_now_s() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
 }
 
 }  // namespace grindid::acquisition

@@ -4,7 +4,8 @@ namespace grindid::acquisition {
 namespace {
 
 template <class Choice>
-Choice choose(const config::MappingReader& node, const std::string& key, const std::string& fallback,
+Choice choose(const config::MappingReader& node, const std::string& key,
+              const std::string& fallback,
               const std::vector<std::pair<std::string, Choice>>& choices) {
   const auto value = node.optional<std::string>(key, fallback);
   std::string names;
@@ -22,13 +23,14 @@ NetftConfig parse_netft(const config::MappingReader& node) {
   c.counts_per_torque = node.optional_positive<double>("counts_per_torque", c.counts_per_torque);
   const auto axis = node.optional<std::string>("normal_axis", "z");
   const auto parsed = parse_axis(axis);
-  if (!parsed) node.fail("normal_axis", "unknown axis '" + axis + "' (expected x, y, z, -x, -y or -z)");
+  if (!parsed)
+    node.fail("normal_axis", "unknown axis '" + axis + "' (expected x, y, z, -x, -y or -z)");
   c.normal_axis = parsed->first;
   c.normal_sign = parsed->second;
   c.force_offset_n = node.optional<double>("force_offset_n", c.force_offset_n);
-  c.clock = choose<NetftConfig::Clock>(node, "clock", "sensor",
-                                       {{"sensor", NetftConfig::Clock::kSensor},
-                                        {"arrival", NetftConfig::Clock::kArrival}});
+  c.clock = choose<NetftConfig::Clock>(
+      node, "clock", "sensor",
+      {{"sensor", NetftConfig::Clock::kSensor}, {"arrival", NetftConfig::Clock::kArrival}});
   c.ft_rate_hz = node.optional_positive<double>("ft_rate_hz", c.ft_rate_hz);
   c.contact_min_force_n = node.optional<double>("contact_min_force_n", c.contact_min_force_n);
   return c;
@@ -55,7 +57,8 @@ LiveOptions parse_live_options(const config::MappingReader& node) {
     for (const auto& entry : node.sequence("inputs")) {
       LiveInputSpec spec;
       spec.kind = choose<LiveInputSpec::Kind>(
-          entry, "kind", "", {{"netft", LiveInputSpec::Kind::kNetft}, {"stream", LiveInputSpec::Kind::kStream}});
+          entry, "kind", "",
+          {{"netft", LiveInputSpec::Kind::kNetft}, {"stream", LiveInputSpec::Kind::kStream}});
       if (spec.kind == LiveInputSpec::Kind::kNetft) {
         spec.netft = parse_netft(entry);
       } else {
@@ -64,14 +67,18 @@ LiveOptions parse_live_options(const config::MappingReader& node) {
       o.inputs.push_back(spec);
     }
   }
-  o.aligner.max_staleness_s = node.optional_positive<double>("max_staleness_s", o.aligner.max_staleness_s);
-  o.aligner.on_stale = choose<AlignerConfig::OnStale>(
-      node, "on_stale", "force_only",
-      {{"force_only", AlignerConfig::OnStale::kPublishForceOnly}, {"hold", AlignerConfig::OnStale::kHoldBack}});
-  o.policy.stop_on_bad_input = choose<bool>(node, "on_bad_input", "skip", {{"skip", false}, {"stop", true}});
+  o.aligner.max_staleness_s =
+      node.optional_positive<double>("max_staleness_s", o.aligner.max_staleness_s);
+  o.aligner.on_stale =
+      choose<AlignerConfig::OnStale>(node, "on_stale", "force_only",
+                                     {{"force_only", AlignerConfig::OnStale::kPublishForceOnly},
+                                      {"hold", AlignerConfig::OnStale::kHoldBack}});
+  o.policy.stop_on_bad_input =
+      choose<bool>(node, "on_bad_input", "skip", {{"skip", false}, {"stop", true}});
   o.policy.silence_timeout_s =
       node.optional_positive<double>("silence_timeout_s", o.policy.silence_timeout_s);
-  o.policy.stop_on_silence = choose<bool>(node, "on_silence", "wait", {{"wait", false}, {"stop", true}});
+  o.policy.stop_on_silence =
+      choose<bool>(node, "on_silence", "wait", {{"wait", false}, {"stop", true}});
   o.policy.stop_on_disconnect =
       choose<bool>(node, "on_disconnect", "stop", {{"stop", true}, {"wait", false}});
   return o;

@@ -28,8 +28,8 @@ NetftInput::NetftInput(NetftConfig config, InputPolicy policy, LiveClock::time_p
   const auto where = parse_host_port(config_.address, netft::kDefaultPort);
   name_ = "netft " + where.text();
   socket_ = connect_udp(where, config_.receive_buffer_bytes);
-  spdlog::info("{}: RDT over UDP ({} counts/N, {} counts/N*m, normal {}{}, {} clock)",
-               name_, config_.counts_per_force, config_.counts_per_torque,
+  spdlog::info("{}: RDT over UDP ({} counts/N, {} counts/N*m, normal {}{}, {} clock)", name_,
+               config_.counts_per_force, config_.counts_per_torque,
                config_.normal_sign < 0 ? "-" : "", "xyz"[config_.normal_axis],
                config_.clock == NetftConfig::Clock::kSensor ? "sensor" : "arrival");
 }
@@ -48,9 +48,8 @@ void NetftInput::start(LiveClock::time_point now) {
 }
 
 void NetftInput::send_request(bool start) {
-  const auto request = netft::encode_request(start ? netft::RdtCommand::kStartHighSpeedStreaming
-                                                   : netft::RdtCommand::kStopStreaming,
-                                             0);
+  const auto request = netft::encode_request(
+      start ? netft::RdtCommand::kStartHighSpeedStreaming : netft::RdtCommand::kStopStreaming, 0);
   if (::send(socket_.get(), request.data(), request.size(), MSG_DONTWAIT) < 0) {
     log_.warn("send", name_ + ": sending the " + (start ? "start" : "stop") +
                           " request failed: " + system_error_text(errno));
@@ -84,7 +83,8 @@ double NetftInput::sensor_time_s(std::uint32_t ft_sequence, LiveClock::time_poin
     // First record, or the first after a silence: continue from the arrival time, never behind
     // what was already published.
     const double arrival = seconds_since(start_, now);
-    ft_offset_s_ = last_time_s_ < 0.0 ? 0.0 : std::max(arrival, last_time_s_ + 1.0 / config_.ft_rate_hz);
+    ft_offset_s_ =
+        last_time_s_ < 0.0 ? 0.0 : std::max(arrival, last_time_s_ + 1.0 / config_.ft_rate_hz);
     ft_base_ = ft_sequence;
     last_ft_ = ft_sequence;
     return ft_offset_s_;
@@ -157,7 +157,8 @@ void NetftInput::handle_datagram(const std::uint8_t* data, std::size_t size,
   out.time_s = time_s;
   out.utc_s = utc_now_s();  // RDT carries no absolute time: the arrival's
   out.arrival = now;
-  const auto wrench = netft::to_wrench(*record, config_.counts_per_force, config_.counts_per_torque);
+  const auto wrench =
+      netft::to_wrench(*record, config_.counts_per_force, config_.counts_per_torque);
   const double raw = wrench.force[static_cast<std::size_t>(config_.normal_axis)];
   out.force_n = config_.normal_sign < 0 ? -raw : raw;
   if (config_.force_offset_n != 0.0) out.force_n -= config_.force_offset_n;
@@ -171,8 +172,8 @@ void NetftInput::on_tick(LiveClock::time_point now) {
   if (!silence_.silent()) return;
   if (began) {
     ++counters_.silences;
-    const std::string message = "no record for " + std::to_string(silence_.silent_for_s(now)) +
-                                " s (silence_timeout_s)";
+    const std::string message =
+        "no record for " + std::to_string(silence_.silent_for_s(now)) + " s (silence_timeout_s)";
     if (policy_.stop_on_silence) {
       spdlog::error("{}: {}; stopping (on_silence: stop)", name_, message);
       end(name_ + ": " + message + " (on_silence: stop)");

@@ -21,11 +21,11 @@ struct NetftConfig {
   std::string address;  // HOST[:PORT], port default 49152
   double counts_per_force = 1.0e6;
   double counts_per_torque = 1.0e6;
-  int normal_axis = 2;       // 0 x, 1 y, 2 z
-  double normal_sign = 1.0;  // -1 for "-z": compression reads negative on the sensor
+  int normal_axis = 2;          // 0 x, 1 y, 2 z
+  double normal_sign = 1.0;     // -1 for "-z": compression reads negative on the sensor
   double force_offset_n = 0.0;  // subtracted (a fixed tare); 0: the force exactly as sent
   enum class Clock { kSensor, kArrival } clock = Clock::kSensor;
-  double ft_rate_hz = 7000.0;  // the sensor's internal rate: ft_sequence counts these samples
+  double ft_rate_hz = 7000.0;        // the sensor's internal rate: ft_sequence counts these samples
   double contact_min_force_n = 0.5;  // in_contact = F > this
   int receive_buffer_bytes = 4 << 20;
 };

@@ -21,7 +21,9 @@ std::string HostPort::text() const {
   return (v6 ? "[" + host + "]" : host) + ":" + std::to_string(port);
 }
 
-HostPort parse_host_port(const std::string& text, std::uint16_t default_port) {
+namespace {
+
+HostPort parse_address(const std::string& text, std::uint16_t default_port, bool any_port) {
   HostPort out;
   std::string port_text;
   if (!text.empty() && text.front() == '[') {
@@ -53,11 +55,23 @@ HostPort parse_host_port(const std::string& text, std::uint16_t default_port) {
   } catch (const std::exception&) {
     used = 0;
   }
-  if (used != port_text.size() || port == 0 || port > 65535) {
-    throw std::invalid_argument("'" + text + "': port '" + port_text + "' is not 1..65535");
+  const unsigned long lowest = any_port ? 0 : 1;
+  if (used != port_text.size() || port < lowest || port > 65535) {
+    throw std::invalid_argument("'" + text + "': port '" + port_text + "' is not " +
+                                std::to_string(lowest) + "..65535");
   }
   out.port = static_cast<std::uint16_t>(port);
   return out;
+}
+
+}  // namespace
+
+HostPort parse_host_port(const std::string& text, std::uint16_t default_port) {
+  return parse_address(text, default_port, false);
+}
+
+HostPort parse_listen_address(const std::string& text) {
+  return parse_address(text, 0, true);
 }
 
 std::string system_error_text(int error_number) {

@@ -45,6 +45,8 @@ struct HostPort {
 // "HOST", "HOST:PORT", "[V6]:PORT"; default_port when no port is given (0: a port is required).
 // Throws std::invalid_argument naming what is wrong.
 HostPort parse_host_port(const std::string& text, std::uint16_t default_port = 0);
+// An address to bind: "HOST:PORT" where PORT 0 lets the system pick a free port (bound_port).
+HostPort parse_listen_address(const std::string& text);
 
 // A resolved socket address.
 struct SocketAddress {

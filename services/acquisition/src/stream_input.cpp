@@ -20,21 +20,24 @@ constexpr std::size_t kMaxLineBytes = 64 * 1024;
 
 StreamInput::StreamInput(StreamConfig config, const config::InputMapping& mapping,
                          InputPolicy policy, LiveClock::time_point start)
-    : config_(std::move(config)), mapping_(mapping), policy_(policy), silence_(policy.silence_timeout_s, start) {
+    : config_(std::move(config)),
+      mapping_(mapping),
+      policy_(policy),
+      silence_(policy.silence_timeout_s, start) {
   const std::string& e = config_.endpoint;
   if (e == "-") {
     kind_ = Kind::kStdin;
     name_ = "stream stdin";
-    set_non_blocking(STDIN_FILENO);
+    set_non_blocking(config_.stdin_fd);
     has_data_source_ = true;
   } else if (e.rfind("tcp://", 0) == 0) {
     kind_ = Kind::kTcp;
-    listener_ = listen_tcp(parse_host_port(e.substr(6)));
+    listener_ = listen_tcp(parse_listen_address(e.substr(6)));
     set_non_blocking(listener_.get());
     port_ = bound_port(listener_.get());
   } else if (e.rfind("udp://", 0) == 0) {
     kind_ = Kind::kUdp;
-    socket_ = bind_udp(parse_host_port(e.substr(6)), 4 << 20);
+    socket_ = bind_udp(parse_listen_address(e.substr(6)), 4 << 20);
     set_non_blocking(socket_.get());
     port_ = bound_port(socket_.get());
     has_data_source_ = true;
@@ -43,7 +46,7 @@ StreamInput::StreamInput(StreamConfig config, const config::InputMapping& mappin
                                 "': expected '-' (stdin), tcp://HOST:PORT or udp://HOST:PORT");
   }
   if (kind_ != Kind::kStdin) {
-    name_ = "stream " + e.substr(0, 6) + parse_host_port(e.substr(6)).host + ":" +
+    name_ = "stream " + e.substr(0, 6) + parse_listen_address(e.substr(6)).host + ":" +
             std::to_string(port_);
   }
   new_decoder();
@@ -53,7 +56,8 @@ StreamInput::StreamInput(StreamConfig config, const config::InputMapping& mappin
 
 void StreamInput::new_decoder() {
   decoder_ = std::make_unique<io::ContactLineDecoder>(
-      mapping_, name_, [this](const std::string& reason) { log_.warn("malformed", "skipped " + reason); });
+      mapping_, name_,
+      [this](const std::string& reason) { log_.warn("malformed", "skipped " + reason); });
   skipped_before_ = 0;
   pending_.clear();
 }
@@ -61,7 +65,7 @@ void StreamInput::new_decoder() {
 std::vector<int> StreamInput::descriptors() const {
   switch (kind_) {
     case Kind::kStdin:
-      return {STDIN_FILENO};
+      return {config_.stdin_fd};
     case Kind::kUdp:
       return {socket_.get()};
     case Kind::kTcp:
@@ -132,8 +136,8 @@ void StreamInput::peer_gone(const std::string& why, LiveClock::time_point now) {
     spdlog::warn("{}: peer disconnected ({}); ending the stream (on_disconnect: stop)", name_, why);
     end();
   } else {
-    log_.warn("disconnect",
-              name_ + ": peer disconnected (" + why + "); waiting for the next one (on_disconnect: wait)");
+    log_.warn("disconnect", name_ + ": peer disconnected (" + why +
+                                "); waiting for the next one (on_disconnect: wait)");
   }
 }
 
@@ -169,8 +173,8 @@ void StreamInput::feed(const char* data, std::size_t size, LiveClock::time_point
   pending_.append(data + begin, size - begin);
   if (pending_.size() > kMaxLineBytes) {
     ++counters_.malformed;
-    log_.warn("malformed", name_ + ": a line longer than " + std::to_string(kMaxLineBytes) +
-                               " bytes dropped");
+    log_.warn("malformed",
+              name_ + ": a line longer than " + std::to_string(kMaxLineBytes) + " bytes dropped");
     pending_.clear();
   }
 }

@@ -17,6 +17,7 @@ namespace grindid::acquisition {
 
 struct StreamConfig {
   std::string endpoint;  // "-", tcp://HOST:PORT or udp://HOST:PORT
+  int stdin_fd = 0;      // what "-" reads: standard input (a test gives its pipe)
 };
 
 class StreamInput : public LiveInput {

@@ -1,36 +1,17 @@
-// A fresh scratch folder per test (mkdtemp), removed afterwards.
+// Reading what the stand-in Net F/T sensor writes: its port file and its summary (key=value
+// lines). Both appear complete (written, then renamed), so a file that exists is whole.
 #pragma once
 
 #include <chrono>
-#include <cstdlib>
-#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
-#include <stdexcept>
 #include <string>
 #include <thread>
 
 namespace grindid::test {
 
-class TempDir {
- public:
-  TempDir() {
-    std::string pattern = (std::filesystem::temp_directory_path() / "grindid-acq-XXXXXX").string();
-    if (!::mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed");
-    path_ = pattern;
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path_, ignored);
-  }
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  std::filesystem::path path_;
-};
-
-// Waits until path exists (written complete by rename); its text, or "" on timeout.
+// Waits until path exists; its text, or "" on timeout.
 inline std::string wait_for_file(const std::string& path, std::chrono::milliseconds timeout) {
   const auto until = std::chrono::steady_clock::now() + timeout;
   while (std::chrono::steady_clock::now() < until) {
