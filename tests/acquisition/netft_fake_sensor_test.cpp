@@ -97,3 +97,40 @@ TEST(NetftFakeSensor, SevenKilohertzForTenSecondsWithFaultsBalancesAndPublishesE
 
 }  // namespace
 }  // namespace grindid::acquisition
+
+namespace grindid::acquisition {
+namespace {
+
+using namespace std::chrono_literals;
+
+TEST(NetftFakeSensor, UnderOnBadInputStopTheFirstFaultEndsTheStreamWithItsReason) {
+  test::ScratchDir dir("netft-stop");
+  test::ChildProcess sensor(
+      {GRINDID_FAKE_NETFT, "--port-file", dir.file("port"), "--summary", dir.file("summary"),
+       "--rate", "2000", "--count", "1000", "--inject-every", "100", "--linger", "1"},
+      dir.file("sensor.log"));
+  const std::string port = test::wait_for_file(dir.file("port"), 5s);
+  ASSERT_FALSE(port.empty()) << sensor.output();
+  NetftConfig config;
+  config.address = "127.0.0.1:" + std::to_string(std::stoi(port));
+  InputPolicy policy;
+  policy.stop_on_bad_input = true;
+  const auto deadline = std::chrono::steady_clock::now() + 20s;
+  std::vector<std::unique_ptr<LiveInput>> inputs;
+  inputs.push_back(std::make_unique<NetftInput>(config, policy, LiveClock::now()));
+  LiveSource source(std::move(inputs), 0, AlignerConfig{}, "netft", "netft-test",
+                    [&] { return std::chrono::steady_clock::now() > deadline; });
+  source.start();
+  std::uint64_t published = 0;
+  while (source.next()) ++published;
+  // The first fault is the record dropped at k = 20 (inject-every 100 / 5): records 0..19 came.
+  EXPECT_EQ(published, 20u);
+  EXPECT_NE(source.failure().find("lost before rdt_sequence 22"), std::string::npos)
+      << source.failure();
+  EXPECT_NE(source.failure().find("on_bad_input: stop"), std::string::npos) << source.failure();
+  EXPECT_EQ(source.counters().lost, 1u);
+  EXPECT_TRUE(sensor.wait_for_exit(10s));
+}
+
+}  // namespace
+}  // namespace grindid::acquisition

@@ -137,6 +137,23 @@ TEST(StreamInput, LinesThroughAPipeGiveTheFileRecordsAndCountTheMalformedRow) {
   EXPECT_EQ(run.counters.received, 2001u);  // header + rows
 }
 
+TEST(StreamInput, UnderOnBadInputStopAMalformedRowEndsTheStreamWithItsReason) {
+  const std::string text = csv_lines(100, 40);
+  int fds[2];
+  ASSERT_EQ(::pipe(fds), 0);
+  write_all(fds[1], text);  // fits the pipe's buffer
+  ::close(fds[1]);
+  InputPolicy policy;
+  policy.stop_on_bad_input = true;
+  auto input = std::make_unique<StreamInput>(
+      StreamConfig{"-", fds[0]}, config::simulator_input_mapping(), policy, LiveClock::now());
+  const auto run = run_source(std::move(input), 1000000, 20s);
+  ::close(fds[0]);
+  EXPECT_EQ(run.samples.size(), 40u);  // rows before the bad one; nothing after it
+  EXPECT_NE(run.failure.find("on_bad_input: stop"), std::string::npos) << run.failure;
+  EXPECT_EQ(run.counters.malformed, 1u);
+}
+
 TEST(StreamInput, LinesOverTcpEndWithThePeerUnderOnDisconnectStop) {
   const std::string text = csv_lines(3000, 10);
   auto input = std::make_unique<StreamInput>(StreamConfig{"tcp://127.0.0.1:0"},
