@@ -1,7 +1,8 @@
 # Live sources of grindid-acquisition (netft, stream, alignment, bad input).
 # DDS domain ids of this suite: 100-109.
 #   100 NetftBar.StandInSensorThroughAcquisitionIntoTheLogger
-#   101-109 free
+#   101-108 free
+#   109 tests/bench/netft_rate.sh (a benchmark run by hand, default -d)
 if(NOT TARGET grindid_acquisition_service)
   return()
 endif()
