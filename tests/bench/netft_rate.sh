@@ -5,19 +5,22 @@
 # lossless when the acquisition saw no gap, duplicate or reordering and the database holds every
 # record. A benchmark, run by hand (not a test): its result depends on the machine and its load.
 #
-#   tests/bench/netft_rate.sh [-b BUILD_DIR] [-s SECONDS] [-d DOMAIN] [RATE_HZ ...]
+#   tests/bench/netft_rate.sh [-b BUILD_DIR] [-s SECONDS] [-d DOMAIN] [-k] [RATE_HZ ...]
+#   (-k keeps the scratch folder with every process's log)
 #   e.g. tests/bench/netft_rate.sh -b build -s 5 1000 7000 14000 28000
 set -euo pipefail
 
 build=build
 seconds=5
 domain=109
-while getopts "b:s:d:" option; do
+keep=0
+while getopts "b:s:d:k" option; do
   case $option in
     b) build=$OPTARG ;;
     s) seconds=$OPTARG ;;
     d) domain=$OPTARG ;;
-    *) sed -n '2,9p' "$0"; exit 2 ;;
+    k) keep=1 ;;
+    *) sed -n '2,10p' "$0"; exit 2 ;;
   esac
 done
 shift $((OPTIND - 1))
@@ -34,7 +37,7 @@ pids=()
 cleanup() {
   for pid in "${pids[@]}"; do kill "$pid" 2> /dev/null || true; done
   wait 2> /dev/null || true
-  rm -rf "$scratch"
+  if [ $keep = 1 ]; then echo "logs kept in $scratch" >&2; else rm -rf "$scratch"; fi
 }
 trap cleanup EXIT
 
@@ -53,7 +56,7 @@ settle() {
 count_of() { grep -o "$2 [0-9]*" "$1" | tail -1 | grep -o '[0-9]*$' || echo "?"; }
 summary_value() { sed -n "s/^$2=//p" "$1"; }
 
-printf "%8s %9s %9s %9s %6s %6s %6s %9s  %s\n" rate_hz sent received stored lost dup reord cpu_acq verdict
+printf "%8s %9s %9s %9s %6s %6s %6s %9s  %s\n" rate_hz sent received stored lost dup reord cpu_s verdict
 best=0
 for rate in "${rates[@]}"; do
   run=$scratch/$rate
@@ -73,8 +76,10 @@ for rate in "${rates[@]}"; do
   pids+=($acquisition)
   for _ in $(seq 1200); do [ -f "$run/summary" ] && break; sleep 0.05; done
   settle "$run/rate.db"
-  cpu=$(ps -o times= -p "$acquisition" | tr -d ' ')
-  kill -TERM "$acquisition"; wait "$acquisition" || true
+  cpu=$(ps -o times= -p "$acquisition" | tr -d ' ' || true)
+  kill -TERM "$acquisition" 2> /dev/null || echo "rate $rate: the acquisition had already exited:" \
+    "$(tail -3 "$run/acquisition.log")" >&2
+  wait "$acquisition" || true
   wait "$sensor" || true
   kill -TERM "$logger"; wait "$logger" || true
   pids=()
