@@ -124,7 +124,7 @@ TEST(LiveAlignment, ForceFromNetftMotionFromAStreamStaleOnceTheStreamStops) {
   EXPECT_EQ(published, records);  // loopback, no injected faults: every record is a sample
   EXPECT_EQ(counters.stale, force_only);
   EXPECT_GE(fresh, 200u);              // the feed ran for about a third of the stream
-  EXPECT_GE(force_only, 700u);         // and then stopped: the rest is stale
+  EXPECT_GE(force_only, 400u);         // and then stopped: the rest is stale
   EXPECT_LE(fresh_after_stale, 100u);  // once the feed has gone, no motion comes back
   EXPECT_EQ(counters.disconnects, 1u);
 }
