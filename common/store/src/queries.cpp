@@ -1,5 +1,7 @@
 #include "grindid/store/queries.hpp"
 
+#include "grindid/store/schema.hpp"
+
 namespace grindid::store {
 namespace {
 
@@ -108,10 +110,13 @@ std::optional<RunRow> find_run(Database& db, std::int64_t run_id) {
 
 std::vector<SampleRow> read_samples(Database& db, const RowFilter& filter) {
   const auto where = where_for(filter, false);
+  // A file written before samples.utc_s existed is read with that column as NULL (NaN).
+  const char* utc_column = table_has_column(db, "samples", "utc_s") ? "utc_s" : "NULL";
   auto statement = prepare_filtered(
       db,
-      "SELECT run_id, source_id, seq, stamp_s, penetration_m, velocity_mps, force_n, "
-      "power_setpoint_w, in_contact, utc_s FROM samples" +
+      std::string("SELECT run_id, source_id, seq, stamp_s, penetration_m, velocity_mps, force_n, "
+                  "power_setpoint_w, in_contact, ") +
+          utc_column + " FROM samples" +
           where.sql + " ORDER BY source_id, seq",
       filter);
   std::vector<SampleRow> rows;

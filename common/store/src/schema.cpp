@@ -42,6 +42,13 @@ void add_columns_of_later_versions(Database& db) {
 
 }  // namespace
 
+bool table_has_column(Database& db, const std::string& table, const std::string& column) {
+  for (const auto& name : table_columns(db, table)) {
+    if (name == column) return true;
+  }
+  return false;
+}
+
 const std::vector<std::pair<std::string, std::vector<std::string>>>& schema_columns() {
   static const std::vector<std::pair<std::string, std::vector<std::string>>> kColumns = {
       {"runs",

@@ -16,6 +16,9 @@ void create_schema(Database& db);
 // Throws StoreError unless every table exists with the expected columns.
 void check_schema(Database& db);
 
+// Whether `table` has `column` (a database of an older grindid may lack a later column).
+bool table_has_column(Database& db, const std::string& table, const std::string& column);
+
 // Column names of each table, in schema order (used by check_schema and the tests).
 const std::vector<std::pair<std::string, std::vector<std::string>>>& schema_columns();
 
