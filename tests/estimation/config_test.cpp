@@ -49,8 +49,8 @@ const std::vector<Case>& invalid_cases() {
       {"initial_stiffness_sd", [](EstimatorConfig& c) { c.initial_stiffness_sd = -1.0; }},
       {"initial_damping_sd", [](EstimatorConfig& c) { c.initial_damping_sd = 0.0; }},
       {"initial_exponent_sd", [](EstimatorConfig& c) { c.initial_exponent_sd = -0.1; }},
-      {"stiffness_process_sd", [](EstimatorConfig& c) { c.stiffness_process_sd = -1e-3; }},
-      {"damping_process_sd", [=](EstimatorConfig& c) { c.damping_process_sd = nan; }},
+      {"stiffness_process_rel", [](EstimatorConfig& c) { c.stiffness_process_rel = -1e-3; }},
+      {"damping_process_rel", [=](EstimatorConfig& c) { c.damping_process_rel = nan; }},
       {"exponent_process_sd", [](EstimatorConfig& c) { c.exponent_process_sd = -1e-6; }},
       {"force_noise_sd", [](EstimatorConfig& c) { c.force_noise_sd = 0.0; }},
       {"alpha", [](EstimatorConfig& c) { c.alpha = 0.0; }},
@@ -67,7 +67,9 @@ const std::vector<Case>& invalid_cases() {
       {"min_penetration_m", [](EstimatorConfig& c) { c.min_penetration_m = -1e-6; }},
       {"min_force_n", [=](EstimatorConfig& c) { c.min_force_n = nan; }},
       {"nis_gate", [=](EstimatorConfig& c) { c.nis_gate = nan; }},
-      {"max_consecutive_rejections", [](EstimatorConfig& c) { c.max_consecutive_rejections = -1; }},
+      {"huber_threshold", [=](EstimatorConfig& c) { c.huber_threshold = nan; }},
+      {"contact_reopen_rel", [](EstimatorConfig& c) { c.contact_reopen_rel = -0.1; }},
+      {"change_detection_samples", [](EstimatorConfig& c) { c.change_detection_samples = -1; }},
   };
   return cases;
 }

@@ -121,26 +121,45 @@ TEST_P(Robustness, TheSameOutlierIsFusedWhenTheGateIsDisabled) {
   EXPECT_NE(e.stiffness, before.stiffness);
 }
 
-TEST_P(Robustness, APersistentShiftIsAdmittedAfterTheConfiguredRunOfRejections) {
+TEST_P(Robustness, AnOutlierBurstNeitherMovesNorReopensTheFilter) {
+  // 50 samples (0.1 s) of +5 N: a loose connector, an impact. Then clean data again.
   const Estimate before = estimator_->current();
-  const int limit = config_.max_consecutive_rejections;
-  ASSERT_GT(limit, 0);
+  const auto reopened = estimator_->counters().reopened;
   std::size_t i = warmup_;
-  auto stiffer = [&] {
+  for (int k = 0; k < 50; ++k) {
     ContactMeasurement m = data_[i++];
-    m.force_n *= 1.2;  // the contact got 20 % stiffer
-    return m;
-  };
-  for (int k = 0; k < limit; ++k) {
-    EXPECT_EQ(estimator_->update(stiffer()).flags, static_cast<std::uint32_t>(kRejectedGate)) << k;
+    m.force_n += 5.0;
+    const Estimate e = estimator_->update(m);
+    EXPECT_FALSE(e.flags & kReopened) << k;
   }
-  const Estimate admitted = estimator_->update(stiffer());
-  EXPECT_TRUE(admitted.flags & kUpdated);
-  EXPECT_GT(admitted.stiffness, 1.05 * before.stiffness);
-  // From there on the filter follows: a quarter of a second later h is 20 % up.
+  Estimate after;
+  while (i < data_.size()) {
+    after = estimator_->update(data_[i++]);
+    EXPECT_FALSE(after.flags & kReopened);
+  }
+  EXPECT_EQ(estimator_->counters().reopened, reopened);
+  EXPECT_NEAR(after.stiffness / before.stiffness, 1.0, 1.0e-3);
+  EXPECT_NEAR(after.damping, before.damping, before.damping_sd);
+}
+
+TEST_P(Robustness, AGenuineStepOfStiffnessIsTrackedWithinHalfASecond) {
+  // The same contact, but h 10 % up from the end of the warm-up on (x unchanged).
+  std::vector<ContactMeasurement> stepped;
+  ContactSignal signal(3);
+  const double x0 = std::pow(20.0 / truth_.stiffness, 1.0 / truth_.exponent);
+  signal.contact_at(stepped, truth_, 3.0, x0);
+  Truth stiffer = truth_;
+  stiffer.stiffness *= 1.1;
+  signal.contact_at(stepped, stiffer, 1.0, x0);
+  ASSERT_EQ(stepped.size(), data_.size());
+  const auto reopened = estimator_->counters().reopened;
   Estimate e;
-  for (int k = 0; k < 128; ++k) e = estimator_->update(stiffer());
-  EXPECT_NEAR(e.stiffness / (1.2 * truth_.stiffness), 1.0, 0.01);
+  for (std::size_t i = warmup_; i < warmup_ + 256; ++i) e = estimator_->update(stepped[i]);
+  EXPECT_GT(estimator_->counters().reopened, reopened);
+  EXPECT_NEAR(e.stiffness / stiffer.stiffness, 1.0, 0.01);
+  // And stays there.
+  for (std::size_t i = warmup_ + 256; i < stepped.size(); ++i) e = estimator_->update(stepped[i]);
+  EXPECT_NEAR(e.stiffness / stiffer.stiffness, 1.0, 0.005);
 }
 
 TEST_P(Robustness, ANonPositiveDefiniteCovarianceIsRepairedAndReported) {

@@ -16,11 +16,16 @@ namespace {
 struct LinearKalmanFilter {
   Eigen::Vector2d x;
   Eigen::Matrix2d P;
-  Eigen::Matrix2d Q;
+  Eigen::Vector2d scale;  // h0, b0
+  Eigen::Vector2d q;      // relative walk per sample
   double R;
 
   void update(double xn, double velocity, double force) {
-    P += Q;
+    // The relative random walk of estimator.hpp, floored at 1 % of the initial scale.
+    for (int i = 0; i < 2; ++i) {
+      const double walk = q(i) * std::max(std::abs(x(i)), 0.01 * scale(i));
+      P(i, i) += walk * walk;
+    }
     const Eigen::Vector2d H(xn, xn * velocity);
     const double S = H.dot(P * H) + R;
     const Eigen::Vector2d K = P * H / S;
@@ -37,7 +42,13 @@ double relative(double a, double b, double scale) {
 void expect_matches_kf(double n, double alpha) {
   EstimatorConfig config = config_for("ukf", n);
   config.alpha = alpha;
-  config.nis_gate = 0.0;  // the reference has no gate
+  config.nis_gate = 0.0;  // the reference has no gate, no robust weights, no change detector
+  config.huber_threshold = 0.0;
+  config.change_detection_samples = 0;
+  config.contact_reopen_rel = 0.0;
+  // A faster walk than the default, so that the state-dependent process noise matters.
+  config.stiffness_process_rel = 1.0e-3;
+  config.damping_process_rel = 1.0e-3;
   auto estimator = make_estimator(config);
   auto& base = dynamic_cast<EstimatorBase&>(*estimator);
 
@@ -46,9 +57,8 @@ void expect_matches_kf(double n, double alpha) {
   kf.P = Eigen::Vector2d(config.initial_stiffness_sd * config.initial_stiffness_sd,
                          config.initial_damping_sd * config.initial_damping_sd)
              .asDiagonal();
-  kf.Q = Eigen::Vector2d(config.stiffness_process_sd * config.stiffness_process_sd,
-                         config.damping_process_sd * config.damping_process_sd)
-             .asDiagonal();
+  kf.scale << config.initial_stiffness, config.initial_damping;
+  kf.q << config.stiffness_process_rel, config.damping_process_rel;
   kf.R = config.force_noise_sd * config.force_noise_sd;
 
   std::vector<ContactMeasurement> data;

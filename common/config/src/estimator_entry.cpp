@@ -27,8 +27,8 @@ const std::vector<NumberField>& number_fields() {
       {"initial_stiffness_sd", &EstimatorConfig::initial_stiffness_sd},
       {"initial_damping_sd", &EstimatorConfig::initial_damping_sd},
       {"initial_exponent_sd", &EstimatorConfig::initial_exponent_sd},
-      {"stiffness_process_sd", &EstimatorConfig::stiffness_process_sd},
-      {"damping_process_sd", &EstimatorConfig::damping_process_sd},
+      {"stiffness_process_rel", &EstimatorConfig::stiffness_process_rel},
+      {"damping_process_rel", &EstimatorConfig::damping_process_rel},
       {"exponent_process_sd", &EstimatorConfig::exponent_process_sd},
       {"force_noise_sd", &EstimatorConfig::force_noise_sd},
       {"alpha", &EstimatorConfig::alpha},
@@ -41,6 +41,8 @@ const std::vector<NumberField>& number_fields() {
       {"min_penetration_m", &EstimatorConfig::min_penetration_m},
       {"min_force_n", &EstimatorConfig::min_force_n},
       {"nis_gate", &EstimatorConfig::nis_gate},
+      {"huber_threshold", &EstimatorConfig::huber_threshold},
+      {"contact_reopen_rel", &EstimatorConfig::contact_reopen_rel},
   };
   return fields;
 }
@@ -52,7 +54,7 @@ struct IntegerField {
 
 const std::vector<IntegerField>& integer_fields() {
   static const std::vector<IntegerField> fields = {
-      {"max_consecutive_rejections", &EstimatorConfig::max_consecutive_rejections},
+      {"change_detection_samples", &EstimatorConfig::change_detection_samples},
   };
   return fields;
 }

@@ -55,8 +55,8 @@ void validate_config(const EstimatorConfig& c) {
   } else {
     non_negative("initial_exponent_sd", c.initial_exponent_sd);
   }
-  non_negative("stiffness_process_sd", c.stiffness_process_sd);
-  non_negative("damping_process_sd", c.damping_process_sd);
+  non_negative("stiffness_process_rel", c.stiffness_process_rel);
+  non_negative("damping_process_rel", c.damping_process_rel);
   non_negative("exponent_process_sd", c.exponent_process_sd);
   positive("force_noise_sd", c.force_noise_sd);
   positive("alpha", c.alpha);
@@ -69,7 +69,9 @@ void validate_config(const EstimatorConfig& c) {
   non_negative("min_penetration_m", c.min_penetration_m);
   non_negative("min_force_n", c.min_force_n);
   finite("nis_gate", c.nis_gate);
-  if (c.max_consecutive_rejections < 0) invalid("max_consecutive_rejections", "must be >= 0");
+  finite("huber_threshold", c.huber_threshold);
+  non_negative("contact_reopen_rel", c.contact_reopen_rel);
+  if (c.change_detection_samples < 0) invalid("change_detection_samples", "must be >= 0");
 }
 
 }  // namespace grindid::estimation

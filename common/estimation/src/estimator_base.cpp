@@ -23,7 +23,10 @@ bool worth_reporting(std::uint64_t count) {
 }  // namespace
 
 EstimatorBase::EstimatorBase(EstimatorConfig config, WarningSink warn)
-    : config_(std::move(config)), warn_(std::move(warn)) {}
+    : config_(std::move(config)),
+      warn_(std::move(warn)),
+      robust_{config_.nis_gate, config_.huber_threshold},
+      detector_(config_.change_detection_samples) {}
 
 void EstimatorBase::warn(const std::string& message) const {
   if (warn_) warn_(message);
@@ -44,15 +47,18 @@ Estimate EstimatorBase::update(const ContactMeasurement& m) {
   if (!(m.penetration_m > config_.min_penetration_m && m.force_n > config_.min_force_n &&
         m.penetration_m > 0.0 && m.force_n > 0.0)) {
     ++counters_.skipped;
+    detector_.reset();  // a new contact starts afresh
+    in_contact_ = false;
     Estimate e = current();
     e.predicted_force_n = predicted_force(m);
     e.flags = kSkippedNoContact;
     return e;
   }
-  const bool rescue = config_.max_consecutive_rejections > 0 &&
-                      consecutive_rejections_ >= config_.max_consecutive_rejections;
+  const bool onset = !in_contact_ && config_.contact_reopen_rel > 0.0;
+  in_contact_ = true;
+  if (onset) open_for_new_contact(config_.contact_reopen_rel);
   Estimate e;
-  const Fused result = fuse(m, rescue, e);
+  const Fused result = fuse(m, e);
   e.flags = 0;
   if (result.fused) {
     e.flags |= kUpdated;
@@ -61,9 +67,11 @@ Estimate EstimatorBase::update(const ContactMeasurement& m) {
   if (result.gated) {
     e.flags |= kRejectedGate;
     ++counters_.rejected;
-    ++consecutive_rejections_;
-  } else {
-    consecutive_rejections_ = 0;
+  }
+  if (result.downweighted) e.flags |= kDownweighted;
+  if (result.reopened || onset) {
+    e.flags |= kReopened;
+    ++counters_.reopened;
   }
   if (result.repaired) {
     e.flags |= kCovarianceRepaired;

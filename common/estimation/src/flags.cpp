@@ -14,6 +14,8 @@ std::string describe_flags(std::uint32_t flags) {
       {kRejectedGate, "rejected_gate"},
       {kRejectedNonFinite, "rejected_non_finite"},
       {kCovarianceRepaired, "covariance_repaired"},
+      {kReopened, "reopened"},
+      {kDownweighted, "downweighted"},
   };
   std::string text;
   std::uint32_t known = 0;

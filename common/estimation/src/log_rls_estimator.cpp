@@ -92,7 +92,13 @@ class LogRlsEstimator final : public EstimatorBase {
   }
 
  protected:
-  Fused fuse(const ContactMeasurement& m, bool rescue, Estimate& e) override {
+  // a = ln h + n l0 carries ln h; c = (b/h)/c0.
+  void open_for_new_contact(double rel) override {
+    rls_.add_variance(
+        Vector3(square(rel), 0.0, square(rel * relative_scale(rls_.parameters()(2)))));
+  }
+
+  Fused fuse(const ContactMeasurement& m, Estimate& e) override {
     const double log_x = std::log(m.penetration_m);
     if (!centred_) {
       recentre(log_x);
@@ -104,7 +110,7 @@ class LogRlsEstimator final : public EstimatorBase {
     const Vector3& prior = rls_.parameters();
     const double predicted = std::exp(prior(0) + prior(1) * phi(1)) * (1.0 + prior(2) * phi(2));
     const RlsStep step = rls_.update(phi, std::log(m.force_n), relative_noise * relative_noise,
-                                     config().nis_gate, rescue);
+                                     robust(), detector());
     if (step.fused) {
       clamp_exponent();
       const double lambda = config().forgetting_factor;

@@ -60,10 +60,16 @@ class RlsEstimator final : public EstimatorBase {
   }
 
  protected:
-  Fused fuse(const ContactMeasurement& m, bool rescue, Estimate& e) override {
+  void open_for_new_contact(double rel) override {
+    const Vector2& theta = rls_.parameters();
+    rls_.add_variance(Vector2(square(rel * relative_scale(theta(0))),
+                              square(rel * relative_scale(theta(1)))));
+  }
+
+  Fused fuse(const ContactMeasurement& m, Estimate& e) override {
     const double xn = penetration_power(m.penetration_m, config().exponent);
     const Vector2 phi(xn * h0_, xn * m.velocity_mps * b0_);
-    const RlsStep step = rls_.update(phi, m.force_n, noise_variance_, config().nis_gate, rescue);
+    const RlsStep step = rls_.update(phi, m.force_n, noise_variance_, robust(), detector());
     if (step.fused) {
       const double lambda = config().forgetting_factor;
       variance_scale_ = lambda * variance_scale_ + (1.0 - lambda) * step.nis;

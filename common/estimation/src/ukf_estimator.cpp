@@ -42,7 +42,7 @@ class UkfEstimator final : public EstimatorBase {
         filter_(Vector2(c.initial_stiffness / h0_, c.initial_damping / b0_),
                 Vector2(square(c.initial_stiffness_sd / h0_), square(c.initial_damping_sd / b0_))
                     .asDiagonal(),
-                Vector2(square(c.stiffness_process_sd / h0_), square(c.damping_process_sd / b0_)),
+                process_variance(c, Vector2(c.initial_stiffness / h0_, c.initial_damping / b0_)),
                 square(c.force_noise_sd), make_sigma_weights(5, c.alpha, c.beta, c.kappa, warn)) {}
 
   Estimate current() const override {
@@ -61,7 +61,8 @@ class UkfEstimator final : public EstimatorBase {
     const auto& c = config();
     return "ukf (paper form, n fixed = " + number(c.exponent) + "): alpha " + number(c.alpha) +
            ", beta " + number(c.beta) + ", kappa " + number(c.kappa) + ", q_h " +
-           number(c.stiffness_process_sd) + ", q_b " + number(c.damping_process_sd) + ", sigma_F " +
+           number(c.stiffness_process_rel) + ", q_b " + number(c.damping_process_rel) +
+           " (relative), sigma_F " +
            number(c.force_noise_sd) + " N, gate " + number(c.nis_gate);
   }
 
@@ -75,13 +76,26 @@ class UkfEstimator final : public EstimatorBase {
   }
 
  protected:
-  Fused fuse(const ContactMeasurement& m, bool rescue, Estimate& e) override {
+  void open_for_new_contact(double rel) override {
+    const Vector2& s = filter_.state();
+    filter_.add_variance(Vector2(square(rel * relative_scale(s(0))),
+                                 square(rel * relative_scale(s(1)))));
+  }
+
+  Fused fuse(const ContactMeasurement& m, Estimate& e) override {
+    filter_.set_process_variance(process_variance(config(), filter_.state()));
     model_.prepare(penetration_power(m.penetration_m, config().exponent), m.velocity_mps, h0_, b0_);
-    const UnscentedStep step = filter_.update(model_, m.force_n, config().nis_gate, rescue);
+    const UnscentedStep step = filter_.update(model_, m.force_n, robust(), detector());
     return report(step, step.predicted, step.innovation, e);
   }
 
  private:
+  // The relative random walk (estimator.hpp) in the scaled state.
+  static Vector2 process_variance(const EstimatorConfig& c, const Vector2& s) {
+    return Vector2(square(c.stiffness_process_rel * relative_scale(s(0))),
+                   square(c.damping_process_rel * relative_scale(s(1))));
+  }
+
   double h0_;
   double b0_;
   FixedExponentModel model_;

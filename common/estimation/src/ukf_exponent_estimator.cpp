@@ -6,8 +6,8 @@
 // the curved line h = F x^-n in (h, n) but the straight line ln h + n ln x = ln F in (ln h, n).
 // A Gaussian represents the straight ridge well; on the curved one, started at n = 1 for a
 // true n = 1.5, the filter could collapse onto the wrong part of the ridge and stay there.
-// ln h also keeps h > 0. The random walk of h (stiffness_process_sd, N/m^n per sample) is
-// applied as a walk of ln h with sd q_h / h at the current h.
+// ln h also keeps h > 0. The relative random walk of h (stiffness_process_rel) is a walk of
+// ln h.
 // Constraints (after each update): n is clamped to [exponent_min, exponent_max]; when it is,
 // ln h and b move along their covariance with n (their conditional mean given n at the bound),
 // so the predicted force stays consistent. b is kept above 1e-9 b0.
@@ -115,7 +115,7 @@ class UkfExponentEstimator final : public EstimatorBase {
                 Vector3(square(c.initial_stiffness_sd / h0_), square(c.initial_damping_sd / b0_),
                         square(c.initial_exponent_sd))
                     .asDiagonal(),
-                process_variance(c.initial_stiffness), square(c.force_noise_sd),
+                process_variance(c, c.initial_damping / b0_), square(c.force_noise_sd),
                 make_sigma_weights(7, c.alpha, c.beta, c.kappa, warn)) {}
 
   Estimate current() const override {
@@ -135,8 +135,8 @@ class UkfExponentEstimator final : public EstimatorBase {
     const auto& c = config();
     return "ukf-n (n estimated in [" + number(c.exponent_min) + ", " + number(c.exponent_max) +
            "]): alpha " + number(c.alpha) + ", beta " + number(c.beta) + ", kappa " +
-           number(c.kappa) + ", q_h " + number(c.stiffness_process_sd) + ", q_b " +
-           number(c.damping_process_sd) + ", q_n " + number(c.exponent_process_sd) + ", sigma_F " +
+           number(c.kappa) + ", q_h " + number(c.stiffness_process_rel) + ", q_b " +
+           number(c.damping_process_rel) + " (relative), q_n " + number(c.exponent_process_sd) + ", sigma_F " +
            number(c.force_noise_sd) + " N, gate " + number(c.nis_gate);
   }
 
@@ -150,18 +150,23 @@ class UkfExponentEstimator final : public EstimatorBase {
   }
 
  protected:
-  Fused fuse(const ContactMeasurement& m, bool rescue, Estimate& e) override {
-    filter_.set_process_variance(process_variance(h0_ * std::exp(filter_.state()(0))));
+  void open_for_new_contact(double rel) override {
+    filter_.add_variance(
+        Vector3(square(rel), square(rel * relative_scale(filter_.state()(1))), 0.0));
+  }
+
+  Fused fuse(const ContactMeasurement& m, Estimate& e) override {
+    filter_.set_process_variance(process_variance(config(), filter_.state()(1)));
     model_.prepare(m.penetration_m, m.velocity_mps);
-    const UnscentedStep step = filter_.update(model_, m.force_n, config().nis_gate, rescue);
+    const UnscentedStep step = filter_.update(model_, m.force_n, robust(), detector());
     return report(step, step.predicted, step.innovation, e);
   }
 
  private:
-  // Random walk of [ln h, b/b0, n] per sample at stiffness h.
-  Vector3 process_variance(double stiffness) const {
-    const auto& c = config();
-    return Vector3(square(c.stiffness_process_sd / stiffness), square(c.damping_process_sd / b0_),
+  // Random walk of [ln h, b/b0, n] per sample; a relative walk of h is a walk of ln h.
+  static Vector3 process_variance(const EstimatorConfig& c, double scaled_damping) {
+    return Vector3(square(c.stiffness_process_rel),
+                   square(c.damping_process_rel * relative_scale(scaled_damping)),
                    square(c.exponent_process_sd));
   }
 

@@ -27,6 +27,8 @@ enum EstimateFlag : std::uint32_t {
   kRejectedGate = 1u << 2,        // NIS above the gate: state untouched (time update kept)
   kRejectedNonFinite = 1u << 3,   // NaN/Inf in the input: state untouched
   kCovarianceRepaired = 1u << 4,  // Cholesky failed or P lost symmetry/PD and was repaired
+  kReopened = 1u << 5,            // change detected: covariance reopened by the shift, fused
+  kDownweighted = 1u << 6,        // fused with a Huber weight (innovation beyond huber_threshold)
 };
 
 // Names of the flags, for logs and CSV headers ("updated|covariance_repaired").
@@ -51,6 +53,7 @@ struct EstimatorCounters {
   std::uint64_t skipped = 0;   // no contact
   std::uint64_t rejected = 0;  // gate or non-finite
   std::uint64_t repaired = 0;  // covariance repairs
+  std::uint64_t reopened = 0;  // detected changes (covariance reopened)
 };
 
 // Tuning shared by all algorithms; each uses the part that applies to it.
@@ -76,25 +79,21 @@ struct EstimatorConfig {
   double initial_stiffness = 1.0e4;     // N/m^n, > 0
   double initial_damping = 1.0e2;       // N*s/m^(n+1), >= 0
   double initial_stiffness_sd = 1.0e4;  // > 0
-  double initial_damping_sd = 1.0e3;    // > 0
+  double initial_damping_sd = 1.0e5;    // > 0
   double initial_exponent_sd = 0.3;     // > 0 for ukf-n/rls-log
 
-  // Random-walk process noise, standard deviation per sample (UKF, ukf-n).
-  // A random walk of sd q per sample observed through a regressor phi with noise r has a memory
-  // of about sqrt(r)/(q*|phi|) samples and a steady-state sd of sqrt(q*sqrt(r)/|phi|).
-  // h: phi = x^n ~ 1.2e-3..2.7e-3, and h is identified ~1e-4 per sample, so it can afford a
-  // memory of a few samples: q = 3 keeps the steady sd(h) ~ 0.05 % and lets h follow the jump
-  // to the next power level within the engagement ramp. This matters most for ukf-n: while h
-  // lags, the mismatch is explained by n (at n = 1.5, x ~ 15 mm, ln x ~ -4.2 turns a 0.1 % error
-  // of n into ~0.6 % of h); with q = 0.1 the settled n was off by up to 0.2 % and h by up to
-  // 1.2 % after a level change in the simulated runs, with q = 3 by < 0.07 % and < 0.45 %.
-  // b: phi = x^n x-dot ~ 5e-5..1.1e-4 rms -> q = 0.25 gives a memory of ~1.5-3.5 s, short
-  // enough to follow a change of b within a contact segment, long enough to keep the settled
-  // sd(b) at a few percent (the data allow ~2.5 % at 500 W over the whole 10 s).
-  // n is a material constant: q = 1e-5 (a memory of many seconds at n = 1.5).
-  double stiffness_process_sd = 3.0;    // N/m^n per sample
-  double damping_process_sd = 0.25;     // N*s/m^(n+1) per sample
-  double exponent_process_sd = 1.0e-5;  // per sample
+  // Random-walk process noise of the UKFs, RELATIVE standard deviation per sample: h and b
+  // walk by stiffness_process_rel * h and damping_process_rel * b per sample, so the same
+  // tuning behaves the same whatever the units and magnitudes of h and b (an absolute walk
+  // tuned for h ~ 2e4 N/m is 30x too slow at h ~ 6e5 N/m^1.5 and lets n absorb what h should).
+  // The walk is the filter's memory in steady state; level changes and contact onsets are
+  // followed through the change detector, which reopens the covariance by the detected shift,
+  // so the walk can be slow: 1e-5 per sample is a memory of b well beyond a 10 s contact
+  // (b is then estimated from all of the contact, near the information limit) and lets h and b
+  // drift by ~0.2 % per second. n is a material constant and already dimensionless.
+  double stiffness_process_rel = 1.0e-5;  // per sample
+  double damping_process_rel = 1.0e-5;    // per sample
+  double exponent_process_sd = 0.0;  // per sample
   // Force measurement noise standard deviation, N (UKF R, RLS NIS scaling). The simulated
   // dynamometer has 0.02 N; the 1 um penetration noise adds h*1e-6 ~ 0.02 N at n = 1, so the
   // default sits between the two cases.
@@ -127,12 +126,19 @@ struct EstimatorConfig {
   double min_penetration_m = 1.0e-6;  // update only while x > x_min
   double min_force_n = 0.5;           // ... and F > F_min
   double nis_gate = 25.0;             // reject when NIS exceeds this; <= 0 disables
-  // After this many consecutive gate rejections the data are taken to show a real parameter
-  // change (a new power level starts with a 2-3 N innovation), not an outlier: the time update
-  // is run forward (UKF: P += k Q; RLS: k more forgetting steps) until the sample's NIS is 1,
-  // and the sample is fused. Parameters with little process noise / forgetting (n) keep their
-  // information. Prevents a confident filter from locking itself out. 0 disables (plain gate).
-  int max_consecutive_rejections = 10;
+  // Innovations beyond huber_threshold sd are fused with a bounded weight (robust_update.hpp);
+  // <= 0 disables the weighting.
+  double huber_threshold = 3.0;
+  // Change detector (change_detector.hpp): innovations off to one side for at least this many
+  // samples are a real change (new power level, new contact), anything shorter an outlier
+  // burst. 64 samples = 0.125 s at 512 Hz: a burst of up to ~60 samples never reopens the
+  // filter, a real change is picked up well within 0.5 s. 0 disables (plain gate).
+  int change_detection_samples = 64;
+  // At a new contact (first in-contact sample after samples out of contact) the relative sd of
+  // h and b grows by this much: the part, the spot or the power may have changed while the
+  // tool was off, and b (which changes by 15-20 % between the simulated power levels while h
+  // may change by only 2 %) cannot wait for the detector. 0 disables.
+  double contact_reopen_rel = 0.3;
 };
 
 // Receives human-readable warnings (e.g. badly conditioned sigma-point weights).

@@ -1,12 +1,15 @@
 // What every estimator shares: input screening (non-finite, no contact), the bookkeeping of
-// flags and counters, the gate lock-out rescue and warnings about covariance repairs.
+// flags and counters, the robust-update settings and the change detector, and warnings about
+// covariance repairs.
 // Algorithms implement fuse() and the state accessors.
 #pragma once
 
 #include <Eigen/Core>
 #include <cstdint>
 
+#include "grindid/estimation/change_detector.hpp"
 #include "grindid/estimation/estimator.hpp"
+#include "grindid/estimation/robust_update.hpp"
 
 namespace grindid::estimation {
 
@@ -33,11 +36,18 @@ class EstimatorBase : public Estimator {
   struct Fused {
     bool fused = false;
     bool gated = false;
+    bool downweighted = false;
+    bool reopened = false;
     bool repaired = false;
   };
   // Fills `estimate` with the state after the update plus predicted force, innovation and NIS.
-  // rescue: the gate rejected max_consecutive_rejections samples in a row; admit this one.
-  virtual Fused fuse(const ContactMeasurement& measurement, bool rescue, Estimate& estimate) = 0;
+  // Implementations pass robust() and detector() to their filter engine.
+  virtual Fused fuse(const ContactMeasurement& measurement, Estimate& estimate) = 0;
+  // A new contact begins (the first in-contact sample after samples out of contact): h and b
+  // may have changed while the tool was off the part (another power level, another spot), so
+  // their variances grow by (relative_sd * value)^2. n, a material constant, keeps its
+  // information.
+  virtual void open_for_new_contact(double relative_sd) = 0;
   // Model force from the current state (for skipped samples).
   virtual double predicted_force(const ContactMeasurement& measurement) const;
 
@@ -49,8 +59,11 @@ class EstimatorBase : public Estimator {
     estimate.predicted_force_n = predicted_n;
     estimate.innovation_n = innovation_n;
     estimate.nis = step.nis;
-    return Fused{step.fused, step.gated, step.repaired};
+    return Fused{step.fused, step.gated, step.downweighted, step.reopened, step.repaired};
   }
+
+  const RobustUpdate& robust() const { return robust_; }
+  ChangeDetector& detector() { return detector_; }
 
   void warn(const std::string& message) const;
 
@@ -58,7 +71,9 @@ class EstimatorBase : public Estimator {
   EstimatorConfig config_;
   WarningSink warn_;
   EstimatorCounters counters_;
-  int consecutive_rejections_ = 0;
+  RobustUpdate robust_;
+  ChangeDetector detector_;
+  bool in_contact_ = false;
 };
 
 // Throws std::invalid_argument("field: reason") for the first invalid tuning value.

@@ -22,7 +22,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "grindid/estimation/change_detector.hpp"
 #include "grindid/estimation/covariance.hpp"
+#include "grindid/estimation/robust_update.hpp"
 
 namespace grindid::estimation {
 
@@ -35,7 +37,8 @@ struct RlsStep {
   double nis = 0.0;
   bool fused = false;
   bool gated = false;
-  bool rescued = false;
+  bool downweighted = false;  // Huber weight applied (robust_update.hpp)
+  bool reopened = false;      // change detected: covariance reopened by the shift, sample fused
   bool repaired = false;
 };
 
@@ -56,6 +59,8 @@ class ForgettingRls {
   const Matrix& covariance() const { return P_; }
   void set_covariance(const Matrix& P) { P_ = P; }
   void set_parameters(const Vector& theta) { theta_ = theta; }
+  // Widens the prior: P += diag(variance) (a new contact, see EstimatorBase).
+  void add_variance(const Vector& variance) { P_.diagonal() += variance; }
   // Linear change of parameters theta' = J theta (used to re-centre a regressor).
   void transform(const Matrix& J) {
     theta_ = (J * theta_).eval();
@@ -63,7 +68,8 @@ class ForgettingRls {
     P0_ = (J * P0_ * J.transpose()).eval();
   }
 
-  RlsStep update(const Vector& phi, double y, double r, double gate, bool rescue) {
+  RlsStep update(const Vector& phi, double y, double r, const RobustUpdate& robust,
+                 ChangeDetector& detector) {
     RlsStep step;
     if (!is_positive_definite<N>(P_)) {
       Matrix unused;
@@ -77,16 +83,13 @@ class ForgettingRls {
     step.innovation = y - step.predicted;
     step.variance = r + explained;
     step.nis = step.innovation * step.innovation / step.variance;
-    if (gate > 0.0 && !(step.nis <= gate)) {
-      if (!rescue) {
-        P_ = prior;
-        step.gated = true;
-        return step;
-      }
-      // The gate keeps rejecting: the parameters have moved. Forget for as many steps as it
-      // takes to make this innovation one predicted sd (uniform: P / lambda^k; per parameter:
-      // the diagonal growth times k, so a parameter with lambda = 1 keeps its information).
-      const double needed = step.innovation * step.innovation - step.variance;
+    if (detector.observe(step.innovation / std::sqrt(step.variance), step.innovation)) {
+      // The parameters moved: forget for as many steps as it takes to make the detected shift
+      // one predicted sd (uniform: P / lambda^k; per parameter: the diagonal growth times k, so
+      // a parameter with lambda = 1 keeps its information). The wind-up bound does not apply
+      // here: the shift says how much the parameters are now unknown.
+      const double shift = detector.shift();
+      const double needed = std::max(shift * shift - step.variance, 0.0);
       if (mode_ == ForgettingMode::kUniform || !(inflation_.maxCoeff() > 0.0)) {
         const double factor =
             explained > 0.0 ? std::clamp(1.0 + needed / explained, 1.0, 1.0e12) : 1.0;
@@ -101,9 +104,15 @@ class ForgettingRls {
       explained = phi.dot(pphi);
       step.variance = r + explained;
       step.nis = step.innovation * step.innovation / step.variance;
-      step.rescued = true;
+      step.reopened = true;
+    } else if (robust.gated(step.nis)) {
+      P_ = prior;
+      step.gated = true;
+      return step;
     }
-    const double inverse = 1.0 / step.variance;
+    const double weight = robust.variance_inflation(step.nis);
+    step.downweighted = weight > 1.0;
+    const double inverse = 1.0 / (step.variance * weight);
     const Vector updated = theta_ + pphi * (inverse * step.innovation);
     // prior - K phi^T prior = prior - (P phi)(P phi)^T / s: each entry is computed from the same
     // two factors in either order, so P stays exactly symmetric without averaging.

@@ -21,7 +21,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "grindid/estimation/change_detector.hpp"
 #include "grindid/estimation/covariance.hpp"
+#include "grindid/estimation/robust_update.hpp"
 #include "grindid/estimation/sigma_points.hpp"
 
 namespace grindid::estimation {
@@ -32,9 +34,10 @@ struct UnscentedStep {
   double variance = 0.0;    // P_ff, eq. 25
   double nis = 0.0;
   bool fused = false;
-  bool gated = false;     // NIS above the gate (and not rescued)
-  bool rescued = false;   // covariance inflated to admit the sample
-  bool repaired = false;  // P was not PD (or not finite) and was repaired
+  bool gated = false;         // NIS above the gate: not fused (time update kept)
+  bool downweighted = false;  // Huber: innovation beyond the threshold, variance inflated
+  bool reopened = false;      // the change detector fired: covariance reopened, sample fused
+  bool repaired = false;      // P was not PD (or not finite) and was repaired
 };
 
 template <int N>
@@ -58,15 +61,18 @@ class UnscentedFilter {
   // Test hook and external resets; the next update repairs a matrix that is not PD.
   void set_covariance(const Matrix& P) { P_ = P; }
   void set_state(const Vector& x) { x_ = x; }
+  // Widens the prior: P += diag(variance) (a new contact, see EstimatorBase).
+  void add_variance(const Vector& variance) { P_.diagonal() += variance; }
   // For process noise that depends on the state (a random walk of h seen in ln h).
   void set_process_variance(const Vector& process_variance) {
     process_sd_ = process_variance.cwiseSqrt();
   }
 
-  // One time + measurement update with the force z. gate <= 0 disables gating; rescue admits
-  // a sample above the gate after running the time update forward until its NIS is 1.
+  // One time + measurement update with the force z, screened by `robust` (robust_update.hpp):
+  // gate, Huber weight, and the change detector that reopens P by the size of a detected shift.
   template <class Model>
-  UnscentedStep update(Model& model, double z, double gate, bool rescue) {
+  UnscentedStep update(Model& model, double z, const RobustUpdate& robust,
+                       ChangeDetector& detector) {
     UnscentedStep step;
     Matrix lower;
     step.repaired = cholesky_or_repair<N>(P_, P0_, lower);
@@ -78,17 +84,13 @@ class UnscentedFilter {
     step.variance = mom.pff;
     step.nis = step.innovation * step.innovation / mom.pff;
 
-    if (gate > 0.0 && !(step.nis <= gate)) {
-      if (!rescue) {
-        P_ = mom.pxx;  // the time update is kept
-        step.gated = true;
-        return step;
-      }
-      // The gate keeps rejecting: the parameters have moved more than the prior allows. Run the
-      // random walk forward (P += k Q) until this innovation is one predicted sd; parameters
-      // with little process noise (n) keep their information. Without process noise the
-      // whole P is scaled instead.
-      const double needed = step.innovation * step.innovation - mom.pff;
+    if (detector.observe(step.innovation / std::sqrt(mom.pff), step.innovation)) {
+      // The innovations have been off to one side for longer than any burst: the parameters
+      // moved. Run the random walk forward (P += k Q) until the detected shift is one predicted
+      // sd; parameters with little process noise (n) keep their information. Without process
+      // noise the whole P is scaled instead.
+      const double shift = detector.shift();
+      const double needed = std::max(shift * shift - mom.pff, 0.0);
       if (mom.pff_process > 0.0) {
         const double steps = std::clamp(needed / mom.pff_process, 0.0, 1.0e12);
         P_.diagonal() += steps * process_sd_.cwiseAbs2();
@@ -103,10 +105,17 @@ class UnscentedFilter {
       step.innovation = z - step.predicted;
       step.variance = mom.pff;
       step.nis = step.innovation * step.innovation / mom.pff;
-      step.rescued = true;
+      step.reopened = true;
+    } else if (robust.gated(step.nis)) {
+      P_ = mom.pxx;  // the time update is kept
+      step.gated = true;
+      return step;
     }
+    const double weight = robust.variance_inflation(step.nis);
+    step.downweighted = weight > 1.0;
+    const double pff = mom.pff * weight;
 
-    const Vector gain = mom.pxf / mom.pff;                    // eq. 27
+    const Vector gain = mom.pxf / pff;                        // eq. 27
     const Vector updated = x_ + gain * step.innovation;       // eq. 28
     Matrix posterior = mom.pxx - gain * mom.pxf.transpose();  // P- - K P_ff K^T
     symmetrize<N>(posterior);

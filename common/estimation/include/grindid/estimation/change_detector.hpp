@@ -1,0 +1,79 @@
+// Tells a persistent shift of the force innovations (the parameters moved: a new power level, a
+// new contact) from a burst of outliers (an impact, a loose connector) by its duration.
+//
+// Two-sided CUSUM on the normalised innovation nu = innovation / sqrt(S), each sample's
+// contribution clipped to +-kClip so that one huge outlier counts no more than a few ordinary
+// large ones:
+//   g+ = max(0, g+ + min(nu, kClip) - kDrift),   g- = max(0, g- - max(nu, -kClip) - kDrift).
+// An alarm needs g > threshold = samples * (kClip - kDrift): at least `samples` consecutive
+// innovations at the clip on one side, i.e. a burst shorter than `samples` never raises one,
+// while a shift of the force by >= 4 sd is confirmed after exactly `samples` samples. Smaller
+// shifts take longer (a 1-sd shift ~7x longer), and those the process noise follows anyway.
+// With white innovations the drift keeps g near 0 (false alarms are practically never seen).
+// At the alarm the detector reports the size of the shift: the mean raw innovation (N) since g
+// last left 0 (the GLR estimate of a step that began then), which the filter uses to reopen its
+// covariance just enough to explain it.
+#pragma once
+
+#include <algorithm>
+
+namespace grindid::estimation {
+
+class ChangeDetector {
+ public:
+  static constexpr double kClip = 4.0;
+  static constexpr double kDrift = 0.5;
+
+  // samples <= 0 disables the detector.
+  explicit ChangeDetector(int samples = 0)
+      : threshold_(samples > 0 ? samples * (kClip - kDrift) : 0.0) {}
+
+  bool enabled() const { return threshold_ > 0.0; }
+
+  // Feeds one innovation; returns true at an alarm (then shift() is valid and the detector is
+  // reset).
+  bool observe(double normalised, double innovation_n) {
+    if (!enabled()) return false;
+    const double nu = std::clamp(normalised, -kClip, kClip);
+    up_.add(nu - kDrift, innovation_n);
+    down_.add(-nu - kDrift, innovation_n);
+    const Side* fired = up_.g > threshold_ ? &up_ : (down_.g > threshold_ ? &down_ : nullptr);
+    if (fired == nullptr) return false;
+    shift_ = fired->sum / fired->count;
+    reset();
+    return true;
+  }
+
+  double shift() const { return shift_; }
+  void reset() {
+    up_ = Side{};
+    down_ = Side{};
+  }
+  // Largest of the two statistics, in units of the threshold (diagnostics, tests).
+  double level() const { return enabled() ? std::max(up_.g, down_.g) / threshold_ : 0.0; }
+
+ private:
+  struct Side {
+    double g = 0.0;
+    double sum = 0.0;  // raw innovations since g left 0
+    double count = 0.0;
+    void add(double increment, double innovation) {
+      g += increment;
+      if (g <= 0.0) {
+        g = 0.0;
+        sum = 0.0;
+        count = 0.0;
+        return;
+      }
+      sum += innovation;
+      count += 1.0;
+    }
+  };
+
+  double threshold_;
+  Side up_;
+  Side down_;
+  double shift_ = 0.0;
+};
+
+}  // namespace grindid::estimation
