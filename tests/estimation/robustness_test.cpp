@@ -111,6 +111,7 @@ TEST_P(Robustness, NisGateRejectsAnInjectedOutlier) {
 
 TEST_P(Robustness, TheSameOutlierIsFusedWhenTheGateIsDisabled) {
   config_.nis_gate = 0.0;
+  config_.huber_threshold = 0.0;  // fused with its full weight
   auto ungated = make_estimator(config_);
   for (std::size_t i = 0; i < warmup_; ++i) ungated->update(data_[i]);
   ContactMeasurement outlier = data_[warmup_];

@@ -1,5 +1,6 @@
 #include "grindid/estimation/estimator_base.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -48,14 +49,17 @@ Estimate EstimatorBase::update(const ContactMeasurement& m) {
         m.penetration_m > 0.0 && m.force_n > 0.0)) {
     ++counters_.skipped;
     detector_.reset();  // a new contact starts afresh
-    in_contact_ = false;
+    ++samples_out_of_contact_;
     Estimate e = current();
     e.predicted_force_n = predicted_force(m);
     e.flags = kSkippedNoContact;
     return e;
   }
-  const bool onset = !in_contact_ && config_.contact_reopen_rel > 0.0;
-  in_contact_ = true;
+  const auto min_gap = static_cast<std::uint64_t>(std::max(config_.change_detection_samples, 1));
+  const bool onset =
+      config_.contact_reopen_rel > 0.0 && seen_contact_ && samples_out_of_contact_ >= min_gap;
+  seen_contact_ = true;
+  samples_out_of_contact_ = 0;
   if (onset) open_for_new_contact(config_.contact_reopen_rel);
   Estimate e;
   const Fused result = fuse(m, e);

@@ -62,8 +62,8 @@ class RlsEstimator final : public EstimatorBase {
  protected:
   void open_for_new_contact(double rel) override {
     const Vector2& theta = rls_.parameters();
-    rls_.add_variance(Vector2(square(rel * relative_scale(theta(0))),
-                              square(rel * relative_scale(theta(1)))));
+    rls_.add_variance(
+        Vector2(square(rel * relative_scale(theta(0))), square(rel * relative_scale(theta(1)))));
   }
 
   Fused fuse(const ContactMeasurement& m, Estimate& e) override {

@@ -62,8 +62,7 @@ class UkfEstimator final : public EstimatorBase {
     return "ukf (paper form, n fixed = " + number(c.exponent) + "): alpha " + number(c.alpha) +
            ", beta " + number(c.beta) + ", kappa " + number(c.kappa) + ", q_h " +
            number(c.stiffness_process_rel) + ", q_b " + number(c.damping_process_rel) +
-           " (relative), sigma_F " +
-           number(c.force_noise_sd) + " N, gate " + number(c.nis_gate);
+           " (relative), sigma_F " + number(c.force_noise_sd) + " N, gate " + number(c.nis_gate);
   }
 
   Eigen::MatrixXd parameter_covariance() const override {
@@ -78,8 +77,8 @@ class UkfEstimator final : public EstimatorBase {
  protected:
   void open_for_new_contact(double rel) override {
     const Vector2& s = filter_.state();
-    filter_.add_variance(Vector2(square(rel * relative_scale(s(0))),
-                                 square(rel * relative_scale(s(1)))));
+    filter_.add_variance(
+        Vector2(square(rel * relative_scale(s(0))), square(rel * relative_scale(s(1)))));
   }
 
   Fused fuse(const ContactMeasurement& m, Estimate& e) override {

@@ -136,8 +136,8 @@ class UkfExponentEstimator final : public EstimatorBase {
     return "ukf-n (n estimated in [" + number(c.exponent_min) + ", " + number(c.exponent_max) +
            "]): alpha " + number(c.alpha) + ", beta " + number(c.beta) + ", kappa " +
            number(c.kappa) + ", q_h " + number(c.stiffness_process_rel) + ", q_b " +
-           number(c.damping_process_rel) + " (relative), q_n " + number(c.exponent_process_sd) + ", sigma_F " +
-           number(c.force_noise_sd) + " N, gate " + number(c.nis_gate);
+           number(c.damping_process_rel) + " (relative), q_n " + number(c.exponent_process_sd) +
+           ", sigma_F " + number(c.force_noise_sd) + " N, gate " + number(c.nis_gate);
   }
 
   Eigen::MatrixXd parameter_covariance() const override {

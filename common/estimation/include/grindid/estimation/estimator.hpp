@@ -79,21 +79,26 @@ struct EstimatorConfig {
   double initial_stiffness = 1.0e4;     // N/m^n, > 0
   double initial_damping = 1.0e2;       // N*s/m^(n+1), >= 0
   double initial_stiffness_sd = 1.0e4;  // > 0
-  double initial_damping_sd = 1.0e5;    // > 0
+  double initial_damping_sd = 1.0e3;    // > 0
   double initial_exponent_sd = 0.3;     // > 0 for ukf-n/rls-log
 
   // Random-walk process noise of the UKFs, RELATIVE standard deviation per sample: h and b
   // walk by stiffness_process_rel * h and damping_process_rel * b per sample, so the same
-  // tuning behaves the same whatever the units and magnitudes of h and b (an absolute walk
-  // tuned for h ~ 2e4 N/m is 30x too slow at h ~ 6e5 N/m^1.5 and lets n absorb what h should).
-  // The walk is the filter's memory in steady state; level changes and contact onsets are
-  // followed through the change detector, which reopens the covariance by the detected shift,
-  // so the walk can be slow: 1e-5 per sample is a memory of b well beyond a 10 s contact
-  // (b is then estimated from all of the contact, near the information limit) and lets h and b
-  // drift by ~0.2 % per second. n is a material constant and already dimensionless.
-  double stiffness_process_rel = 1.0e-5;  // per sample
-  double damping_process_rel = 1.0e-5;    // per sample
-  double exponent_process_sd = 0.0;  // per sample
+  // tuning behaves the same whatever the units and magnitudes of h and b. An absolute walk
+  // tuned for the n = 1 magnitudes (h ~ 2e4, b ~ 300) is ~30x too slow at n = 1.5 (h ~ 6e5,
+  // b ~ 1e4): b then remembered the previous, lower power levels for tens of seconds and
+  // ukf-n's settled b was low at every level by several reported sd.
+  // A random walk of relative sd q observed through a regressor phi with noise r has a memory
+  // of about sqrt(r) / (q |theta phi|) samples, where theta phi is the parameter's share of
+  // the force: h's share is the whole force (~20 N), so 1e-4 is a memory of ~10 samples and a
+  // steady relative sd of ~0.03 %; b's share is ~0.02-0.06 N rms, so 3e-4 is a memory of
+  // ~1-3 s (short enough to follow a change of b within a contact, long enough to keep the
+  // settled sd(b) at a few percent). Larger changes (a new power level, a new contact) are
+  // followed through the change detector and the contact reopening below.
+  // n is a material constant and already dimensionless: no walk by default.
+  double stiffness_process_rel = 1.0e-4;  // per sample
+  double damping_process_rel = 6.0e-4;    // per sample
+  double exponent_process_sd = 1.0e-5;    // per sample
   // Force measurement noise standard deviation, N (UKF R, RLS NIS scaling). The simulated
   // dynamometer has 0.02 N; the 1 um penetration noise adds h*1e-6 ~ 0.02 N at n = 1, so the
   // default sits between the two cases.

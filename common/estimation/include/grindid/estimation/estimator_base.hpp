@@ -73,7 +73,10 @@ class EstimatorBase : public Estimator {
   EstimatorCounters counters_;
   RobustUpdate robust_;
   ChangeDetector detector_;
-  bool in_contact_ = false;
+  // Samples out of contact since the last in-contact one; a gap shorter than the change
+  // detector's window (a force dip at the end of a ramp, a dropout) is not a new contact.
+  std::uint64_t samples_out_of_contact_ = 0;
+  bool seen_contact_ = false;
 };
 
 // Throws std::invalid_argument("field: reason") for the first invalid tuning value.
