@@ -1,0 +1,104 @@
+// Every estimator against the information limit of the data: on 20 seeds x 5 power levels x
+// n in {1, 1.5} of the simulator, each segment's settled h, b (and n where estimated) must lie
+// within 2 sd of the batch least-squares fit (batch_fit.hpp) from the truth, and the
+// estimator's own reported sd must cover its error (|error| < 3 reported sd), each in >= 95 %
+// of the segments. The fractions are printed.
+// Not yet met, hence disabled (run it with --gtest_also_run_disabled_tests): with the default
+// tuning the own-sd coverage is 99.5-100 % for every estimator, but within 2 batch sd were
+// h 39.5 % (ukf), 50.5 % (ukf-n), 92.5 % (rls), 84.5 % (rls-log); b 91-92 % for all four;
+// n 51 % (ukf-n), 85 % (rls-log): the recursive estimators' walks / forgetting keep less of a
+// segment's information than the batch fit of the whole segment.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "batch_fit.hpp"
+#include "contact_signal.hpp"
+#include "grindid/sim/grinding_simulator.hpp"
+
+namespace grindid::estimation::testing {
+namespace {
+
+bool estimates_exponent(const std::string& algorithm) {
+  return algorithm == "ukf-n" || algorithm == "rls-log";
+}
+
+struct Tally {
+  int segments = 0;
+  int within_batch[3] = {0, 0, 0};  // h, b, n
+  int covered_by_own[3] = {0, 0, 0};
+};
+
+void count(Tally& t, int k, double error, double batch_sd, double own_sd) {
+  if (std::abs(error) < 2.0 * batch_sd) ++t.within_batch[k];
+  if (std::abs(error) < 3.0 * own_sd) ++t.covered_by_own[k];
+}
+
+TEST(InformationLimit, DISABLED_EveryEstimatorIsWithinTwoBatchSdAndCoveredByItsOwnSd) {
+  const std::vector<std::string> algorithms = {"ukf", "ukf-n", "rls", "rls-log"};
+  std::map<std::string, Tally> tallies;
+  for (const double n : {1.0, 1.5}) {
+    for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+      sim::SimulationConfig sim_config;
+      sim_config.exponent = n;
+      sim_config.seed = seed;
+      sim::GrindingSimulator simulator(sim_config);
+      std::vector<std::unique_ptr<Estimator>> estimators;
+      for (const auto& a : algorithms) estimators.push_back(make_estimator(config_for(a, n)));
+      std::map<int, std::vector<ContactMeasurement>> data;
+      std::map<int, std::vector<std::vector<Estimate>>> traces;
+      std::map<int, Truth> truths;
+      while (auto s = simulator.next()) {
+        const ContactMeasurement m{s->time_s, s->penetration_m, s->velocity_mps, s->force_n};
+        std::vector<Estimate> row;
+        for (auto& e : estimators) row.push_back(e->update(m));
+        if (s->segment < 0) continue;
+        auto& trace = traces[s->segment];
+        trace.resize(algorithms.size());
+        for (std::size_t a = 0; a < algorithms.size(); ++a) trace[a].push_back(row[a]);
+        truths[s->segment] = {s->true_stiffness, s->true_damping, s->true_exponent};
+        if (row[0].flags & kUpdated) data[s->segment].push_back(m);
+      }
+      for (const auto& [index, trace] : traces) {
+        const Truth& truth = truths[index];
+        const BatchFit free_n = batch_fit(data[index], true, n);
+        const BatchFit fixed_n = batch_fit(data[index], false, n);
+        for (std::size_t a = 0; a < algorithms.size(); ++a) {
+          const bool with_n = estimates_exponent(algorithms[a]);
+          const BatchFit& batch = with_n ? free_n : fixed_n;
+          const auto& estimates = trace[a];
+          const Estimate settled = settled_mean(estimates, 0, estimates.size());
+          const Estimate& own = estimates.back();
+          Tally& t = tallies[algorithms[a]];
+          ++t.segments;
+          count(t, 0, settled.stiffness - truth.stiffness, batch.stiffness_sd, own.stiffness_sd);
+          count(t, 1, settled.damping - truth.damping, batch.damping_sd, own.damping_sd);
+          if (with_n) {
+            count(t, 2, settled.exponent - truth.exponent, batch.exponent_sd, own.exponent_sd);
+          }
+        }
+      }
+    }
+  }
+  for (const auto& a : algorithms) {
+    const Tally& t = tallies[a];
+    const double total = t.segments;
+    const int parameters = estimates_exponent(a) ? 3 : 2;
+    const char* names[] = {"h", "b", "n"};
+    for (int k = 0; k < parameters; ++k) {
+      const double within = t.within_batch[k] / total;
+      const double covered = t.covered_by_own[k] / total;
+      std::printf("%-8s %s: within 2 batch sd %5.1f %%, |err| < 3 own sd %5.1f %% (%d segments)\n",
+                  a.c_str(), names[k], 100 * within, 100 * covered, t.segments);
+      EXPECT_GE(within, 0.95) << a << " " << names[k];
+      EXPECT_GE(covered, 0.95) << a << " " << names[k];
+    }
+  }
+}
+
+}  // namespace
+}  // namespace grindid::estimation::testing
