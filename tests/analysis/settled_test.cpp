@@ -60,6 +60,14 @@ TEST(Settled, SegmentsAreMaximalContactRuns) {
   EXPECT_DOUBLE_EQ(segments[2].stiffness_mean, 9.0);
 }
 
+TEST(Settled, WindowIsTheCeilingOfTheFractionAndAtLeastOnePoint) {
+  EXPECT_EQ(settled_window(100, 0.2), 20u);
+  EXPECT_EQ(settled_window(101, 0.2), 21u);
+  EXPECT_EQ(settled_window(3, 0.2), 1u);
+  EXPECT_EQ(settled_window(10, 1.0), 10u);
+  EXPECT_EQ(settled_window(0, 0.2), 0u);
+}
+
 TEST(Settled, FractionIsConfigurable) {
   std::vector<SeriesPoint> series;
   for (int i = 1; i <= 10; ++i) series.push_back(point(i, true, i));

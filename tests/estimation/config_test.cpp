@@ -84,6 +84,22 @@ TEST(EstimatorConfig, KnownAlgorithmsAreTheFourDocumentedOnes) {
   EXPECT_EQ(known_algorithms(), (std::vector<std::string>{"ukf", "ukf-n", "rls", "rls-log"}));
 }
 
+TEST(EstimatorConfig, TheRegistrySaysWhichAlgorithmsEstimateTheExponent) {
+  std::vector<std::string> with_n;
+  for (const auto& algorithm : known_algorithms()) {
+    if (estimates_exponent(algorithm)) with_n.push_back(algorithm);
+  }
+  EXPECT_EQ(with_n, (std::vector<std::string>{"ukf-n", "rls-log"}));
+  EXPECT_FALSE(estimates_exponent("no-such-algorithm"));
+  // The estimators agree: a fixed-n algorithm reports its configured n and no sd for it.
+  for (const auto& algorithm : known_algorithms()) {
+    EstimatorConfig config;
+    config.algorithm = algorithm;
+    const Estimate e = make_estimator(config)->current();
+    EXPECT_EQ(e.exponent_sd > 0.0, estimates_exponent(algorithm)) << algorithm;
+  }
+}
+
 TEST(EstimatorConfig, EveryInvalidValueIsRejectedNamingItsField) {
   for (const auto& algorithm : known_algorithms()) {
     for (const auto& c : invalid_cases()) {

@@ -13,10 +13,6 @@
 namespace grindid::estimation::testing {
 namespace {
 
-bool estimates_exponent(const std::string& algorithm) {
-  return algorithm == "ukf-n" || algorithm == "rls-log";
-}
-
 std::vector<Estimate> run(Estimator& estimator, const std::vector<ContactMeasurement>& data) {
   std::vector<Estimate> out;
   out.reserve(data.size());

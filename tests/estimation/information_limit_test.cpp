@@ -23,10 +23,6 @@
 namespace grindid::estimation::testing {
 namespace {
 
-bool estimates_exponent(const std::string& algorithm) {
-  return algorithm == "ukf-n" || algorithm == "rls-log";
-}
-
 struct Tally {
   int segments = 0;
   int within_batch[3] = {0, 0, 0};  // h, b, n

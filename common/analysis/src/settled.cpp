@@ -28,6 +28,13 @@ MeanSd mean_sd(const Get& get, std::size_t begin, std::size_t end) {
 
 }  // namespace
 
+std::size_t settled_window(std::size_t samples, double settled_fraction) {
+  const auto tail = std::max<std::size_t>(
+      1,
+      static_cast<std::size_t>(std::ceil(settled_fraction * static_cast<double>(samples) - 1e-9)));
+  return std::min(tail, samples);
+}
+
 SettledTracker::SettledTracker(double settled_fraction) : fraction_(settled_fraction) {
   if (!(settled_fraction > 0.0 && settled_fraction <= 1.0)) {
     throw std::invalid_argument("settled_fraction: must be within (0, 1]");
@@ -58,10 +65,7 @@ void SettledTracker::finish() {
 void SettledTracker::close_segment() {
   open_ = false;
   const std::size_t n = values_.size();
-  // The tail holds ceil(fraction * n) points, at least one.
-  const auto tail = std::max<std::size_t>(
-      1, static_cast<std::size_t>(std::ceil(fraction_ * static_cast<double>(n) - 1e-9)));
-  const std::size_t begin = n - std::min(tail, n);
+  const std::size_t begin = n - settled_window(n, fraction_);
   current_.samples = n;
   current_.settled_samples = n - begin;
   const auto h = mean_sd([&](std::size_t i) { return values_[i].stiffness; }, begin, n);

@@ -29,10 +29,6 @@ void forgetting(const char* field, double value) {
   if (!std::isfinite(value) || value <= 0.0 || value > 1.0) invalid(field, "must be in (0, 1]");
 }
 
-bool estimates_exponent(const std::string& algorithm) {
-  return algorithm == "ukf-n" || algorithm == "rls-log";
-}
-
 }  // namespace
 
 void validate_config(const EstimatorConfig& c) {

@@ -71,7 +71,7 @@ double SegmentMetrics::settling_time_max_s() const {
 }
 
 bool algorithm_estimates_exponent(const std::string& algorithm) {
-  return algorithm == "ukf-n" || algorithm == "rls-log";
+  return estimation::estimates_exponent(algorithm);
 }
 
 double settling_time(const std::vector<double>& t, const std::vector<double>& values, double t0,

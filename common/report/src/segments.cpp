@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "grindid/analysis/settled.hpp"
 #include "grindid/estimation/estimator.hpp"
 #include "grindid/report/statistics.hpp"
 
@@ -48,11 +49,9 @@ std::vector<ContactSegment> find_contact_segments(const SourceData& source,
     for (std::size_t k = i; k <= j; ++k) power.push_back(samples[k].power_setpoint_w);
     segment.power_w = percentile(power, 50.0);
     const std::uint64_t span = segment.seq_last - segment.seq_first + 1;
-    // Same tail rule as grindid_analysis' settled_by_segment: ceil(fraction * n), at least 1.
-    const auto window = std::max<std::uint64_t>(
-        1, static_cast<std::uint64_t>(
-               std::ceil(options.settled_fraction * static_cast<double>(span) - 1e-9)));
-    segment.settled_seq_first = segment.seq_last + 1 - std::min(window, span);
+    const auto window = static_cast<std::uint64_t>(
+        analysis::settled_window(static_cast<std::size_t>(span), options.settled_fraction));
+    segment.settled_seq_first = segment.seq_last + 1 - window;
     if (segment.t_end - segment.t_begin >= options.min_segment_s) {
       segment.index = static_cast<int>(segments.size());
       segments.push_back(segment);

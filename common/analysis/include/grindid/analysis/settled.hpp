@@ -11,6 +11,11 @@
 
 namespace grindid::analysis {
 
+// The settled window of a segment of `samples` points: its last ceil(fraction * samples)
+// points, at least one (and at most all). The one definition of the rule, used by the report
+// as well.
+std::size_t settled_window(std::size_t samples, double settled_fraction);
+
 struct SeriesPoint {
   double time_s = 0.0;
   double power_w = 0.0;

@@ -169,6 +169,10 @@ class Estimator {
 // Names accepted by make_estimator, in documentation order.
 const std::vector<std::string>& known_algorithms();
 
+// True when the algorithm estimates n (it is a state), false when n is fixed or the name is
+// unknown. The one place that says so is the registry in factory.cpp.
+bool estimates_exponent(const std::string& algorithm);
+
 // Builds the estimator named by config.algorithm. Throws std::invalid_argument naming the
 // offending field for an unknown algorithm or an invalid tuning value.
 std::unique_ptr<Estimator> make_estimator(const EstimatorConfig& config,
