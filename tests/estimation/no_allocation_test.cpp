@@ -1,7 +1,11 @@
 // update() must not touch the heap (it runs at 512 Hz per estimator in the service loop).
-// The global allocation functions of this test program count calls while armed.
+// The global allocation functions of this test program count calls while armed. Eigen's
+// dynamic matrices do not go through operator new but through malloc, so with glibc malloc,
+// calloc and realloc are counted too (EIGEN_RUNTIME_NO_MALLOC would only assert, and asserts
+// are off in the Release build the suite runs in).
 #include <gtest/gtest.h>
 
+#include <Eigen/Core>
 #include <atomic>
 #include <cstdlib>
 #include <new>
@@ -15,10 +19,31 @@ std::atomic<long> g_allocations{0};
 }  // namespace
 
 void* operator new(std::size_t size) {
+#if !defined(__GLIBC__)  // with glibc the malloc below counts it
   if (g_armed.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
+#endif
   if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
   throw std::bad_alloc();
 }
+#if defined(__GLIBC__)
+extern "C" {
+void* __libc_malloc(std::size_t size);
+void* __libc_calloc(std::size_t count, std::size_t size);
+void* __libc_realloc(void* p, std::size_t size);
+void* malloc(std::size_t size) {
+  if (g_armed.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
+  return __libc_malloc(size);
+}
+void* calloc(std::size_t count, std::size_t size) {
+  if (g_armed.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
+  return __libc_calloc(count, size);
+}
+void* realloc(void* p, std::size_t size) {
+  if (g_armed.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
+  return __libc_realloc(p, size);
+}
+}
+#endif
 void operator delete(void* p) noexcept {
   std::free(p);
 }
@@ -50,6 +75,15 @@ TEST(NoAllocation, UpdateDoesNotAllocateForAnyAlgorithm) {
   std::vector<double> probe(16);
   g_armed = false;
   EXPECT_EQ(g_allocations.load(), 1);
+#if defined(__GLIBC__)
+  // ... and so is an Eigen heap matrix (malloc, not operator new).
+  g_allocations = 0;
+  g_armed = true;
+  const Eigen::MatrixXd heap = Eigen::MatrixXd::Random(8, 8);
+  g_armed = false;
+  EXPECT_TRUE(heap.allFinite());
+  EXPECT_GE(g_allocations.load(), 1);
+#endif
 }
 
 }  // namespace
