@@ -39,11 +39,12 @@ class UkfEstimator final : public EstimatorBase {
       : EstimatorBase(c, warn),
         h0_(c.initial_stiffness),
         b0_(damping_scale(c)),
-        filter_(Vector2(c.initial_stiffness / h0_, c.initial_damping / b0_),
-                Vector2(square(c.initial_stiffness_sd / h0_), square(c.initial_damping_sd / b0_))
-                    .asDiagonal(),
-                process_variance(c, Vector2(c.initial_stiffness / h0_, c.initial_damping / b0_)),
-                square(c.force_noise_sd), make_sigma_weights(5, c.alpha, c.beta, c.kappa, warn)) {}
+        filter_(
+            Vector2(c.initial_stiffness / h0_, c.initial_damping / b0_),
+            Vector2(square(c.initial_stiffness_sd / h0_), square(c.initial_damping_sd / b0_))
+                .asDiagonal(),
+            process_sd(c, Vector2(c.initial_stiffness / h0_, c.initial_damping / b0_)).cwiseAbs2(),
+            square(c.force_noise_sd), make_sigma_weights(5, c.alpha, c.beta, c.kappa, warn)) {}
 
   Estimate current() const override {
     const auto& s = filter_.state();
@@ -82,7 +83,7 @@ class UkfEstimator final : public EstimatorBase {
   }
 
   Fused fuse(const ContactMeasurement& m, Estimate& e) override {
-    filter_.set_process_variance(process_variance(config(), filter_.state()));
+    filter_.set_process_sd(process_sd(config(), filter_.state()));
     model_.prepare(penetration_power(m.penetration_m, config().exponent), m.velocity_mps, h0_, b0_);
     const UnscentedStep step = filter_.update(model_, m.force_n, robust(), detector());
     return report(step, step.predicted, step.innovation, e);
@@ -90,9 +91,9 @@ class UkfEstimator final : public EstimatorBase {
 
  private:
   // The relative random walk (estimator.hpp) in the scaled state.
-  static Vector2 process_variance(const EstimatorConfig& c, const Vector2& s) {
-    return Vector2(square(c.stiffness_process_rel * relative_scale(s(0))),
-                   square(c.damping_process_rel * relative_scale(s(1))));
+  static Vector2 process_sd(const EstimatorConfig& c, const Vector2& s) {
+    return Vector2(c.stiffness_process_rel * relative_scale(s(0)),
+                   c.damping_process_rel * relative_scale(s(1)));
   }
 
   double h0_;

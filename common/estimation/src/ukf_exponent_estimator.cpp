@@ -115,7 +115,7 @@ class UkfExponentEstimator final : public EstimatorBase {
                 Vector3(square(c.initial_stiffness_sd / h0_), square(c.initial_damping_sd / b0_),
                         square(c.initial_exponent_sd))
                     .asDiagonal(),
-                process_variance(c, c.initial_damping / b0_), square(c.force_noise_sd),
+                process_sd(c, c.initial_damping / b0_).cwiseAbs2(), square(c.force_noise_sd),
                 make_sigma_weights(7, c.alpha, c.beta, c.kappa, warn)) {}
 
   Estimate current() const override {
@@ -156,7 +156,7 @@ class UkfExponentEstimator final : public EstimatorBase {
   }
 
   Fused fuse(const ContactMeasurement& m, Estimate& e) override {
-    filter_.set_process_variance(process_variance(config(), filter_.state()(1)));
+    filter_.set_process_sd(process_sd(config(), filter_.state()(1)));
     model_.prepare(m.penetration_m, m.velocity_mps);
     const UnscentedStep step = filter_.update(model_, m.force_n, robust(), detector());
     return report(step, step.predicted, step.innovation, e);
@@ -164,10 +164,9 @@ class UkfExponentEstimator final : public EstimatorBase {
 
  private:
   // Random walk of [ln h, b/b0, n] per sample; a relative walk of h is a walk of ln h.
-  static Vector3 process_variance(const EstimatorConfig& c, double scaled_damping) {
-    return Vector3(square(c.stiffness_process_rel),
-                   square(c.damping_process_rel * relative_scale(scaled_damping)),
-                   square(c.exponent_process_sd));
+  static Vector3 process_sd(const EstimatorConfig& c, double scaled_damping) {
+    return Vector3(c.stiffness_process_rel, c.damping_process_rel * relative_scale(scaled_damping),
+                   c.exponent_process_sd);
   }
 
   double h0_;

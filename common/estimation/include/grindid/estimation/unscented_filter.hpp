@@ -67,6 +67,8 @@ class UnscentedFilter {
   void set_process_variance(const Vector& process_variance) {
     process_sd_ = process_variance.cwiseSqrt();
   }
+  // The same, given the standard deviations (no square roots on the per-update path).
+  void set_process_sd(const Vector& process_sd) { process_sd_ = process_sd; }
 
   // One time + measurement update with the force z, screened by `robust` (robust_update.hpp):
   // gate, Huber weight, and the change detector that reopens P by the size of a detected shift.
