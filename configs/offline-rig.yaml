@@ -63,8 +63,8 @@ estimators:
     initial_damping: 100.0         # N*s/m^(n+1)
     initial_stiffness_sd: 1.0e4
     initial_damping_sd: 1.0e3
-    stiffness_process_sd: 3.0      # random walk per sample: h re-converges quickly at a new level
-    damping_process_sd: 0.25       # ... b in ~2-3 s (it is seen only through x-dot)
+    stiffness_process_rel: 1.0e-4  # relative random walk per sample: h follows within ~10 samples
+    damping_process_rel: 6.0e-4    # ... b within ~2-3 s (it is seen only through x-dot)
     force_noise_sd: 0.025          # N: sensor noise plus the penetration noise seen through h
     alpha: 1.0e-3                  # Merwe sigma-point spread
     beta: 2.0                      # 2 is optimal for Gaussian priors
@@ -72,7 +72,9 @@ estimators:
     min_penetration_m: 1.0e-6      # update only while x > x_min ...
     min_force_n: 0.5               # ... and F > F_min
     nis_gate: 25.0                 # reject a sample whose NIS exceeds this (<= 0: no gate)
-    max_consecutive_rejections: 10 # then accept it as a real change (new power level)
+    huber_threshold: 3.0           # innovations beyond 3 sd are fused with a bounded weight
+    change_detection_samples: 64   # one-sided innovations this long are a real change, not a burst
+    contact_reopen_rel: 0.3        # a new contact widens the relative sd of h and b by this
 
   # UKF on [h, b, n]: n estimated too, clamped to [exponent_min, exponent_max].
   - id: ukf-n
@@ -82,11 +84,10 @@ estimators:
     exponent_max: 2.0
     initial_exponent_sd: 0.3
     exponent_process_sd: 1.0e-5    # n is a material constant: very long memory
-    # h must re-converge after a change of power level faster than n moves, otherwise n
-    # absorbs the step and recovers only slowly (on the simulation at n = 1.5, 0.1 left h
-    # -1.0 % at 2000 W; 3.0 keeps the worst of 20 seeds at 0.43 %).
-    stiffness_process_sd: 3.0
-    damping_process_sd: 0.25
+    # Relative walks: the same tuning at n = 1 (h ~ 2e4) and n = 1.5 (h ~ 6e5). An absolute
+    # walk tuned for n = 1 left b lagging the rising levels at n = 1.5 (low at every level).
+    stiffness_process_rel: 1.0e-4
+    damping_process_rel: 6.0e-4
     force_noise_sd: 0.025
 
   # Recursive least squares on F = h x^n + b x^n x-dot, n fixed, exponential forgetting.
