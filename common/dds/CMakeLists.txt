@@ -4,16 +4,18 @@ add_library(grindid_dds
   src/checked.cpp
   src/conversions.cpp
   src/data_waiter.cpp
+  src/deployment.cpp
   src/log_bridge.cpp
   src/matching.cpp
   src/participant.cpp
   src/qos_profiles.cpp
   src/reader_event_log.cpp
+  src/security_identity.cpp
   src/settings.cpp
   src/typed_writer.cpp)
 target_include_directories(grindid_dds PUBLIC include)
 target_link_libraries(grindid_dds
-  PUBLIC grindid_msgs grindid_estimation fastrtps fastcdr
+  PUBLIC grindid_msgs grindid_estimation grindid_app fastrtps fastcdr
   PRIVATE grindid_config spdlog::spdlog)
 # The sources' qos.xml is the default profile file (installed copies are found next to the binary).
 target_compile_definitions(grindid_dds PRIVATE

@@ -9,6 +9,7 @@
 #include "grindid/app/stop_signal.hpp"
 #include "grindid/dds/log_bridge.hpp"
 #include "grindid/dds/qos_profiles.hpp"
+#include "grindid/dds/settings.hpp"
 #include "logger_app.hpp"
 #include "logger_config.hpp"
 
@@ -22,6 +23,7 @@ int main(int argc, char** argv) {
   std::string qos_file;
   cli.add_option("--db", db_path, "SQLite database file (overrides logger.db)");
   grindid::app::add_qos_option(cli, qos_file);
+  grindid::app::add_deployment_options(cli, common.deployment);
   bool overwrite = false;
   cli.add_flag("--overwrite", overwrite,
                "start a new database file (delete FILE and its -wal/-shm) instead of appending");
@@ -32,6 +34,7 @@ int main(int argc, char** argv) {
     auto config = grindid::logger::load_logger_config(common.config_file);
     if (!db_path.empty()) config.db_path = db_path;
     const int domain = grindid::app::resolve_domain(common, config.dds.domain);
+    grindid::dds::use_deployment_of("logger", common.deployment, config.dds);
     grindid::dds::load_qos_profiles(grindid::dds::resolve_qos_file(qos_file, config.dds.qos_file));
     if (overwrite) grindid::store::remove_database_files(config.db_path);
     grindid::dds::FastDdsLogBridge fastdds_log;

@@ -5,7 +5,8 @@
 #   40 wire names            41 checked create_* helpers   42 QoS profiles
 #   43 typed pub/sub         44 listener + late reader     45 wait-for-readers timeout
 #   50 pipeline (2 estimators)  51 mid-run join  52 bad profile  53 replay  55 no readers
-#   58 Cyclone DDS interop (tests/interop)
+#   58, 59 Cyclone DDS interop (tests/interop)
+# tests/security and tests/multihost own 140-169.
 if(NOT (TARGET grindid-acquisition AND TARGET grindid-estimator))
   message(STATUS "tests/dds skipped: grindid-acquisition/grindid-estimator not available yet")
   return()

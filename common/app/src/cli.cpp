@@ -14,6 +14,21 @@ void add_common_options(CLI::App& app, CommonOptions& options, bool with_domain)
   }
 }
 
+void add_deployment_options(CLI::App& app, DeploymentOptions& options) {
+  app.add_option("--security", options.security_dir,
+                 "DDS-Security folder made by deploy/security/setup.sh (or one role's folder); "
+                 "the process runs with its role's identity and permissions "
+                 "(default: the config's dds.security, then GRINDID_SECURITY)")
+      ->check(CLI::ExistingDirectory);
+  app.add_option("--discovery", options.discovery,
+                 "multicast, server (Fast DDS Discovery Server, see dds.discovery_servers / "
+                 "ROS_DISCOVERY_SERVER) or peers (unicast, see dds.peers) "
+                 "(default: the config's dds.discovery, then GRINDID_DISCOVERY, then multicast)")
+      ->check(CLI::IsMember({"multicast", "server", "peers"}));
+  app.add_flag("--statistics", options.statistics,
+               "publish the Fast DDS statistics topics (for eProsima Fast DDS Monitor)");
+}
+
 int resolve_domain(const CommonOptions& options, std::optional<int> from_config, int fallback) {
   if (options.domain_id) return *options.domain_id;
   if (from_config) return *from_config;

@@ -2,6 +2,7 @@
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 
+#include "grindid/dds/deployment.hpp"
 #include "grindid/dds/error.hpp"
 
 namespace grindid::dds {
@@ -9,6 +10,14 @@ namespace {
 
 // Fast DDS explains most failures in its own log (forwarded by FastDdsLogBridge).
 const char* const kSeeLog = " (see the Fast DDS messages above)";
+
+// With DDS-Security on, a refused writer or reader is most often the role's permissions.
+std::string permissions_hint(const char* action) {
+  const auto& security = current_deployment().security;
+  if (!security) return "";
+  return "; DDS-Security: the permissions of role '" + security->role + "' (" + security->dir +
+         ") may not allow it to " + action + " this topic";
+}
 
 }  // namespace
 
@@ -26,7 +35,15 @@ fdds::DomainParticipant* create_participant_checked(int domain_id, const std::st
                    "dds.participant_profile)");
   }
   if (!name.empty()) qos.name(name);
+  const Deployment& deployment = current_deployment();
+  apply_deployment(deployment, qos);
   auto* participant = factory->create_participant(domain_id, qos);
+  if (participant == nullptr && deployment.security) {
+    throw DdsError("DDS-Security refused the identity of role '" + deployment.security->role +
+                   "' in " + deployment.security->dir +
+                   ": a certificate, key, governance or permissions file is invalid, not signed "
+                   "by its CA or does not match (see the Fast DDS messages above)");
+  }
   if (participant == nullptr) {
     throw DdsError("create_participant failed for domain " + std::to_string(domain_id) +
                    " with profile '" + profile + "'" + kSeeLog);
@@ -76,7 +93,7 @@ fdds::DataWriter* create_datawriter_checked(fdds::Publisher* publisher, fdds::To
   auto* writer = publisher->create_datawriter(topic, qos, listener, mask);
   if (writer == nullptr) {
     throw DdsError("create_datawriter failed for topic '" + topic_name + "' with profile '" +
-                   profile + "'" + kSeeLog);
+                   profile + "'" + permissions_hint("publish on") + kSeeLog);
   }
   return writer;
 }
@@ -94,7 +111,7 @@ fdds::DataReader* create_datareader_checked(fdds::Subscriber* subscriber, fdds::
   auto* reader = subscriber->create_datareader(topic, qos, listener, mask);
   if (reader == nullptr) {
     throw DdsError("create_datareader failed for topic '" + topic_name + "' with profile '" +
-                   profile + "'" + kSeeLog);
+                   profile + "'" + permissions_hint("subscribe to") + kSeeLog);
   }
   return reader;
 }

@@ -27,6 +27,25 @@ DdsSettings parse_dds_settings(const config::MappingReader& node) {
   settings.qos_file = node.optional<std::string>("qos_file", "");
   settings.participant_profile =
       node.optional<std::string>("participant_profile", settings.participant_profile);
+  auto& deployment = settings.deployment;
+  if (node.has("discovery")) {
+    const auto text = node.required<std::string>("discovery");
+    deployment.discovery = parse_discovery_mode(text);
+    if (!deployment.discovery) {
+      node.fail("discovery",
+                "unknown discovery profile '" + text + "' (expected multicast, server or peers)");
+    }
+  }
+  if (node.has("interfaces")) deployment.interfaces = node.required<std::string>("interfaces");
+  if (node.has("discovery_servers"))
+    deployment.discovery_servers = node.required<std::string>("discovery_servers");
+  if (node.has("peers")) deployment.peers = node.required<std::string>("peers");
+  if (node.has("shared_memory")) deployment.shared_memory = node.required<bool>("shared_memory");
+  if (node.has("security")) {
+    deployment.security_dir =
+        resolve_config_path(node.file(), node.required<std::string>("security"));
+  }
+  if (node.has("statistics")) deployment.statistics = node.required<bool>("statistics");
   node.reject_unknown_keys();
   return settings;
 }
@@ -34,6 +53,11 @@ DdsSettings parse_dds_settings(const config::MappingReader& node) {
 DdsSettings parse_dds_settings_of(const config::MappingReader& root) {
   if (!root.has("dds")) return default_dds_settings();
   return parse_dds_settings(root.child("dds"));
+}
+
+void use_deployment_of(const std::string& role, const app::DeploymentOptions& cli,
+                       const DdsSettings& settings) {
+  use_deployment(role, cli, settings.deployment);
 }
 
 std::string resolve_config_path(const std::string& config_file, const std::string& path) {

@@ -36,6 +36,7 @@ void read_service(const config::MappingReader& node, AcquisitionOptions& options
 void add_command_line(CLI::App& cli, CommandLine& line) {
   app::add_common_options(cli, line.common);
   app::add_qos_option(cli, line.qos_file);
+  app::add_deployment_options(cli, line.common.deployment);
   cli.add_option("--source", line.source, "sim or replay")->check(CLI::IsMember({"sim", "replay"}));
   cli.add_option("--input", line.input_file, "CSV file to replay (columns per the config's input:)")
       ->check(CLI::ExistingFile);
@@ -71,6 +72,7 @@ AcquisitionOptions load_options(const CommandLine& line) {
   options.domain_id = app::resolve_domain(line.common, dds_settings.domain);
   options.qos_file = dds::resolve_qos_file(line.qos_file.value_or(""), dds_settings.qos_file);
   options.participant_profile = dds_settings.participant_profile;
+  dds::use_deployment_of("acquisition", line.common.deployment, dds_settings);
   if (line.source) options.source = *line.source;
   if (line.input_file) options.input_file = *line.input_file;
   if (line.source_id) options.source_id = *line.source_id;

@@ -29,6 +29,7 @@ void read_service(const config::MappingReader& node, EstimatorOptions& options) 
 void add_command_line(CLI::App& cli, CommandLine& line) {
   app::add_common_options(cli, line.common);
   app::add_qos_option(cli, line.qos_file);
+  app::add_deployment_options(cli, line.common.deployment);
   cli.add_option("--id", line.id, "estimator instance name (default: the algorithm)");
   cli.add_option("--algorithm", line.algorithm,
                  "ukf, ukf-n, rls or rls-log (overrides the config)");
@@ -64,6 +65,7 @@ EstimatorOptions load_options(const CommandLine& line) {
   options.domain_id = app::resolve_domain(line.common, dds_settings.domain);
   options.qos_file = dds::resolve_qos_file(line.qos_file.value_or(""), dds_settings.qos_file);
   options.participant_profile = dds_settings.participant_profile;
+  dds::use_deployment_of("estimator", line.common.deployment, dds_settings);
   if (line.algorithm) options.estimator.algorithm = *line.algorithm;
   if (line.id) options.estimator.id = *line.id;
   if (options.estimator.id.empty()) options.estimator.id = options.estimator.algorithm;

@@ -87,6 +87,7 @@ int run_live(monitor::MonitorModel& model, int domain, double refresh_hz, const 
 int run(const Options& options) {
   monitor::MonitorConfig config = monitor::load_monitor_config(options.common.config_file);
   const int domain = app::resolve_domain(options.common, config.dds.domain);
+  dds::use_deployment_of("monitor", options.common.deployment, config.dds);
   dds::load_qos_profiles(dds::resolve_qos_file(options.qos_file, config.dds.qos_file));
   dds::FastDdsLogBridge fastdds_log;
   app::StopSignal stop;
@@ -117,6 +118,7 @@ int main(int argc, char** argv) {
       "(latest h, b, n +- sd, rates, rejected/repaired counts, ages, presence)"};
   app::add_common_options(cli, options.common);
   app::add_qos_option(cli, options.qos_file);
+  app::add_deployment_options(cli, options.common.deployment);
   cli.add_flag("--once", options.once,
                "print one plain snapshot after discovery (at most --wait seconds) and exit");
   cli.add_option("--wait", options.wait_s, "--once: longest discovery wait in seconds (default 3)")

@@ -1,0 +1,140 @@
+#!/bin/bash
+# DDS-Security end to end on one domain (see tests/security/CMakeLists.txt for the domain):
+#   acquisition, ukf and rls estimators and the logger, each --security DIR: every sample stored
+#   once, both estimators answer every in-contact sample; meanwhile
+#   - a Cyclone DDS subscriber without credentials receives 0 samples,
+#   - a Cyclone DDS publisher without credentials injects 0 samples,
+#   - a logger with a certificate from another CA records 0 samples, and an acquisition with
+#     such a certificate injects 0,
+#   - an acquisition running on the estimator's certificate cannot create its sample writer,
+#   - a logger whose permissions file was tampered with stops at start with a clear error.
+# usage: run_secure_pipeline.sh BIN_DIR SETUP_SH CYCLONE_SUBSCRIBER CYCLONE_PUBLISHER SIM_CONFIG DOMAIN
+set -u
+bin=$1 setup=$2 cyclone_sub=$3 cyclone_pub=$4 sim=$5 domain=$6
+
+work=$(mktemp -d)
+pids=()
+cleanup() {
+  for pid in "${pids[@]}"; do kill -KILL "$pid" 2>/dev/null; done
+  wait 2>/dev/null
+  fastdds shm clean >/dev/null 2>&1
+  rm -rf "$work"
+}
+trap cleanup EXIT
+failures=0
+check() {  # check DESCRIPTION CONDITION (a shell condition, evaluated)
+  if eval "$2"; then echo "ok: $1"; else echo "FAILED: $1"; failures=$((failures + 1)); fi
+}
+sql() { sqlite3 "$1" "$2"; }
+show_logs() { for f in "$work"/*.log; do echo "----- $(basename "$f")"; tail -n 25 "$f"; done; }
+
+"$setup" "$work/sec" >"$work/setup.log" 2>&1 || { cat "$work/setup.log"; exit 1; }
+GRINDID_CA_NAME="another plant's CA" "$setup" "$work/other" >>"$work/setup.log" 2>&1 || exit 1
+
+common=(--domain "$domain" --log-level info)
+# Strangers first, so they are there for the whole run.
+"$cyclone_sub" "$domain" 10 >"$work/cyclone_subscriber.log" 2>&1 &
+pids+=($!) && sub_pid=$!
+"$bin/grindid-logger" "${common[@]}" --security "$work/other" --db "$work/foreign.db" \
+  >"$work/foreign_logger.log" 2>&1 &
+pids+=($!) && foreign_logger_pid=$!
+
+"$bin/grindid-logger" "${common[@]}" --security "$work/sec" --db "$work/secure.db" \
+  >"$work/logger.log" 2>&1 &
+pids+=($!) && logger_pid=$!
+for algorithm in ukf rls; do
+  "$bin/grindid-estimator" "${common[@]}" --security "$work/sec" --id "$algorithm-secure" \
+    --algorithm "$algorithm" --exit-when-finished >"$work/estimator_$algorithm.log" 2>&1 &
+  pids+=($!) && eval "${algorithm}_pid=$!"
+done
+
+# Injection attempts while the secure readers are up.
+"$cyclone_pub" "$domain" intruder 200 0 5 >"$work/cyclone_publisher.log" 2>&1 &
+pids+=($!)
+"$bin/grindid-acquisition" "${common[@]}" --security "$work/other" --config "$sim" \
+  --source-id foreign-ca --speed 0 >"$work/foreign_acquisition.log" 2>&1 &
+pids+=($!) && foreign_acq_pid=$!
+"$bin/grindid-acquisition" "${common[@]}" --security "$work/sec/estimator" --config "$sim" \
+  --source-id wrong-role --speed 0 >"$work/wrong_role_acquisition.log" 2>&1
+wrong_role_rc=$?
+
+# The secure stream: starts once the two estimators and the logger matched.
+"$bin/grindid-acquisition" "${common[@]}" --security "$work/sec" --config "$sim" \
+  --source-id secure --speed 0 --wait-readers 3 --wait-timeout 30 >"$work/acquisition.log" 2>&1
+acquisition_rc=$?
+for pid in $ukf_pid $rls_pid; do
+  for _ in $(seq 1 300); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
+done
+wait $ukf_pid; ukf_rc=$?
+wait $rls_pid; rls_rc=$?
+wait $foreign_acq_pid
+sleep 0.5
+kill -INT $logger_pid $foreign_logger_pid
+wait $logger_pid; logger_rc=$?
+wait $foreign_logger_pid
+wait $sub_pid
+
+published=$(sed -n 's/.*source secure finished: \([0-9]*\) samples published.*/\1/p' \
+  "$work/logger.log" | head -1)
+db=$work/secure.db
+check "acquisition ran (exit $acquisition_rc)" '[ "$acquisition_rc" -eq 0 ]'
+check "both estimators finished (exit $ukf_rc, $rls_rc)" '[ "$ukf_rc" -eq 0 ] && [ "$rls_rc" -eq 0 ]'
+check "logger closed the run (exit $logger_rc)" '[ "$logger_rc" -eq 0 ]'
+check "the logger saw the FINISHED status (${published:-none} samples)" '[ -n "$published" ]'
+published=${published:-0}
+check "every sample stored exactly once ($published)" '[ "$(sql "$db" \
+  "SELECT count(*) = $published AND count(DISTINCT seq) = $published AND min(seq) = 0
+   AND max(seq) = $published - 1 FROM samples WHERE source_id = '"'secure'"'")" = 1 ]'
+in_contact=$(sql "$db" "SELECT count(*) FROM samples WHERE source_id = 'secure' AND in_contact")
+check "the stream has in-contact samples ($in_contact)" '[ "$in_contact" -gt 0 ]'
+for estimator in ukf-secure rls-secure; do
+  unanswered=$(sql "$db" "SELECT count(*) FROM samples s WHERE s.source_id = 'secure' AND
+    s.in_contact AND NOT EXISTS (SELECT 1 FROM estimates e WHERE e.estimator_id = '$estimator'
+    AND e.source_id = s.source_id AND e.seq = s.seq)")
+  check "$estimator answered every in-contact sample ($unanswered unanswered)" '[ "$unanswered" = 0 ]'
+done
+foreign_rows=$(sql "$db" "SELECT count(*) FROM samples WHERE source_id <> 'secure'")
+check "nothing injected without credentials or from another CA ($foreign_rows rows)" \
+  '[ "$foreign_rows" = 0 ]'
+check "the Cyclone publisher without credentials did publish (a real attempt)" \
+  'grep -q "200 samples from '"'intruder'"', 0 failed writes" "$work/cyclone_publisher.log"'
+# It hears the unsecured publisher's status, so it is on the domain and working.
+check "the Cyclone subscriber without credentials is on the domain" \
+  'grep -q "FINISHED from '"'intruder'"'" "$work/cyclone_subscriber.log"'
+check "... and received 0 grindid samples" 'grep -q "received 0 of" "$work/cyclone_subscriber.log"'
+other_ca_rows=$(sql "$work/foreign.db" "SELECT count(*) FROM samples")
+check "a logger with another CA's certificate recorded 0 samples ($other_ca_rows)" \
+  '[ "$other_ca_rows" = 0 ]'
+check "the estimator's certificate cannot publish samples (exit $wrong_role_rc)" \
+  '[ "$wrong_role_rc" -ne 0 ]'
+check "... and says why" \
+  'grep -q "create_datawriter failed.*contact_samples" "$work/wrong_role_acquisition.log"'
+
+# A permissions file changed after signing: the service must refuse to start.
+cp -r "$work/sec/logger" "$work/tampered"
+sed -i 's#<topic>rt/grindid/estimates</topic>#<topic>rt/grindid/*</topic>#' \
+  "$work/tampered/permissions.p7s"
+check "the tampered copy differs from the signed file" \
+  '! cmp -s "$work/tampered/permissions.p7s" "$work/sec/logger/permissions.p7s"'
+# The untouched copy starts (so the refusal below is the tampering's doing).
+timeout 2 "$bin/grindid-logger" "${common[@]}" --security "$work/sec/logger" \
+  --db "$work/untouched.db" >"$work/untouched_logger.log" 2>&1
+untouched_rc=$?
+check "the untouched logger identity starts (exit $untouched_rc, 124: ran until the timeout)" \
+  '[ "$untouched_rc" -eq 124 ]'
+
+timeout 20 "$bin/grindid-logger" "${common[@]}" --security "$work/tampered" \
+  --db "$work/tampered.db" >"$work/tampered_logger.log" 2>&1
+tampered_rc=$?
+check "a tampered permissions file stops the logger at start (exit $tampered_rc)" \
+  '[ "$tampered_rc" -ne 0 ] && [ "$tampered_rc" -ne 124 ]'
+check "... with a clear error" \
+  'grep -q "DDS-Security refused the identity of role .logger." "$work/tampered_logger.log"'
+
+
+if [ $failures -ne 0 ]; then
+  show_logs
+  echo "$failures check(s) failed"
+  exit 1
+fi
+echo "all security checks passed"
