@@ -1,0 +1,10 @@
+# One synchronised sensor reading from an acquisition source. SI units.
+# Wire type grindid::msg::dds_::ContactSample_ (idl/grindid.idl), topic /grindid/contact_samples.
+string source_id            # names the stream; (source_id, seq) is unique
+uint64 seq                  # 0, 1, 2, ... per source
+float64 stamp_s             # sample time since the source started, s
+float64 penetration_m       # x, > 0 in contact
+float64 velocity_mps        # x-dot
+float64 force_n             # normal contact force
+float64 power_setpoint_w    # grinding power set point
+bool in_contact             # the source's own contact detection

@@ -1,0 +1,17 @@
+# What one estimator concluded from one sample. Topic /grindid/estimates.
+string estimator_id
+string algorithm            # ukf, ukf-n, rls, rls-log
+string source_id            # the sample this answers
+uint64 seq
+float64 stamp_s
+float64 stiffness           # h, N/m^n
+float64 damping             # b, N*s/m^(n+1)
+float64 exponent            # n
+float64 stiffness_sd
+float64 damping_sd
+float64 exponent_sd         # 0 when n is fixed
+float64 predicted_force_n
+float64 innovation_n
+float64 nis
+uint32 flags                # grindid::estimation::EstimateFlag bits
+uint32 update_ns            # wall time the update took

@@ -1,0 +1,12 @@
+# About 1 Hz from every estimator. Topic /grindid/estimator_status.
+string estimator_id
+string algorithm
+string source_id            # the stream this estimator follows (empty until the first sample)
+uint64 updates
+uint64 skipped
+uint64 rejected
+uint64 repaired
+uint64 samples_received
+uint64 samples_missed       # seq gaps seen in the stream (reliable QoS: should stay 0)
+string config_summary
+bool finished               # the source finished and every sample was answered

@@ -1,0 +1,7 @@
+# ros2/grindid/msg/*.msg against idl/grindid.idl (no ROS 2 needed: both files are parsed).
+add_executable(grindid_ros2_msg_tests msg_agreement_test.cpp interface_fields.cpp)
+target_link_libraries(grindid_ros2_msg_tests PRIVATE GTest::gtest_main)
+target_compile_definitions(grindid_ros2_msg_tests PRIVATE
+  GRINDID_IDL_FILE="${GRINDID_IDL_FILE}"
+  GRINDID_ROS2_MSG_DIR="${PROJECT_SOURCE_DIR}/ros2/grindid/msg")
+gtest_discover_tests(grindid_ros2_msg_tests)
