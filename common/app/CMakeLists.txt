@@ -1,6 +1,7 @@
 # Shared plumbing for every executable: CLI options, logging, signals, error reporting.
 add_library(grindid_app
   src/cli.cpp
+  src/domain_id.cpp
   src/logging.cpp
   src/stop_signal.cpp
   src/main_guard.cpp)

@@ -2,6 +2,7 @@
 add_library(grindid_config
   src/config_error.cpp
   src/yaml_document.cpp
+  src/duration.cpp
   src/mapping_reader.cpp
   src/field_error.cpp
   src/estimator_entry.cpp

@@ -17,6 +17,3 @@ target_include_directories(grindid_dds PUBLIC include)
 target_link_libraries(grindid_dds
   PUBLIC grindid_msgs grindid_estimation grindid_app fastrtps fastcdr
   PRIVATE grindid_config spdlog::spdlog)
-# The sources' qos.xml is the default profile file (installed copies are found next to the binary).
-target_compile_definitions(grindid_dds PRIVATE
-  GRINDID_DEFAULT_QOS_FILE="${GRINDID_CONFIG_DIR}/qos.xml")

@@ -1,8 +1,4 @@
-# Waits for its dependencies' folders so a partial tree still configures.
-if(NOT (TARGET grindid_config AND TARGET grindid_dds AND TARGET grindid_io AND TARGET grindid_sim))
-  message(STATUS "grindid-acquisition skipped: grindid_config/dds/io/sim not available yet")
-  return()
-endif()
+grindid_require_targets(services/acquisition grindid_config grindid_dds grindid_io grindid_sim)
 # Everything but main() is a library, so tests can drive the pieces directly.
 add_library(grindid_acquisition_service STATIC
   src/acquisition_app.cpp

@@ -1,8 +1,4 @@
-# Waits for its dependencies' folders so a partial tree still configures.
-if(NOT (TARGET grindid_config AND TARGET grindid_dds AND TARGET grindid_estimation))
-  message(STATUS "grindid-estimator skipped: grindid_config/dds/estimation not available yet")
-  return()
-endif()
+grindid_require_targets(services/estimator grindid_config grindid_dds grindid_estimation)
 # Everything but main() is a library, so tests can drive the pieces directly.
 add_library(grindid_estimator_service STATIC
   src/estimator_app.cpp

@@ -8,11 +8,7 @@ add_library(grindid_launch_core STATIC
 target_include_directories(grindid_launch_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(grindid_launch_core PUBLIC grindid_app spdlog::spdlog)
 
-# Waits for grindid_config so a partial tree still configures.
-if(NOT TARGET grindid_config)
-  message(STATUS "grindid-launch skipped: grindid_config not available yet")
-  return()
-endif()
+grindid_require_targets(services/launch grindid_config)
 add_library(grindid_launch_file STATIC launch_file.cpp)
 target_include_directories(grindid_launch_file PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(grindid_launch_file PUBLIC grindid_launch_core grindid_config)

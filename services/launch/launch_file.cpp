@@ -3,6 +3,8 @@
 #include <filesystem>
 #include <set>
 
+#include "grindid/app/domain_id.hpp"
+#include "grindid/config/duration.hpp"
 #include "grindid/config/mapping_reader.hpp"
 #include "grindid/config/yaml_document.hpp"
 
@@ -11,16 +13,6 @@ namespace {
 
 using config::ConfigError;
 using config::MappingReader;
-
-std::chrono::milliseconds seconds_key(const MappingReader& reader, const std::string& key,
-                                      std::chrono::milliseconds fallback, bool allow_zero) {
-  const double seconds =
-      reader.optional<double>(key, static_cast<double>(fallback.count()) / 1000.0);
-  if (seconds < 0.0 || (!allow_zero && seconds == 0.0)) {
-    reader.fail(key, allow_zero ? "must be >= 0 (seconds)" : "must be > 0 (seconds)");
-  }
-  return std::chrono::milliseconds(static_cast<long long>(seconds * 1000.0));
-}
 
 std::string expand_or_fail(const MappingReader& reader, const std::string& key, int line,
                            const std::string& key_path, const std::string& text,
@@ -65,7 +57,8 @@ ProcessSpec parse_process(const MappingReader& entry,
     }
   }
   if (with_role) process.role = parse_role(entry);
-  process.start_delay = seconds_key(entry, "start_delay_s", process.start_delay, true);
+  process.start_delay = config::optional_duration(entry, "start_delay_s", process.start_delay,
+                                                  config::DurationBound::non_negative);
   process.pass_domain = entry.optional<bool>("pass_domain", process.pass_domain);
   entry.reject_unknown_keys();
   return process;
@@ -97,11 +90,11 @@ LaunchSpec parse_launch_spec(const config::YamlDocument& document, const std::st
   LaunchSpec spec;
   if (root.has("domain")) {
     const int domain = root.required<int>("domain");
-    if (domain < 0 || domain > 232) root.fail("domain", "must be 0..232");
+    if (const auto problem = app::domain_id_problem(domain)) root.fail("domain", *problem);
     spec.domain_id = domain;
   }
-  spec.stop_timeout = seconds_key(root, "stop_timeout_s", spec.stop_timeout, false);
-  spec.finish_timeout = seconds_key(root, "finish_timeout_s", spec.finish_timeout, false);
+  spec.stop_timeout = config::optional_duration(root, "stop_timeout_s", spec.stop_timeout);
+  spec.finish_timeout = config::optional_duration(root, "finish_timeout_s", spec.finish_timeout);
 
   std::set<std::string> names;
   const auto entries = root.sequence("processes");

@@ -1,8 +1,4 @@
-# Waits for its dependencies' folders so a partial tree still configures.
-if(NOT (TARGET grindid_config AND TARGET grindid_dds AND TARGET grindid_store))
-  message(STATUS "grindid-logger skipped: grindid_config/grindid_dds not available yet")
-  return()
-endif()
+grindid_require_targets(services/logger grindid_config grindid_dds grindid_store)
 add_executable(grindid-logger
   main.cpp
   logger_app.cpp

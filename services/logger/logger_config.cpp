@@ -2,21 +2,11 @@
 
 #include <sstream>
 
+#include "grindid/config/duration.hpp"
 #include "grindid/config/mapping_reader.hpp"
 #include "grindid/config/yaml_document.hpp"
 
 namespace grindid::logger {
-namespace {
-
-std::chrono::milliseconds positive_ms(const config::MappingReader& reader, const std::string& key,
-                                      std::chrono::milliseconds fallback) {
-  const auto value = reader.optional<long long>(key, fallback.count());
-  if (value <= 0) reader.fail(key, "must be > 0 (milliseconds)");
-  return std::chrono::milliseconds(value);
-}
-
-}  // namespace
-
 LoggerConfig parse_logger_config(const config::YamlDocument& document) {
   LoggerConfig config;
   config.origin = document.file();
@@ -31,13 +21,12 @@ LoggerConfig parse_logger_config(const config::YamlDocument& document) {
         "batch_rows", static_cast<long long>(config.writer.batch_rows));
     config.writer.batch_rows = static_cast<std::size_t>(batch_rows);
     config.writer.batch_interval =
-        positive_ms(logger, "batch_interval_ms", config.writer.batch_interval);
-    const double progress_s = logger.optional<double>(
-        "progress_interval_s", static_cast<double>(config.progress_interval.count()) / 1000.0);
-    if (!(progress_s > 0.0)) logger.fail("progress_interval_s", "must be > 0 (seconds)");
-    config.progress_interval = std::chrono::milliseconds(static_cast<long long>(progress_s * 1000));
-    config.drain_quiet = positive_ms(logger, "drain_quiet_ms", config.drain_quiet);
-    config.drain_timeout = positive_ms(logger, "drain_timeout_ms", config.drain_timeout);
+        config::optional_duration(logger, "batch_interval_ms", config.writer.batch_interval);
+    config.progress_interval =
+        config::optional_duration(logger, "progress_interval_s", config.progress_interval);
+    config.drain_quiet = config::optional_duration(logger, "drain_quiet_ms", config.drain_quiet);
+    config.drain_timeout =
+        config::optional_duration(logger, "drain_timeout_ms", config.drain_timeout);
     logger.reject_unknown_keys();
   }
   root.reject_unknown_keys();

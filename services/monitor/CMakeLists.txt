@@ -6,11 +6,7 @@ add_library(grindid_monitor_model
 target_include_directories(grindid_monitor_model PUBLIC include
   ${PROJECT_SOURCE_DIR}/common/estimation/include)
 
-# The executable waits for the middleware helpers so a partial tree still configures.
-if(NOT (TARGET grindid_config AND TARGET grindid_dds))
-  message(STATUS "grindid-monitor skipped: grindid_config/grindid_dds not available yet")
-  return()
-endif()
+grindid_require_targets(services/monitor grindid_config grindid_dds)
 add_executable(grindid-monitor
   src/main.cpp
   src/dds_feed.cpp

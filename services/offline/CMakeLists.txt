@@ -1,9 +1,5 @@
 # grindid-offline: runs every configured estimator over a contact CSV and prints Table 2.
-# Waits for the estimation core so a partial tree still configures.
-if(NOT TARGET grindid_estimation)
-  message(STATUS "grindid-offline skipped: grindid_estimation not available yet")
-  return()
-endif()
+grindid_require_targets(services/offline grindid_estimation)
 # Everything but main() is a library, so tests can drive the pieces directly.
 add_library(grindid_offline_service STATIC
   src/offline_config.cpp

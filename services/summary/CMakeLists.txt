@@ -1,8 +1,4 @@
-# Waits for its dependencies' folders so a partial tree still configures.
-if(NOT (TARGET grindid_config AND TARGET grindid_analysis AND TARGET grindid_store))
-  message(STATUS "grindid-summary skipped: grindid_config/grindid_analysis not available yet")
-  return()
-endif()
+grindid_require_targets(services/summary grindid_config grindid_analysis grindid_store)
 add_executable(grindid-summary
   main.cpp
   db_summary.cpp

@@ -5,3 +5,7 @@ if(GRINDID_BUILD_BENCHMARKS)
   target_include_directories(grindid-bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/estimation)
   target_link_libraries(grindid-bench PRIVATE grindid_estimation benchmark::benchmark)
 endif()
+# Transport and DDS-Security cost on the sample topic (tests/bench/security_cost.sh runs it).
+add_executable(grindid-dds-transport-bench dds_transport_bench.cpp)
+target_link_libraries(grindid-dds-transport-bench PRIVATE grindid_dds grindid_app CLI11::CLI11
+  spdlog::spdlog)

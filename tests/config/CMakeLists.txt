@@ -1,5 +1,6 @@
 add_executable(grindid_config_tests
   mapping_reader_test.cpp
+  duration_test.cpp
   estimator_entry_test.cpp
   estimator_keys_sync_test.cpp
   input_mapping_test.cpp

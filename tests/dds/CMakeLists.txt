@@ -7,10 +7,7 @@
 #   50 pipeline (2 estimators)  51 mid-run join  52 bad profile  53 replay  55 no readers
 #   58, 59 Cyclone DDS interop (tests/interop)
 # tests/security and tests/multihost own 140-169.
-if(NOT (TARGET grindid-acquisition AND TARGET grindid-estimator))
-  message(STATUS "tests/dds skipped: grindid-acquisition/grindid-estimator not available yet")
-  return()
-endif()
+grindid_require_targets(tests/dds grindid-acquisition grindid-estimator)
 find_program(FASTDDS_TOOL fastdds REQUIRED)
 
 add_executable(grindid_dds_unit_tests
@@ -25,7 +22,7 @@ add_executable(grindid_dds_unit_tests
 target_link_libraries(grindid_dds_unit_tests PRIVATE
   grindid_dds grindid_acquisition_service grindid_estimator_service GTest::gtest_main)
 target_compile_definitions(grindid_dds_unit_tests PRIVATE
-  GRINDID_EXPECTED_QOS_FILE="${GRINDID_CONFIG_DIR}/qos.xml")
+  GRINDID_EXPECTED_QOS_FILE="${CMAKE_BINARY_DIR}/etc/grindid/qos.xml")
 gtest_discover_tests(grindid_dds_unit_tests TEST_PREFIX "dds." DISCOVERY_TIMEOUT 30
   PROPERTIES TIMEOUT 30)
 

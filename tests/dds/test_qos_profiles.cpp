@@ -150,8 +150,11 @@ TEST(QosFile, ResolutionOrderIsCliConfigEnvironmentDefault) {
   ::unsetenv("FASTRTPS_DEFAULT_PROFILES_FILE");
 }
 
-TEST(QosFile, DefaultIsTheSourceTreeQosXml) {
+TEST(QosFile, BuildTreeFindsItsCopyLikeAnInstallDoes) {
   EXPECT_EQ(default_qos_file(), GRINDID_EXPECTED_QOS_FILE);
+  const auto path = qos_search_path();
+  ASSERT_EQ(path.size(), 3u);
+  EXPECT_EQ(path[1], "/etc/grindid/qos.xml");
 }
 
 }  // namespace

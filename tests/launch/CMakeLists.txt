@@ -1,7 +1,5 @@
 # grindid-launch's supervision, with /bin/sh children standing in for the services.
-if(NOT TARGET grindid_launch_file)
-  return()
-endif()
+grindid_require_targets(tests/launch grindid_launch_file)
 add_executable(grindid_launch_tests
   child_process_test.cpp
   line_prefixer_test.cpp

@@ -4,10 +4,7 @@ add_executable(grindid_monitor_model_tests monitor_model_test.cpp)
 target_link_libraries(grindid_monitor_model_tests PRIVATE grindid_monitor_model GTest::gtest_main)
 gtest_discover_tests(grindid_monitor_model_tests TEST_PREFIX "monitor." DISCOVERY_TIMEOUT 30)
 
-if(NOT (TARGET grindid-monitor AND TARGET grindid_dds))
-  message(STATUS "tests/monitor DDS tests skipped: grindid-monitor/grindid_dds not available yet")
-  return()
-endif()
+grindid_require_targets(tests/monitor grindid-monitor grindid_dds)
 add_executable(grindid_monitor_test_publisher test_publisher.cpp)
 target_link_libraries(grindid_monitor_test_publisher PRIVATE grindid_dds CLI11::CLI11)
 

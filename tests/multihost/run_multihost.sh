@@ -7,11 +7,16 @@
 #   multicast  default discovery, short simulation as fast as the readers allow
 #   peers      unicast initial peers (GRINDID_DISCOVERY=peers, GRINDID_PEERS), no multicast
 #   server     Discovery Server on L with a backup server on A (ROS_DISCOVERY_SERVER); the
-#              server on L is killed and restarted in the middle of the run
-#   linkcut    multicast, E's link is down for 3 s in the middle of the run
+#              server on L is killed and restarted in the middle of the run, then the backup is
+#              killed and a second logger joins: it can only find the stream through the
+#              restarted server, and must get every sample from its first to the last
+#   linkcut    multicast, E's link is down for 3 s in the middle of the run (6 s of stream at
+#              speed 2, ~3000 samples: inside the 8192-sample KEEP_ALL history of the sample
+#              writer, i.e. 16 s at the plant's 512 Hz; see deploy/README.md)
 # Every run: each sample stored exactly once and both estimators answer every in-contact sample.
 # Exit 77 (ctest: skipped) when not root or ip netns is unavailable.
 set -u
+set +m
 scenario=$1 bin=$2 short_sim=$3 long_sim=$4 domain=$5
 
 if [ "$(id -u)" -ne 0 ]; then
@@ -117,11 +122,17 @@ case $scenario in
     # Mid-run: the acquisition is publishing once the logger logged the source running.
     for _ in $(seq 1 300); do grep -q "running" "$work/logger.log" && break; sleep 0.1; done
     sleep 1
-    kill -KILL "$pid_server0"
+    kill -KILL "$pid_server0"; wait "$pid_server0" 2>/dev/null
     echo "discovery server 0 killed"
     sleep 1
     run_in l server0b fast-discovery-server -i 0 -l "${addr[l]}" -p 11811
     echo "discovery server 0 restarted"
+    # Then the backup goes too: a logger joining now can only find the stream through the
+    # restarted server 0, so its samples prove that discovery recovered.
+    sleep 0.5
+    kill -KILL "$pid_server1"; wait "$pid_server1" 2>/dev/null
+    echo "backup discovery server 1 killed"
+    run_in e late-logger "$bin/grindid-logger" "${common[@]}" --db "$work/late.db"
     ;;
   linkcut)
     for _ in $(seq 1 300); do grep -q "running" "$work/logger.log" && break; sleep 0.1; done
@@ -132,6 +143,8 @@ case $scenario in
     ip -n "${ns[e]}" link set "${tag}e0" up
     ip -n "${ns[e]}" route replace 224.0.0.0/4 dev "${tag}e0"  # dropped with the link
     echo "E's link up at $(date +%T.%N | cut -c1-12)"
+    kill -0 "$acquisition_pid" 2>/dev/null
+    stream_outlived_cut=$?
     ;;
 esac
 
@@ -167,8 +180,20 @@ for estimator in ukf-mh rls-mh; do
   check "$estimator answered all $in_contact in-contact samples ($unanswered unanswered)" \
     '[ "$in_contact" -gt 0 ] && [ "$unanswered" = 0 ]'
 done
+if [ "$scenario" = linkcut ]; then
+  check "the stream was still being published when E's link came back" '[ "$stream_outlived_cut" = 0 ]'
+fi
 if [ "$scenario" = server ]; then
   check "the restarted discovery server ran" 'kill -0 "$pid_server0b" 2>/dev/null'
+  kill -INT "$pid_late_logger"
+  wait_for "$pid_late_logger" 20 && wait "$pid_late_logger"
+  late=$(sqlite3 "$work/late.db" "SELECT count(*) || ' rows, seqs ' || min(seq) || '..' || max(seq)
+    FROM samples WHERE source_id = '$source_id'" 2>/dev/null)
+  late_rows=${late%% *}
+  late_first=$(sqlite3 "$work/late.db" "SELECT min(seq) FROM samples WHERE source_id = '$source_id'" 2>/dev/null)
+  check "a logger started after the restart (backup server gone) got the rest of the stream ($late)" \
+    '[ "${late_rows:-0}" -gt 0 ] && [ "$late" = "$late_rows rows, seqs $late_first..$((published - 1))" ] &&
+     [ "$late_rows" -eq $((published - late_first)) ]'
 fi
 last=$(q "SELECT round(max(stamp_s), 2) FROM samples WHERE source_id = '$source_id'")
 echo "scenario $scenario: $published samples ($last s of stream at speed $speed) on domain $domain"

@@ -1,8 +1,4 @@
-# Needs the grindid-offline pieces, which wait for the estimation core.
-if(NOT TARGET grindid_offline_service)
-  message(STATUS "offline tests skipped: grindid_offline_service not available yet")
-  return()
-endif()
+grindid_require_targets(tests/offline grindid_offline_service)
 
 # Starts the real executable on simulated files.
 add_executable(grindid_offline_blackbox_tests offline_blackbox_test.cpp)

@@ -12,12 +12,7 @@
 # Range reserved for these tests: 60-79.
 set(_pipeline_executables grindid-logger grindid-launch grindid-summary grindid-acquisition
   grindid-estimator grindid-offline)
-foreach(_exe IN LISTS _pipeline_executables)
-  if(NOT TARGET ${_exe})
-    message(STATUS "pipeline tests skipped: ${_exe} not available yet")
-    return()
-  endif()
-endforeach()
+grindid_require_targets(tests/pipeline ${_pipeline_executables})
 
 add_executable(grindid_pipeline_tests
   process.cpp

@@ -1,5 +1,7 @@
 #include "grindid/app/cli.hpp"
 
+#include "grindid/app/domain_id.hpp"
+
 namespace grindid::app {
 
 void add_common_options(CLI::App& app, CommonOptions& options, bool with_domain) {
@@ -10,7 +12,13 @@ void add_common_options(CLI::App& app, CommonOptions& options, bool with_domain)
       ->capture_default_str();
   if (with_domain) {
     app.add_option("--domain", options.domain_id, "DDS domain id (overrides the config)")
-        ->check(CLI::Range(0, 232));
+        ->check([](const std::string& text) -> std::string {
+          try {
+            return domain_id_problem(std::stoll(text)).value_or("");
+          } catch (const std::exception&) {
+            return "not an integer: " + text;
+          }
+        });
   }
 }
 

@@ -2,6 +2,7 @@
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 
+#include "grindid/app/domain_id.hpp"
 #include "grindid/dds/deployment.hpp"
 #include "grindid/dds/error.hpp"
 
@@ -23,9 +24,8 @@ std::string permissions_hint(const char* action) {
 
 fdds::DomainParticipant* create_participant_checked(int domain_id, const std::string& profile,
                                                     const std::string& name) {
-  if (domain_id < 0 || domain_id > kMaxDomainId) {
-    throw DdsError("domain id " + std::to_string(domain_id) + " is outside 0.." +
-                   std::to_string(kMaxDomainId));
+  if (const auto problem = app::domain_id_problem(domain_id)) {
+    throw DdsError("domain id " + std::to_string(domain_id) + ": " + *problem);
   }
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   fdds::DomainParticipantQos qos;

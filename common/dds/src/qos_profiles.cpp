@@ -4,6 +4,7 @@
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <filesystem>
+#include <vector>
 
 #include "grindid/dds/error.hpp"
 
@@ -12,21 +13,40 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path installed_qos_file() {
+// The folder of the running executable; empty when /proc is not mounted.
+fs::path executable_dir() {
   std::error_code error;
   const auto exe = fs::read_symlink("/proc/self/exe", error);
   if (error) return {};
-  return exe.parent_path().parent_path() / "share" / "grindid" / "qos.xml";
+  return exe.parent_path();
 }
 
 }  // namespace
 
+std::vector<std::string> qos_search_path() {
+  std::vector<std::string> candidates;
+  const auto bin = executable_dir();
+  // <prefix>/etc/grindid: an install under /opt or /usr/local, and the build tree (configure
+  // copies configs/qos.xml to <build>/etc/grindid next to <build>/bin).
+  if (!bin.empty()) candidates.push_back((bin.parent_path() / "etc/grindid/qos.xml").string());
+  // The machine's copy of a /usr install (the .deb): the plant edits this one.
+  candidates.push_back("/etc/grindid/qos.xml");
+  // The pristine copy every install ships.
+  if (!bin.empty()) candidates.push_back((bin.parent_path() / "share/grindid/qos.xml").string());
+  return candidates;
+}
+
 std::string default_qos_file() {
-  const fs::path source_tree(GRINDID_DEFAULT_QOS_FILE);
-  if (fs::exists(source_tree)) return source_tree.string();
-  const auto installed = installed_qos_file();
-  if (!installed.empty() && fs::exists(installed)) return installed.string();
-  return source_tree.string();
+  const auto candidates = qos_search_path();
+  for (const auto& candidate : candidates) {
+    if (fs::is_regular_file(candidate)) return candidate;
+  }
+  std::string searched;
+  for (const auto& candidate : candidates) searched += (searched.empty() ? "" : ", ") + candidate;
+  throw DdsError(
+      "no QoS profiles file: give --qos, dds.qos_file or FASTRTPS_DEFAULT_PROFILES_FILE "
+      "(searched " +
+      searched + ")");
 }
 
 std::string resolve_qos_file(const std::string& from_cli, const std::string& from_config) {

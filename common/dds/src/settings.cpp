@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "grindid/app/domain_id.hpp"
 #include "grindid/config/mapping_reader.hpp"
 #include "grindid/dds/checked.hpp"
 #include "grindid/dds/qos_profiles.hpp"
@@ -18,10 +19,7 @@ DdsSettings parse_dds_settings(const config::MappingReader& node) {
   DdsSettings settings = default_dds_settings();
   if (node.has("domain")) {
     const int domain = node.required<int>("domain");
-    if (domain < 0 || domain > kMaxDomainId) {
-      node.fail("domain", "must be within 0.." + std::to_string(kMaxDomainId) + ", got " +
-                              std::to_string(domain));
-    }
+    if (const auto problem = app::domain_id_problem(domain)) node.fail("domain", *problem);
     settings.domain = domain;
   }
   settings.qos_file = node.optional<std::string>("qos_file", "");

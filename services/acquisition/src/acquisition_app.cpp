@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "grindid/config/duration.hpp"
 #include "grindid/dds/qos_profiles.hpp"
 #include "pacer.hpp"
 #include "replay_source.hpp"
@@ -15,10 +16,6 @@ namespace grindid::acquisition {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-std::chrono::milliseconds to_ms(double seconds) {
-  return std::chrono::milliseconds(static_cast<long long>(std::llround(seconds * 1000.0)));
-}
 
 double seconds_between(Clock::time_point from, Clock::time_point to) {
   return std::chrono::duration<double>(to - from).count();
@@ -76,7 +73,8 @@ int AcquisitionApp::run() {
   if (options_.wait_readers > 0) {
     spdlog::info("waiting up to {} s for {} sample reader(s)", options_.wait_timeout_s,
                  options_.wait_readers);
-    if (!publisher.wait_for_readers(options_.wait_readers, to_ms(options_.wait_timeout_s),
+    if (!publisher.wait_for_readers(options_.wait_readers,
+                                    config::milliseconds_from_seconds(options_.wait_timeout_s),
                                     keep_waiting)) {
       if (stop_requested()) return 0;
       throw std::runtime_error("only " + std::to_string(publisher.matched_readers()) + " of " +
@@ -90,7 +88,7 @@ int AcquisitionApp::run() {
   Pacer pacer(options_.speed, [this] { return stop_requested(); });
   const auto started = Clock::now();
   auto next_status = started;
-  auto next_progress = started + to_ms(options_.progress_period_s);
+  auto next_progress = started + config::milliseconds_from_seconds(options_.progress_period_s);
   RateMeter rate(started);
   SourceSample last;
   publisher.publish_status(false, 0.0, last);
@@ -102,13 +100,13 @@ int AcquisitionApp::run() {
     const auto now = Clock::now();
     if (now >= next_status) {
       publisher.publish_status(false, rate.sample(publisher.published(), now), last);
-      next_status = now + to_ms(options_.status_period_s);
+      next_status = now + config::milliseconds_from_seconds(options_.status_period_s);
     }
     if (now >= next_progress) {
       spdlog::info("{} samples{} at {:.0f}/s, {} W, {}", publisher.published(),
                    total ? fmt::format(" of {}", *total) : std::string(), rate.last(), last.power_w,
                    last.in_contact ? "in contact" : "no contact");
-      next_progress = now + to_ms(options_.progress_period_s);
+      next_progress = now + config::milliseconds_from_seconds(options_.progress_period_s);
     }
   }
   source->report_end();
@@ -119,7 +117,8 @@ int AcquisitionApp::run() {
 
   const double elapsed = seconds_between(started, Clock::now());
   const double mean_rate = elapsed > 0.0 ? publisher.published() / elapsed : 0.0;
-  const bool acknowledged = publisher.finish(mean_rate, last, to_ms(options_.ack_timeout_s));
+  const bool acknowledged =
+      publisher.finish(mean_rate, last, config::milliseconds_from_seconds(options_.ack_timeout_s));
   // The second figure includes waiting for every reader's acknowledgement: end to end.
   const double until_acknowledged = seconds_between(started, Clock::now());
   spdlog::info("finished: {} samples in {:.2f} s ({:.0f} samples/s), {} in {:.2f} s ({:.0f}/s)",

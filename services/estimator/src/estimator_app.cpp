@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "grindid/config/duration.hpp"
 #include "grindid/dds/conversions.hpp"
 #include "grindid/dds/data_waiter.hpp"
 #include "grindid/dds/participant.hpp"
@@ -19,10 +20,6 @@ namespace {
 
 namespace msg = dds::msg;
 using Clock = std::chrono::steady_clock;
-
-std::chrono::milliseconds to_ms(double seconds) {
-  return std::chrono::milliseconds(static_cast<long long>(std::llround(seconds * 1000.0)));
-}
 
 // Bounds one batch so status and stop requests are handled even under a continuous stream.
 constexpr std::size_t kMaxBatch = 512;
@@ -59,7 +56,8 @@ int EstimatorApp::run() {
     spdlog::info("{}: waiting up to {} s for {} estimate reader(s)", config.id,
                  options_.wait_timeout_s, options_.wait_readers);
     if (!estimates.wait_for_readers(static_cast<std::size_t>(options_.wait_readers),
-                                    to_ms(options_.wait_timeout_s), keep_waiting)) {
+                                    config::milliseconds_from_seconds(options_.wait_timeout_s),
+                                    keep_waiting)) {
       if (stop_requested()) return 0;
       throw std::runtime_error("only " + std::to_string(estimates.matched_readers()) + " of " +
                                std::to_string(options_.wait_readers) +
@@ -84,8 +82,8 @@ int EstimatorApp::run() {
   };
 
   publish_status(false);
-  auto next_status = Clock::now() + to_ms(options_.status_period_s);
-  auto next_progress = Clock::now() + to_ms(options_.progress_period_s);
+  auto next_status = Clock::now() + config::milliseconds_from_seconds(options_.status_period_s);
+  auto next_progress = Clock::now() + config::milliseconds_from_seconds(options_.progress_period_s);
   std::uint64_t received_at_progress = 0;
   while (!stop_requested()) {
     waiter.wait(std::chrono::milliseconds(100));
@@ -96,7 +94,7 @@ int EstimatorApp::run() {
     const auto now = Clock::now();
     if (now >= next_status) {
       publish_status(false);
-      next_status = now + to_ms(options_.status_period_s);
+      next_status = now + config::milliseconds_from_seconds(options_.status_period_s);
     }
     if (now >= next_progress && tracker.received() != received_at_progress) {
       const auto& last = answerer.last();
@@ -106,18 +104,19 @@ int EstimatorApp::run() {
                    last.stiffness, last.damping, last.exponent,
                    estimation::describe_flags(last.flags));
       received_at_progress = tracker.received();
-      next_progress = now + to_ms(options_.progress_period_s);
+      next_progress = now + config::milliseconds_from_seconds(options_.progress_period_s);
     }
     if (options_.exit_when_finished && tracker.complete()) break;
   }
 
   const bool complete = tracker.complete();
-  if (!estimates.wait_for_acknowledgments(to_ms(options_.ack_timeout_s))) {
+  if (!estimates.wait_for_acknowledgments(
+          config::milliseconds_from_seconds(options_.ack_timeout_s))) {
     spdlog::warn("{}: not every estimate was acknowledged within {} s", config.id,
                  options_.ack_timeout_s);
   }
   publish_status(complete);
-  if (!status.wait_for_acknowledgments(to_ms(options_.ack_timeout_s))) {
+  if (!status.wait_for_acknowledgments(config::milliseconds_from_seconds(options_.ack_timeout_s))) {
     spdlog::warn("{}: the final status was not acknowledged within {} s", config.id,
                  options_.ack_timeout_s);
   }

@@ -1,20 +1,10 @@
 #include "monitor_config.hpp"
 
+#include "grindid/config/duration.hpp"
 #include "grindid/config/mapping_reader.hpp"
 #include "grindid/config/yaml_document.hpp"
 
 namespace grindid::monitor {
-namespace {
-
-std::chrono::milliseconds positive_seconds(const config::MappingReader& m, const std::string& key,
-                                           std::chrono::milliseconds fallback) {
-  const double s = m.optional<double>(key, static_cast<double>(fallback.count()) / 1000.0);
-  if (!(s > 0.0)) m.fail(key, "must be > 0 (seconds)");
-  return std::chrono::milliseconds(static_cast<long long>(s * 1000.0));
-}
-
-}  // namespace
-
 MonitorConfig load_monitor_config(const std::string& path) {
   MonitorConfig c;
   if (path.empty()) return c;
@@ -26,8 +16,8 @@ MonitorConfig load_monitor_config(const std::string& path) {
   if (const auto m = root.optional_child("monitor")) {
     c.refresh_hz = m->optional<double>("refresh_hz", c.refresh_hz);
     if (!(c.refresh_hz > 0.0 && c.refresh_hz <= 50.0)) m->fail("refresh_hz", "must be in (0, 50]");
-    c.model.stale_after = positive_seconds(*m, "stale_after_s", c.model.stale_after);
-    c.model.rate_window = positive_seconds(*m, "rate_window_s", c.model.rate_window);
+    c.model.stale_after = config::optional_duration(*m, "stale_after_s", c.model.stale_after);
+    c.model.rate_window = config::optional_duration(*m, "rate_window_s", c.model.rate_window);
     c.estimate_depth = m->optional<int>("estimate_depth", c.estimate_depth);
     if (c.estimate_depth < 1) m->fail("estimate_depth", "must be >= 1");
     c.discovery_wait_s = m->optional<double>("discovery_wait_s", c.discovery_wait_s);

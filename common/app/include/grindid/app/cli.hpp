@@ -31,7 +31,8 @@ template <class Target>
 void add_qos_option(CLI::App& app, Target& qos_file) {
   app.add_option("--qos", qos_file,
                  "Fast DDS XML profiles (default: the config's dds.qos_file, "
-                 "FASTRTPS_DEFAULT_PROFILES_FILE, then configs/qos.xml)")
+                 "FASTRTPS_DEFAULT_PROFILES_FILE, then <prefix>/etc/grindid, /etc/grindid, "
+                 "<prefix>/share/grindid)")
       ->check(CLI::ExistingFile);
 }
 

@@ -16,12 +16,8 @@ namespace grindid::dds {
 namespace fdds = eprosima::fastdds::dds;
 using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
 
-// Fast DDS derives UDP ports from the domain id; above 232 they overflow and Fast DDS 2.9 calls
-// exit(1) inside create_participant, so ids are checked before it is called.
-inline constexpr int kMaxDomainId = 232;
-
 // Participant from an XML profile, renamed to name (shown by discovery tools) when not empty.
-// DdsError for a domain id outside 0..kMaxDomainId.
+// DdsError for a domain id outside app::domain_id_problem's range.
 fdds::DomainParticipant* create_participant_checked(int domain_id, const std::string& profile,
                                                     const std::string& name);
 void register_type_checked(fdds::DomainParticipant* participant, fdds::TypeSupport type);

@@ -5,8 +5,9 @@
 // environment, the default:
 //   --discovery / dds.discovery / GRINDID_DISCOVERY        multicast (default), server, peers
 //   dds.interfaces / GRINDID_INTERFACES                    UDP interface allow-list ("a;b")
-//   dds.discovery_servers / ROS_DISCOVERY_SERVER           server: "ip:port;ip:port" (position =
-//   id) dds.peers / GRINDID_PEERS                              peers: "ip[:port];..."
+//   dds.discovery_servers / ROS_DISCOVERY_SERVER           server: "ip:port;ip:port"
+//                                                          (position = server id)
+//   dds.peers / GRINDID_PEERS                              peers: "ip[:port];..."
 //   dds.shared_memory / GRINDID_SHARED_MEMORY              true (default) or false
 //   --security / dds.security / GRINDID_SECURITY           folder made by deploy/security/setup.sh
 //   --statistics / dds.statistics / GRINDID_STATISTICS     Fast DDS statistics topics on

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace grindid::dds {
 
@@ -17,8 +18,14 @@ inline constexpr const char* kSourceStatusReaderProfile = "grindid_source_status
 inline constexpr const char* kSimTruthWriterProfile = "grindid_sim_truth_writer";
 inline constexpr const char* kSimTruthReaderProfile = "grindid_sim_truth_reader";
 
-// The qos.xml shipped with the sources (compiled in) or, when that is gone, the installed copy
-// next to the executable (<prefix>/share/grindid/qos.xml).
+// Where the profiles file is looked for when neither --qos, dds.qos_file nor
+// FASTRTPS_DEFAULT_PROFILES_FILE names one, first found wins (<exe> = the executable's folder):
+//   <exe>/../etc/grindid/qos.xml     install under a prefix (/opt/grindid), or the build tree
+//   /etc/grindid/qos.xml             the machine's copy of a /usr install (the .deb)
+//   <exe>/../share/grindid/qos.xml   the copy every install ships unchanged
+std::vector<std::string> qos_search_path();
+
+// The first existing file of qos_search_path(); DdsError listing the places searched otherwise.
 std::string default_qos_file();
 
 // Picks the profiles file: --qos, else the config's dds.qos_file, else the environment's
