@@ -7,7 +7,7 @@
 #   P/lib/systemd/system/grindid*.service     units (generated at install time so they name the
 #                                              prefix actually installed to, --prefix included)
 #   P/lib/sysusers.d/grindid.conf              the grindid system user
-#   P/share/doc/grindid/                        README.md, deploy/README.md
+#   P/share/doc/grindid/                        README.md, deploy/README.md (the install guide)
 include(GNUInstallDirs)
 
 # Every executable the package ships. A missing one is a configure error, not a silent gap.
@@ -28,7 +28,8 @@ set(_configs
   configs/offline.yaml configs/sim.yaml configs/demo.yaml configs/qos.xml)
 install(FILES ${_configs} DESTINATION ${CMAKE_INSTALL_DATADIR}/grindid/configs)
 install(FILES configs/qos.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/grindid)
-install(FILES README.md deploy/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES deploy/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR}/deploy)
 install(FILES deploy/systemd/grindid.sysusers.conf DESTINATION lib/sysusers.d RENAME grindid.conf)
 
 find_program(FAST_DISCOVERY_SERVER fast-discovery-server)
@@ -39,6 +40,7 @@ endif()
 # The machine's config folder and the units depend on the prefix given to `cmake --install`, so
 # they are placed by install-time code (CMAKE_INSTALL_PREFIX is the final one there).
 set(_src ${CMAKE_CURRENT_SOURCE_DIR})
+list(TRANSFORM _configs PREPEND "${_src}/" OUTPUT_VARIABLE _configs_absolute)
 install(CODE "
   set(_prefix \"\${CMAKE_INSTALL_PREFIX}\")
   if(_prefix STREQUAL \"/usr\")
@@ -50,7 +52,7 @@ install(CODE "
   set(GRINDID_DOC_DIR \"\${_prefix}/${CMAKE_INSTALL_DATAROOTDIR}/doc/grindid\")
   set(FAST_DISCOVERY_SERVER \"${FAST_DISCOVERY_SERVER}\")
   set(_dest \"\$ENV{DESTDIR}\${GRINDID_ETC_DIR}\")
-  file(INSTALL ${_configs} \"${_src}/deploy/systemd/grindid.env\" DESTINATION \"\${_dest}\")
+  file(INSTALL ${_configs_absolute} \"${_src}/deploy/systemd/grindid.env\" DESTINATION \"\${_dest}\")
   set(_units \"\$ENV{DESTDIR}\${_prefix}/lib/systemd/system\")
   foreach(_unit grindid.target grindid-acquisition.service grindid-estimator@.service
       grindid-logger.service grindid-discovery@.service)

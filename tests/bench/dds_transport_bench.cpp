@@ -17,6 +17,7 @@
 #include <thread>
 #include <vector>
 
+#include "grindid/app/cli.hpp"
 #include "grindid/dds/messages.hpp"
 #include "grindid/dds/participant.hpp"
 #include "grindid/dds/settings.hpp"
@@ -25,7 +26,7 @@
 
 namespace {
 
-namespace dds = grindid::dds;
+namespace gdds = grindid::dds;
 using Clock = std::chrono::steady_clock;
 
 double now_s() {
@@ -33,21 +34,21 @@ double now_s() {
 }
 
 int run_reader(int domain, std::size_t count, double timeout_s) {
-  dds::Participant participant(dds::ParticipantOptions{domain});
+  gdds::Participant participant(gdds::ParticipantOptions{domain});
   std::mutex mutex;
   std::vector<double> latencies;
   latencies.reserve(count);
   std::atomic<std::size_t> received{0};
   double first = 0.0, last = 0.0;
-  dds::TypedReader<dds::msg::ContactSample_> reader(participant, dds::kSamplesReaderProfile,
-                                                    [&](const auto& sample, const auto&) {
-                                                      const double t = now_s();
-                                                      const std::lock_guard<std::mutex> lock(mutex);
-                                                      if (latencies.empty()) first = t;
-                                                      last = t;
-                                                      latencies.push_back(t - sample.stamp_s());
-                                                      ++received;
-                                                    });
+  gdds::TypedReader<gdds::msg::ContactSample_> reader(
+      participant, gdds::kSamplesReaderProfile, [&](const auto& sample, const auto&) {
+        const double t = now_s();
+        const std::lock_guard<std::mutex> lock(mutex);
+        if (latencies.empty()) first = t;
+        last = t;
+        latencies.push_back(t - sample.stamp_s());
+        ++received;
+      });
   const auto until = Clock::now() + std::chrono::duration<double>(timeout_s);
   while (received < count && Clock::now() < until)
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
@@ -69,15 +70,15 @@ int run_reader(int domain, std::size_t count, double timeout_s) {
 }
 
 int run_writer(int domain, std::size_t count, double rate_hz, double wait_s) {
-  dds::Participant participant(dds::ParticipantOptions{domain});
-  dds::TypedWriter<dds::msg::ContactSample_> writer(participant, dds::kSamplesWriterProfile);
+  gdds::Participant participant(gdds::ParticipantOptions{domain});
+  gdds::TypedWriter<gdds::msg::ContactSample_> writer(participant, gdds::kSamplesWriterProfile);
   if (!writer.wait_for_readers(1, std::chrono::milliseconds(static_cast<long long>(wait_s * 1000)),
                                [] { return true; })) {
     std::printf("no reader matched\n");
     return 1;
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(500));  // let discovery settle
-  dds::msg::ContactSample_ sample;
+  gdds::msg::ContactSample_ sample;
   sample.source_id("bench");
   const auto start = Clock::now();
   for (std::size_t i = 0; i < count; ++i) {
@@ -88,7 +89,12 @@ int run_writer(int domain, std::size_t count, double rate_hz, double wait_s) {
     sample.seq(i);
     sample.force_n(static_cast<double>(i));
     sample.stamp_s(now_s());
+    const auto give_up = Clock::now() + std::chrono::seconds(10);
     while (!writer.try_write(sample)) {
+      if (Clock::now() > give_up) {
+        std::printf("writer blocked for 10 s at sample %zu\n", i);
+        return 1;
+      }
     }
   }
   writer.wait_for_acknowledgments(std::chrono::seconds(10));
@@ -117,10 +123,10 @@ int main(int argc, char** argv) {
   try {
     grindid::app::DeploymentOptions options;
     if (!security.empty()) options.security_dir = security;
-    dds::DdsSettings settings = dds::default_dds_settings();
+    gdds::DdsSettings settings = gdds::default_dds_settings();
     settings.domain = domain;
-    dds::use_deployment_of(role == "writer" ? "acquisition" : "logger", options, settings);
-    dds::load_qos_profiles(qos);
+    gdds::use_deployment_of(role == "writer" ? "acquisition" : "logger", options, settings);
+    gdds::load_qos_profiles(qos);
     return role == "writer" ? run_writer(domain, count, rate_hz, timeout_s)
                             : run_reader(domain, count, timeout_s);
   } catch (const std::exception& error) {

@@ -10,12 +10,13 @@ build=$1 domain=$2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 failures=0
-check() {  # check DESCRIPTION CONDITION
-  if eval "$2"; then echo "ok: $1"; else echo "FAILED: $1"; failures=$((failures + 1)); fi
+check() {  # check DESCRIPTION CONDITION; false when it failed
+  if eval "$2"; then echo "ok: $1"; else echo "FAILED: $1"; failures=$((failures + 1)); return 1; fi
 }
 prefix=$work/prefix
 cmake --install "$build" --prefix "$prefix" >"$work/install.log" 2>&1
-check "cmake --install succeeded" '[ $? -eq 0 ]' || cat "$work/install.log"
+install_rc=$?
+check "cmake --install succeeded" '[ $install_rc -eq 0 ]' || cat "$work/install.log"
 
 for exe in acquisition estimator logger monitor launch offline summary report; do
   check "bin/grindid-$exe installed" '[ -x "$prefix/bin/grindid-$exe" ]'

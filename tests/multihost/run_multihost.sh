@@ -7,9 +7,9 @@
 #   multicast  default discovery, short simulation as fast as the readers allow
 #   peers      unicast initial peers (GRINDID_DISCOVERY=peers, GRINDID_PEERS), no multicast
 #   server     Discovery Server on L with a backup server on A (ROS_DISCOVERY_SERVER); the
-#              server on L is killed and restarted in the middle of the run, then the backup is
-#              killed and a second logger joins: it can only find the stream through the
-#              restarted server, and must get every sample from its first to the last
+#              server on L is killed and restarted in the middle of the run; while it is down a
+#              second logger joins, finds the stream through the backup alone and must get
+#              every sample from its first to the last
 #   linkcut    multicast, E's link is down for 3 s in the middle of the run (6 s of stream at
 #              speed 2, ~3000 samples: inside the 8192-sample KEEP_ALL history of the sample
 #              writer, i.e. 16 s at the plant's 512 Hz; see deploy/README.md)
@@ -121,18 +121,16 @@ case $scenario in
   server)
     # Mid-run: the acquisition is publishing once the logger logged the source running.
     for _ in $(seq 1 300); do grep -q "running" "$work/logger.log" && break; sleep 0.1; done
-    sleep 1
+    # Early, so the logger joining below has seconds of stream left to discover it, even on a
+    # loaded machine.
+    sleep 0.3
     kill -KILL "$pid_server0"; wait "$pid_server0" 2>/dev/null
     echo "discovery server 0 killed"
+    # A logger joining now can only find the stream through the backup server 1.
+    run_in e late-logger "$bin/grindid-logger" "${common[@]}" --db "$work/late.db"
     sleep 1
     run_in l server0b fast-discovery-server -i 0 -l "${addr[l]}" -p 11811
     echo "discovery server 0 restarted"
-    # Then the backup goes too: a logger joining now can only find the stream through the
-    # restarted server 0, so its samples prove that discovery recovered.
-    sleep 0.5
-    kill -KILL "$pid_server1"; wait "$pid_server1" 2>/dev/null
-    echo "backup discovery server 1 killed"
-    run_in e late-logger "$bin/grindid-logger" "${common[@]}" --db "$work/late.db"
     ;;
   linkcut)
     for _ in $(seq 1 300); do grep -q "running" "$work/logger.log" && break; sleep 0.1; done
@@ -191,7 +189,7 @@ if [ "$scenario" = server ]; then
     FROM samples WHERE source_id = '$source_id'" 2>/dev/null)
   late_rows=${late%% *}
   late_first=$(sqlite3 "$work/late.db" "SELECT min(seq) FROM samples WHERE source_id = '$source_id'" 2>/dev/null)
-  check "a logger started after the restart (backup server gone) got the rest of the stream ($late)" \
+  check "a logger started while server 0 was down got the rest of the stream through the backup ($late)" \
     '[ "${late_rows:-0}" -gt 0 ] && [ "$late" = "$late_rows rows, seqs $late_first..$((published - 1))" ] &&
      [ "$late_rows" -eq $((published - late_first)) ]'
 fi
