@@ -4,7 +4,8 @@
 # estimators on E, the logger (and the Discovery Server) on L. Shared memory is off in every
 # run (the namespaces share /dev/shm; between real hosts there is none either).
 # usage: run_multihost.sh SCENARIO BIN_DIR SHORT_SIM LONG_SIM DOMAIN
-#   multicast  default discovery, short simulation as fast as the readers allow
+#   multicast  default discovery, short simulation as fast as the readers allow, each process
+#              limited to its machine's address by the interface allow-list (GRINDID_INTERFACES)
 #   peers      unicast initial peers (GRINDID_DISCOVERY=peers, GRINDID_PEERS), no multicast
 #   server     Discovery Server on L with a backup server on A (ROS_DISCOVERY_SERVER); the
 #              server on L is killed and restarted in the middle of the run; while it is down a
@@ -67,7 +68,11 @@ setup_network() {
 run_in() {  # run_in MACHINE NAME COMMAND...: background, output to NAME.log
   local m=$1 name=$2
   shift 2
-  ip netns exec "${ns[$m]}" env "${env_vars[@]}" "$@" >"$work/$name.log" 2>&1 &
+  local machine_vars=()
+  # The multicast run also restricts every process to its machine's address (the multi-NIC
+  # allow-list): a wrongly applied allow-list would cut it off.
+  [ "$scenario" = multicast ] && machine_vars=("GRINDID_INTERFACES=${addr[$m]}")
+  ip netns exec "${ns[$m]}" env "${env_vars[@]}" "${machine_vars[@]}" "$@" >"$work/$name.log" 2>&1 &
   pids+=($!)
   eval "pid_${name//-/_}=$!"
 }
@@ -178,6 +183,10 @@ for estimator in ukf-mh rls-mh; do
   check "$estimator answered all $in_contact in-contact samples ($unanswered unanswered)" \
     '[ "$in_contact" -gt 0 ] && [ "$unanswered" = 0 ]'
 done
+if [ "$scenario" = multicast ]; then
+  check "the services ran with the interface allow-list" \
+    'grep -q "allow-list" "$work/logger.log" && grep -q "allow-list" "$work/acquisition.log"'
+fi
 if [ "$scenario" = linkcut ]; then
   check "the stream was still being published when E's link came back" '[ "$stream_outlived_cut" = 0 ]'
 fi
