@@ -51,8 +51,9 @@ install(CODE "
   set(GRINDID_BIN_DIR \"\${_prefix}/${CMAKE_INSTALL_BINDIR}\")
   set(GRINDID_DOC_DIR \"\${_prefix}/${CMAKE_INSTALL_DATAROOTDIR}/doc/grindid\")
   set(FAST_DISCOVERY_SERVER \"${FAST_DISCOVERY_SERVER}\")
-  set(_dest \"\$ENV{DESTDIR}\${GRINDID_ETC_DIR}\")
-  file(INSTALL ${_configs_absolute} \"${_src}/deploy/systemd/grindid.env\" DESTINATION \"\${_dest}\")
+  # file(INSTALL) adds DESTDIR itself (CPack stages through it); configure_file does not.
+  file(INSTALL ${_configs_absolute} \"${_src}/deploy/systemd/grindid.env\"
+    DESTINATION \"\${GRINDID_ETC_DIR}\")
   set(_units \"\$ENV{DESTDIR}\${_prefix}/lib/systemd/system\")
   foreach(_unit grindid.target grindid-acquisition.service grindid-estimator@.service
       grindid-logger.service grindid-discovery@.service)
