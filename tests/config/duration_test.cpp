@@ -1,7 +1,8 @@
 // The one duration reader: unit from the key's suffix, bounds, the file:line of a bad value.
+#include "grindid/config/duration.hpp"
+
 #include <gtest/gtest.h>
 
-#include "grindid/config/duration.hpp"
 #include "grindid/config/yaml_document.hpp"
 
 namespace grindid::config {
