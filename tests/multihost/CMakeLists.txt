@@ -1,6 +1,6 @@
 # Multi-host runs on network namespaces (tests/multihost/run_multihost.sh). They need root for
-# ip netns; otherwise they exit 77 and ctest reports them as skipped. Domains 150-153 (range
-# 140-169 shared with tests/security, which uses 140-149).
+# ip netns; otherwise they exit 77 and ctest reports them as skipped. Domains 150-153 (the
+# allocation of 140-169 is in tests/dds/CMakeLists.txt).
 find_program(SQLITE3_TOOL sqlite3)
 find_program(DISCOVERY_SERVER_TOOL fast-discovery-server)
 if(NOT SQLITE3_TOOL OR NOT DISCOVERY_SERVER_TOOL)
