@@ -14,7 +14,7 @@ service:
   wait_readers: 0                     # matched sample readers to wait for before publishing
   wait_timeout_s: 10.0                # ... and how long (then exit 1)
   ack_timeout_s: 10.0                 # wait for acknowledgements before FINISHED
-  status_period_s: 1.0                # SourceStatus_ period
+  status_period_s: 1.0                # SourceStatusV2_ period
   progress_period_s: 2.0              # progress log period
 
 # The simulated cell (keys: sim::SimulationConfig fields); defaults are the five Table 2 levels.

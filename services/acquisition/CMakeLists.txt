@@ -1,9 +1,5 @@
-# Waits for its dependencies' folders so a partial tree still configures.
-if(NOT (TARGET grindid_config AND TARGET grindid_dds AND TARGET grindid_io AND TARGET grindid_sim
-        AND TARGET grindid_netft))
-  message(STATUS "grindid-acquisition skipped: grindid_config/dds/io/sim/netft not available yet")
-  return()
-endif()
+grindid_require_targets(services/acquisition grindid_config grindid_dds grindid_io grindid_sim
+                        grindid_netft)
 # Everything but main() is a library, so tests can drive the pieces directly.
 add_library(grindid_acquisition_service STATIC
   src/acquisition_app.cpp

@@ -31,13 +31,13 @@ LoggerApp::LoggerApp(const LoggerConfig& config, int domain_id)
           [this](const store::Duplicate& d) { on_duplicate(d); })),
       participant_(participant_options(config, domain_id)),
       progress_(config.progress_interval) {
-  samples_ = std::make_unique<dds::TypedReader<dds::msg::ContactSample_>>(
+  samples_ = std::make_unique<dds::TypedReader<dds::msg::ContactSampleV2_>>(
       participant_, dds::kSamplesReaderProfile);
   estimates_ = std::make_unique<dds::TypedReader<dds::msg::Estimate_>>(
       participant_, dds::kEstimatesReaderProfile);
   estimator_status_ = std::make_unique<dds::TypedReader<dds::msg::EstimatorStatus_>>(
       participant_, dds::kEstimatorStatusReaderProfile);
-  source_status_ = std::make_unique<dds::TypedReader<dds::msg::SourceStatus_>>(
+  source_status_ = std::make_unique<dds::TypedReader<dds::msg::SourceStatusV2_>>(
       participant_, dds::kSourceStatusReaderProfile);
   truth_ = std::make_unique<dds::TypedReader<dds::msg::SimTruth_>>(participant_,
                                                                    dds::kSimTruthReaderProfile);
@@ -112,7 +112,7 @@ void LoggerApp::on_duplicate(const store::Duplicate& duplicate) {
   }
 }
 
-void LoggerApp::on_source_status(const dds::msg::SourceStatus_& status) {
+void LoggerApp::on_source_status(const dds::msg::SourceStatusV2_& status) {
   const int state = static_cast<int>(status.state());
   auto [it, inserted] = source_states_.emplace(status.source_id(), state);
   if (!inserted && it->second == state) return;

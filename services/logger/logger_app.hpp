@@ -39,7 +39,7 @@ class LoggerApp {
   std::size_t take_all();
   void drain();
   void on_duplicate(const store::Duplicate& duplicate);
-  void on_source_status(const dds::msg::SourceStatus_& status);
+  void on_source_status(const dds::msg::SourceStatusV2_& status);
   std::uint64_t lost() const;
 
   LoggerConfig config_;
@@ -47,10 +47,10 @@ class LoggerApp {
   dds::Participant participant_;
   // Members die in reverse order: the waiter before the readers it watches, the readers
   // before the participant, and the writer (run row already closed by run()) last.
-  std::unique_ptr<dds::TypedReader<dds::msg::ContactSample_>> samples_;
+  std::unique_ptr<dds::TypedReader<dds::msg::ContactSampleV2_>> samples_;
   std::unique_ptr<dds::TypedReader<dds::msg::Estimate_>> estimates_;
   std::unique_ptr<dds::TypedReader<dds::msg::EstimatorStatus_>> estimator_status_;
-  std::unique_ptr<dds::TypedReader<dds::msg::SourceStatus_>> source_status_;
+  std::unique_ptr<dds::TypedReader<dds::msg::SourceStatusV2_>> source_status_;
   std::unique_ptr<dds::TypedReader<dds::msg::SimTruth_>> truth_;
   dds::DataWaiter waiter_;
   ProgressLog progress_;

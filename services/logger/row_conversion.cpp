@@ -2,7 +2,7 @@
 
 namespace grindid::logger {
 
-store::SampleRow to_row(const dds::msg::ContactSample_& sample) {
+store::SampleRow to_row(const dds::msg::ContactSampleV2_& sample) {
   store::SampleRow row;
   row.source_id = sample.source_id();
   row.seq = sample.seq();

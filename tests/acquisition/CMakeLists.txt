@@ -3,9 +3,7 @@
 #   100 NetftBar.StandInSensorThroughAcquisitionIntoTheLogger
 #   101-108 free
 #   109 tests/bench/netft_rate.sh (a benchmark run by hand, default -d)
-if(NOT TARGET grindid_acquisition_service)
-  return()
-endif()
+grindid_require_targets(tests/acquisition grindid_acquisition_service)
 
 # The stand-in Net F/T sensor (also used by tests/bench/netft_rate.sh).
 add_executable(grindid_fake_netft_sensor fake_netft_sensor.cpp)

@@ -5,11 +5,9 @@
 #   40 wire names            41 checked create_* helpers   42 QoS profiles
 #   43 typed pub/sub         44 listener + late reader     45 wait-for-readers timeout
 #   50 pipeline (2 estimators)  51 mid-run join  52 bad profile  53 replay  55 no readers
-#   58 Cyclone DDS interop (tests/interop)
-if(NOT (TARGET grindid-acquisition AND TARGET grindid-estimator))
-  message(STATUS "tests/dds skipped: grindid-acquisition/grindid-estimator not available yet")
-  return()
-endif()
+#   58, 59 Cyclone DDS interop (tests/interop)
+# 140-169: tests/security 140-149, tests/multihost 150-159, tests/install 160, benchmarks 165-166.
+grindid_require_targets(tests/dds grindid-acquisition grindid-estimator)
 find_program(FASTDDS_TOOL fastdds REQUIRED)
 
 add_executable(grindid_dds_unit_tests
@@ -24,7 +22,7 @@ add_executable(grindid_dds_unit_tests
 target_link_libraries(grindid_dds_unit_tests PRIVATE
   grindid_dds grindid_acquisition_service grindid_estimator_service GTest::gtest_main)
 target_compile_definitions(grindid_dds_unit_tests PRIVATE
-  GRINDID_EXPECTED_QOS_FILE="${GRINDID_CONFIG_DIR}/qos.xml")
+  GRINDID_EXPECTED_QOS_FILE="${CMAKE_BINARY_DIR}/etc/grindid/qos.xml")
 gtest_discover_tests(grindid_dds_unit_tests TEST_PREFIX "dds." DISCOVERY_TIMEOUT 30
   PROPERTIES TIMEOUT 30)
 

@@ -49,7 +49,7 @@ TEST_F(CheckedHelpers, DomainOutOfRange) {
 TEST_F(CheckedHelpers, UnknownWriterAndReaderProfiles) {
   Participant participant(ParticipantOptions{test::domains::kCheckedHelpers});
   expect_error_naming(
-      [&] { TypedWriter<msg::ContactSample_> writer(participant, "no_such_writer"); },
+      [&] { TypedWriter<msg::ContactSampleV2_> writer(participant, "no_such_writer"); },
       {"no_such_writer", "rt/grindid/contact_samples"});
   expect_error_naming([&] { TypedReader<msg::Estimate_> reader(participant, "no_such_reader"); },
                       {"no_such_reader", "rt/grindid/estimates"});
@@ -58,7 +58,7 @@ TEST_F(CheckedHelpers, UnknownWriterAndReaderProfiles) {
 TEST_F(CheckedHelpers, TopicClashNamesTheTopic) {
   Participant participant(ParticipantOptions{test::domains::kCheckedHelpers});
   // A topic's type cannot change: creating one under another type's name must fail clearly.
-  participant.topic<msg::ContactSample_>("rt/grindid/test_topic");
+  participant.topic<msg::ContactSampleV2_>("rt/grindid/test_topic");
   expect_error_naming(
       [&] {
         create_topic_checked(participant.get(), "rt/grindid/test_topic",

@@ -5,8 +5,8 @@
 namespace grindid::dds {
 namespace {
 
-msg::ContactSample_ make_sample() {
-  msg::ContactSample_ sample;
+msg::ContactSampleV2_ make_sample() {
+  msg::ContactSampleV2_ sample;
   sample.source_id("sim-7");
   sample.seq(42);
   sample.stamp_s(1.25);
@@ -93,7 +93,7 @@ TEST(Conversions, SourceCountersRoundTripFieldByField) {
   c.stale = 8;
   c.silences = 9;
   c.disconnects = 10;
-  msg::SourceStatus_ status;
+  msg::SourceStatusV2_ status;
   set_counters(status, c);
   EXPECT_EQ(status.reordered(), 4u);
   const auto back = counters_of(status);

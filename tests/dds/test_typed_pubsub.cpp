@@ -21,8 +21,8 @@ using namespace std::chrono_literals;
 // More than the samples writer history (8192): the writer must wait for acknowledgements.
 constexpr std::uint64_t kBurst = 20000;
 
-msg::ContactSample_ sample(std::uint64_t seq) {
-  msg::ContactSample_ s;
+msg::ContactSampleV2_ sample(std::uint64_t seq) {
+  msg::ContactSampleV2_ s;
   s.source_id("test");
   s.seq(seq);
   s.stamp_s(seq / 512.0);
@@ -38,8 +38,8 @@ class TypedPubSub : public ::testing::Test {
 TEST_F(TypedPubSub, PollingReaderGetsEveryReliableSampleInOrder) {
   Participant pub_side(ParticipantOptions{test::domains::kTypedPubSub, kParticipantProfile, "pub"});
   Participant sub_side(ParticipantOptions{test::domains::kTypedPubSub, kParticipantProfile, "sub"});
-  TypedWriter<msg::ContactSample_> writer(pub_side, kSamplesWriterProfile);
-  TypedReader<msg::ContactSample_> reader(sub_side, kSamplesReaderProfile);
+  TypedWriter<msg::ContactSampleV2_> writer(pub_side, kSamplesWriterProfile);
+  TypedReader<msg::ContactSampleV2_> reader(sub_side, kSamplesReaderProfile);
   ASSERT_TRUE(writer.wait_for_readers(1, 5s));
   ASSERT_TRUE(reader.wait_for_writers(1, 5s));
 
@@ -50,7 +50,7 @@ TEST_F(TypedPubSub, PollingReaderGetsEveryReliableSampleInOrder) {
     const auto deadline = std::chrono::steady_clock::now() + 20s;
     while (received.size() < kBurst && std::chrono::steady_clock::now() < deadline) {
       waiter.wait(100ms);
-      reader.take([&](const msg::ContactSample_& s, const fdds::SampleInfo&) {
+      reader.take([&](const msg::ContactSampleV2_& s, const fdds::SampleInfo&) {
         received.push_back(s.seq());
       });
     }
@@ -104,7 +104,7 @@ TEST_F(TypedPubSub, ListenerReaderAndLateTransientLocalReader) {
 
 TEST_F(TypedPubSub, WaitForReadersTimesOutWithoutReaders) {
   Participant participant(ParticipantOptions{test::domains::kNoReaders});
-  TypedWriter<msg::SourceStatus_> writer(participant, kSourceStatusWriterProfile);
+  TypedWriter<msg::SourceStatusV2_> writer(participant, kSourceStatusWriterProfile);
   const auto started = std::chrono::steady_clock::now();
   EXPECT_FALSE(writer.wait_for_readers(1, 200ms));
   EXPECT_GE(std::chrono::steady_clock::now() - started, 200ms);

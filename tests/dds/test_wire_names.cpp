@@ -25,16 +25,16 @@ TEST(WireNames, TopicNamesFollowTheRos2Convention) {
 }
 
 TEST(WireNames, GeneratedTypesRegisterRos2TypeNames) {
-  EXPECT_EQ(registered_type_name<msg::ContactSample_>(), "grindid::msg::dds_::ContactSample_");
+  EXPECT_EQ(registered_type_name<msg::ContactSampleV2_>(), "grindid::msg::dds_::ContactSampleV2_");
   EXPECT_EQ(registered_type_name<msg::Estimate_>(), "grindid::msg::dds_::Estimate_");
   EXPECT_EQ(registered_type_name<msg::EstimatorStatus_>(), "grindid::msg::dds_::EstimatorStatus_");
-  EXPECT_EQ(registered_type_name<msg::SourceStatus_>(), "grindid::msg::dds_::SourceStatus_");
+  EXPECT_EQ(registered_type_name<msg::SourceStatusV2_>(), "grindid::msg::dds_::SourceStatusV2_");
   EXPECT_EQ(registered_type_name<msg::SimTruth_>(), "grindid::msg::dds_::SimTruth_");
 }
 
 TEST(WireNames, KeylessTypes) {
   // No @key: one instance per topic, so KEEP_ALL limits apply to the whole stream.
-  EXPECT_FALSE(MessageTraits<msg::ContactSample_>::PubSubType().m_isGetKeyDefined);
+  EXPECT_FALSE(MessageTraits<msg::ContactSampleV2_>::PubSubType().m_isGetKeyDefined);
   EXPECT_FALSE(MessageTraits<msg::Estimate_>::PubSubType().m_isGetKeyDefined);
 }
 
@@ -45,14 +45,14 @@ TEST(WireNames, ParticipantTopicsCarryTheirTypes) {
     EXPECT_EQ(topic->get_name(), name);
     EXPECT_EQ(topic->get_type_name(), type);
   };
-  check(participant.topic<msg::ContactSample_>(), "rt/grindid/contact_samples",
-        "grindid::msg::dds_::ContactSample_");
+  check(participant.topic<msg::ContactSampleV2_>(), "rt/grindid/contact_samples",
+        "grindid::msg::dds_::ContactSampleV2_");
   check(participant.topic<msg::Estimate_>(), "rt/grindid/estimates",
         "grindid::msg::dds_::Estimate_");
   check(participant.topic<msg::EstimatorStatus_>(), "rt/grindid/estimator_status",
         "grindid::msg::dds_::EstimatorStatus_");
-  check(participant.topic<msg::SourceStatus_>(), "rt/grindid/source_status",
-        "grindid::msg::dds_::SourceStatus_");
+  check(participant.topic<msg::SourceStatusV2_>(), "rt/grindid/source_status",
+        "grindid::msg::dds_::SourceStatusV2_");
   check(participant.topic<msg::SimTruth_>(), "rt/grindid/sim_truth",
         "grindid::msg::dds_::SimTruth_");
   // Asking again returns the same topic instead of failing on a duplicate.

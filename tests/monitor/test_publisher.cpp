@@ -1,5 +1,5 @@
 // A small stand-in for running estimators and a source, for the grindid-monitor tests: publishes
-// Estimate_ and EstimatorStatus_ for a few estimators and SourceStatus_ for one source. One
+// Estimate_ and EstimatorStatus_ for a few estimators and SourceStatusV2_ for one source. One
 // estimator can be made to leave the domain shortly after a reader has seen it.
 #include <CLI/CLI.hpp>
 #include <chrono>
@@ -97,7 +97,7 @@ int main(int argc, char** argv) {
     for (const auto& spec : ids) estimators.push_back(make(spec));
     std::optional<FakeEstimator> leaver;
     if (!vanishing.empty()) leaver = make(vanishing);
-    gd::TypedWriter<gd::msg::SourceStatus_> source(participant, gd::kSourceStatusWriterProfile);
+    gd::TypedWriter<gd::msg::SourceStatusV2_> source(participant, gd::kSourceStatusWriterProfile);
 
     const auto start = Clock::now();
     std::optional<Clock::time_point> leaver_seen;
@@ -119,7 +119,7 @@ int main(int argc, char** argv) {
       if (seq % static_cast<std::uint64_t>(rate_hz / 5.0 + 1) == 0) {
         for (auto& e : estimators) publish_status(e);
         if (leaver && leaver->status) publish_status(*leaver);
-        gd::msg::SourceStatus_ s;
+        gd::msg::SourceStatusV2_ s;
         s.source_id("sim-t");
         s.source_kind("sim");
         s.state(gd::msg::SOURCE_RUNNING);

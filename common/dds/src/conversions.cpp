@@ -2,7 +2,7 @@
 
 namespace grindid::dds {
 
-estimation::ContactMeasurement to_measurement(const msg::ContactSample_& sample) {
+estimation::ContactMeasurement to_measurement(const msg::ContactSampleV2_& sample) {
   estimation::ContactMeasurement measurement;
   measurement.time_s = sample.stamp_s();
   measurement.penetration_m = sample.penetration_m();
@@ -13,7 +13,7 @@ estimation::ContactMeasurement to_measurement(const msg::ContactSample_& sample)
 
 msg::Estimate_ to_estimate_message(const estimation::Estimate& estimate,
                                    const std::string& estimator_id, const std::string& algorithm,
-                                   const msg::ContactSample_& sample, std::uint32_t update_ns) {
+                                   const msg::ContactSampleV2_& sample, std::uint32_t update_ns) {
   msg::Estimate_ message;
   message.estimator_id(estimator_id);
   message.algorithm(algorithm);
@@ -96,7 +96,7 @@ std::uint64_t SourceCounters::bad_input() const {
          silences + disconnects;
 }
 
-void set_counters(msg::SourceStatus_& status, const SourceCounters& c) {
+void set_counters(msg::SourceStatusV2_& status, const SourceCounters& c) {
   status.received(c.received);
   status.lost(c.lost);
   status.duplicated(c.duplicated);
@@ -109,7 +109,7 @@ void set_counters(msg::SourceStatus_& status, const SourceCounters& c) {
   status.disconnects(c.disconnects);
 }
 
-SourceCounters counters_of(const msg::SourceStatus_& status) {
+SourceCounters counters_of(const msg::SourceStatusV2_& status) {
   SourceCounters c;
   c.received = status.received();
   c.lost = status.lost();

@@ -41,7 +41,7 @@ bool StreamPublisher::publish(const SourceSample& sample, const dds::KeepWaiting
   }
   current_segment_ = sample.segment;
 
-  msg::ContactSample_ out;
+  msg::ContactSampleV2_ out;
   out.source_id(identity_.source_id);
   out.seq(published_);
   out.stamp_s(sample.time_s);
@@ -58,7 +58,7 @@ bool StreamPublisher::publish(const SourceSample& sample, const dds::KeepWaiting
 
 void StreamPublisher::publish_status(bool finished, double rate_hz, const SourceSample& last,
                                      const dds::SourceCounters& counters) {
-  msg::SourceStatus_ status;
+  msg::SourceStatusV2_ status;
   status.source_id(identity_.source_id);
   status.source_kind(identity_.source_kind);
   status.state(finished ? msg::SOURCE_FINISHED : msg::SOURCE_RUNNING);

@@ -47,8 +47,8 @@ class StreamPublisher {
  private:
   StreamIdentity identity_;
   dds::Participant participant_;
-  dds::TypedWriter<dds::msg::ContactSample_> samples_;
-  dds::TypedWriter<dds::msg::SourceStatus_> status_;
+  dds::TypedWriter<dds::msg::ContactSampleV2_> samples_;
+  dds::TypedWriter<dds::msg::SourceStatusV2_> status_;
   std::unique_ptr<dds::TypedWriter<dds::msg::SimTruth_>> truth_;
   std::uint64_t published_ = 0;
   int current_segment_ = -1;

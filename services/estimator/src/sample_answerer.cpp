@@ -12,7 +12,7 @@ SampleAnswerer::SampleAnswerer(std::unique_ptr<estimation::Estimator> estimator,
   last_ = estimator_->current();
 }
 
-dds::msg::Estimate_ SampleAnswerer::answer(const dds::msg::ContactSample_& sample) {
+dds::msg::Estimate_ SampleAnswerer::answer(const dds::msg::ContactSampleV2_& sample) {
   const auto started = std::chrono::steady_clock::now();
   if (skip_no_contact_ && !sample.in_contact()) {
     last_ = estimator_->current();

@@ -13,7 +13,7 @@ class SampleAnswerer {
   // skip_no_contact: in_contact=false samples are answered as skipped without an update.
   SampleAnswerer(std::unique_ptr<estimation::Estimator> estimator, bool skip_no_contact);
 
-  dds::msg::Estimate_ answer(const dds::msg::ContactSample_& sample);
+  dds::msg::Estimate_ answer(const dds::msg::ContactSampleV2_& sample);
 
   const estimation::Estimator& estimator() const { return *estimator_; }
   std::uint64_t skipped_outside_contact() const { return skipped_outside_contact_; }

@@ -56,7 +56,7 @@ EstimatorStatusUpdate to_update(const dds::msg::EstimatorStatus_& m) {
   return u;
 }
 
-SourceStatusUpdate to_update(const dds::msg::SourceStatus_& m) {
+SourceStatusUpdate to_update(const dds::msg::SourceStatusV2_& m) {
   SourceStatusUpdate u;
   u.source_id = m.source_id();
   u.source_kind = m.source_kind();
@@ -161,7 +161,7 @@ class DdsFeed::Readers {
                               reader_qos(subscriber, dds::kEstimatorStatusReaderProfile),
                               &status_listener_);
       source_ =
-          create_reader(subscriber, participant.topic<dds::msg::SourceStatus_>(),
+          create_reader(subscriber, participant.topic<dds::msg::SourceStatusV2_>(),
                         reader_qos(subscriber, dds::kSourceStatusReaderProfile), &source_listener_);
     } catch (...) {
       remove_readers();
@@ -186,7 +186,7 @@ class DdsFeed::Readers {
   dds::Participant& participant_;
   FeedListener<dds::msg::Estimate_> estimates_listener_;
   FeedListener<dds::msg::EstimatorStatus_> status_listener_;
-  FeedListener<dds::msg::SourceStatus_> source_listener_;
+  FeedListener<dds::msg::SourceStatusV2_> source_listener_;
   fdds::DataReader* estimates_ = nullptr;
   fdds::DataReader* status_ = nullptr;
   fdds::DataReader* source_ = nullptr;

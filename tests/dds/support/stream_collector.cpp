@@ -10,7 +10,7 @@ using Info = eprosima::fastdds::dds::SampleInfo;
 StreamCollector::StreamCollector(int domain_id)
     : participant_(dds::ParticipantOptions{domain_id, dds::kParticipantProfile, "test-collector"}),
       sample_reader_(participant_, dds::kSamplesReaderProfile,
-                     [this](const msg::ContactSample_& s, const Info&) {
+                     [this](const msg::ContactSampleV2_& s, const Info&) {
                        std::lock_guard<std::mutex> lock(mutex_);
                        samples_.push_back(s);
                      }),
@@ -20,7 +20,7 @@ StreamCollector::StreamCollector(int domain_id)
                          estimates_[e.estimator_id()].push_back(e);
                        }),
       source_reader_(participant_, dds::kSourceStatusReaderProfile,
-                     [this](const msg::SourceStatus_& s, const Info&) {
+                     [this](const msg::SourceStatusV2_& s, const Info&) {
                        if (s.state() != msg::SOURCE_FINISHED) return;
                        std::lock_guard<std::mutex> lock(mutex_);
                        finished_[s.source_id()] = s;
@@ -48,7 +48,7 @@ std::vector<std::uint64_t> StreamCollector::estimate_seqs(const std::string& est
   return seqs;
 }
 
-std::vector<msg::ContactSample_> StreamCollector::samples() const {
+std::vector<msg::ContactSampleV2_> StreamCollector::samples() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return samples_;
 }
@@ -59,7 +59,7 @@ std::vector<std::uint64_t> StreamCollector::sample_seqs() const {
   return seqs;
 }
 
-std::optional<msg::SourceStatus_> StreamCollector::finished(const std::string& source_id) const {
+std::optional<msg::SourceStatusV2_> StreamCollector::finished(const std::string& source_id) const {
   std::lock_guard<std::mutex> lock(mutex_);
   const auto found = finished_.find(source_id);
   if (found == finished_.end()) return std::nullopt;

@@ -22,25 +22,25 @@ class StreamCollector {
   std::vector<std::uint64_t> estimate_seqs(const std::string& estimator_id) const;
   std::vector<dds::msg::Estimate_> estimates(const std::string& estimator_id) const;
   std::vector<std::uint64_t> sample_seqs() const;
-  std::vector<dds::msg::ContactSample_> samples() const;
+  std::vector<dds::msg::ContactSampleV2_> samples() const;
   // The FINISHED status of a source, once seen.
-  std::optional<dds::msg::SourceStatus_> finished(const std::string& source_id) const;
+  std::optional<dds::msg::SourceStatusV2_> finished(const std::string& source_id) const;
   std::optional<dds::msg::EstimatorStatus_> last_status(const std::string& estimator_id) const;
   std::vector<dds::msg::SimTruth_> truths() const;
 
  private:
   mutable std::mutex mutex_;
   std::map<std::string, std::vector<dds::msg::Estimate_>> estimates_;
-  std::vector<dds::msg::ContactSample_> samples_;
-  std::map<std::string, dds::msg::SourceStatus_> finished_;
+  std::vector<dds::msg::ContactSampleV2_> samples_;
+  std::map<std::string, dds::msg::SourceStatusV2_> finished_;
   std::map<std::string, dds::msg::EstimatorStatus_> status_;
   std::vector<dds::msg::SimTruth_> truths_;
 
   // Declared last: destroyed first, so no callback runs into a destroyed container.
   dds::Participant participant_;
-  dds::TypedReader<dds::msg::ContactSample_> sample_reader_;
+  dds::TypedReader<dds::msg::ContactSampleV2_> sample_reader_;
   dds::TypedReader<dds::msg::Estimate_> estimate_reader_;
-  dds::TypedReader<dds::msg::SourceStatus_> source_reader_;
+  dds::TypedReader<dds::msg::SourceStatusV2_> source_reader_;
   dds::TypedReader<dds::msg::EstimatorStatus_> status_reader_;
   dds::TypedReader<dds::msg::SimTruth_> truth_reader_;
 };

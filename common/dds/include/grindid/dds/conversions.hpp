@@ -9,12 +9,12 @@
 
 namespace grindid::dds {
 
-estimation::ContactMeasurement to_measurement(const msg::ContactSample_& sample);
+estimation::ContactMeasurement to_measurement(const msg::ContactSampleV2_& sample);
 
 // The Estimate_ answering sample, from the estimator named estimator_id.
 msg::Estimate_ to_estimate_message(const estimation::Estimate& estimate,
                                    const std::string& estimator_id, const std::string& algorithm,
-                                   const msg::ContactSample_& sample, std::uint32_t update_ns);
+                                   const msg::ContactSampleV2_& sample, std::uint32_t update_ns);
 estimation::Estimate to_estimate(const msg::Estimate_& message);
 
 // What an estimator reports about itself besides its core counters.
@@ -31,7 +31,7 @@ msg::EstimatorStatus_ to_status_message(const estimation::EstimatorConfig& confi
                                         bool finished);
 estimation::EstimatorCounters to_counters(const msg::EstimatorStatus_& message);
 
-// Bad input an acquisition source counted (SourceStatus_ documents each field).
+// Bad input an acquisition source counted (SourceStatusV2_ documents each field).
 struct SourceCounters {
   std::uint64_t received = 0;
   std::uint64_t lost = 0;
@@ -49,8 +49,8 @@ struct SourceCounters {
   std::uint64_t bad_input() const;
 };
 
-void set_counters(msg::SourceStatus_& status, const SourceCounters& counters);
-SourceCounters counters_of(const msg::SourceStatus_& status);
+void set_counters(msg::SourceStatusV2_& status, const SourceCounters& counters);
+SourceCounters counters_of(const msg::SourceStatusV2_& status);
 
 // "running" / "finished", for logs.
 const char* to_string(msg::SourceState_ state);

@@ -1,4 +1,4 @@
-// The generated wire types, under a short alias: grindid::dds::msg::ContactSample_ etc.
+// The generated wire types, under a short alias: grindid::dds::msg::ContactSampleV2_ etc.
 #pragma once
 
 #include "grindid/msg/grindid.h"

@@ -18,8 +18,8 @@ template <class Msg>
 struct MessageTraits;
 
 template <>
-struct MessageTraits<msg::ContactSample_> {
-  using PubSubType = msg::ContactSample_PubSubType;
+struct MessageTraits<msg::ContactSampleV2_> {
+  using PubSubType = msg::ContactSampleV2_PubSubType;
   static constexpr const char* topic = kContactSamplesTopic;
 };
 template <>
@@ -33,8 +33,8 @@ struct MessageTraits<msg::EstimatorStatus_> {
   static constexpr const char* topic = kEstimatorStatusTopic;
 };
 template <>
-struct MessageTraits<msg::SourceStatus_> {
-  using PubSubType = msg::SourceStatus_PubSubType;
+struct MessageTraits<msg::SourceStatusV2_> {
+  using PubSubType = msg::SourceStatusV2_PubSubType;
   static constexpr const char* topic = kSourceStatusTopic;
 };
 template <>
