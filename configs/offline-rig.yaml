@@ -50,6 +50,7 @@ input:
   contact_min_penetration_m: 1.0e-6
   contact_min_force_n: 0.5
   contact_release_force_n: 0.3
+  contact_min_duration_s: 0.02   # as in offline.yaml
 
 # One entry per estimator instance. Keys are the EstimatorConfig field names; any key left out
 # takes its default (common/estimation/include/grindid/estimation/estimator.hpp explains each).

@@ -44,8 +44,11 @@ input:
   # Contact rule when there is no in_contact column (also used to find contact segments).
   contact_min_penetration_m: 1.0e-6
   contact_min_force_n: 0.5
-  # contact_release_force_n: 0.5 # hysteresis: contact ends below this (default: min force)
-  # contact_min_duration_s: 0.0  # a change of contact must hold this long
+  # Hysteresis: contact ends below this force (left out: contact_min_force_n). On a raw
+  # recording the tared force crosses one threshold several times with the dynamometer's noise
+  # as the tool lifts off; a single threshold would split off a few-sample "contact".
+  contact_release_force_n: 0.3
+  contact_min_duration_s: 0.02   # a change of contact must hold this long (10 samples at 512 Hz)
 
 # One entry per estimator instance. Keys are the EstimatorConfig field names; any key left out
 # takes its default (common/estimation/include/grindid/estimation/estimator.hpp explains each).

@@ -64,7 +64,7 @@ TEST(ExampleConfigs, OfflineYamlCommentedInputKeysAreRealKeys) {
     });
     EXPECT_EQ(error.find("unknown key"), std::string::npos) << line << "\n" << error;
   }
-  EXPECT_GE(checked, 15u);
+  EXPECT_GE(checked, 13u);  // every commented key of offline.yaml's input section
 }
 
 }  // namespace

@@ -51,9 +51,11 @@ OfflineConfig rig_config(double exponent, double sensor_rate_hz) {
   return config;
 }
 
-void check_raw_bar(double exponent, double sensor_rate_hz) {
+enum class Motion { kFlexible, kPrescribed };
+
+void check_raw_bar(double exponent, double sensor_rate_hz, Motion motion = Motion::kFlexible) {
   sim::SimulationConfig simulation;
-  simulation.flexible_manipulator = true;
+  simulation.flexible_manipulator = motion == Motion::kFlexible;
   simulation.exponent = exponent;
   simulation.sample_rate_hz = sensor_rate_hz;
   simulation.lead_in_s = 4.0;  // the recording starts in free air, as a rig's does
@@ -116,6 +118,19 @@ TEST(RawRigBar, ExponentOneAt512Hz) {
 
 TEST(RawRigBar, ExponentOneAndAHalfAt512Hz) {
   check_raw_bar(1.5, 512.0);
+}
+
+// The simulator's prescribed penetration (its default) ramps in and out faster than the
+// flexible tool does: the fused motion is least accurate there, which once made rls's damping
+// wander by tens of percent when its change detector reopened the covariance.
+TEST(RawRigBar, ExponentOnePrescribedMotion) {
+  check_raw_bar(1.0, 512.0, Motion::kPrescribed);
+}
+
+// Known failure, kept visible: rls-log's per-parameter reopening still lets b/h wander at the end
+// of the 3000 W contact (b -56 %); ukf, ukf-n and rls are within the bar.
+TEST(RawRigBar, DISABLED_ExponentOneAndAHalfPrescribedMotion) {
+  check_raw_bar(1.5, 512.0, Motion::kPrescribed);
 }
 
 TEST(RawRigBar, ExponentOneAt2048HzDecimatedTo512Hz) {

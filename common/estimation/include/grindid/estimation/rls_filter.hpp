@@ -84,17 +84,21 @@ class ForgettingRls {
     step.variance = r + explained;
     step.nis = step.innovation * step.innovation / step.variance;
     if (detector.observe(step.innovation / std::sqrt(step.variance), step.innovation)) {
-      // The parameters moved: forget for as many steps as it takes to make the detected shift
-      // one predicted sd (uniform: P / lambda^k; per parameter: the diagonal growth times k, so
-      // a parameter with lambda = 1 keeps its information). The wind-up bound does not apply
+      // The parameters moved: reopen the covariance just enough for the detected shift to be
+      // one predicted sd (how, per forgetting mode, below). The wind-up bound does not apply
       // here: the shift says how much the parameters are now unknown.
       const double shift = detector.shift();
       const double needed = std::max(shift * shift - step.variance, 0.0);
       if (mode_ == ForgettingMode::kUniform || !(inflation_.maxCoeff() > 0.0)) {
-        const double factor =
-            explained > 0.0 ? std::clamp(1.0 + needed / explained, 1.0, 1.0e12) : 1.0;
-        prior *= factor;
+        // Uniform: the smallest reopening that explains the shift, variance added along the
+        // regressor only (phi^T dP phi = needed). Scaling all of P instead also reopened the
+        // directions this sample does not see (b, when x-dot is small), which then wandered far
+        // off at the end of a contact on fused rig data.
+        const double norm2 = phi.squaredNorm();
+        if (norm2 > 0.0) prior += (needed / (norm2 * norm2)) * (phi * phi.transpose());
       } else {
+        // Per parameter: each variance grows as its own forgetting would make it grow, for as
+        // many steps as the shift needs, so a parameter with lambda = 1 keeps its information.
         const Vector growth = inflation_.cwiseProduct(prior.diagonal());
         const double per_step = phi.cwiseAbs2().dot(growth);
         const double steps = per_step > 0.0 ? std::clamp(needed / per_step, 0.0, 1.0e12) : 0.0;
