@@ -122,14 +122,13 @@ TEST(RawRigBar, ExponentOneAndAHalfAt512Hz) {
 
 // The simulator's prescribed penetration (its default) ramps in and out faster than the
 // flexible tool does: the fused motion is least accurate there, which once made rls's damping
-// wander by tens of percent when its change detector reopened the covariance.
+// wander by tens of percent when its change detector reopened the covariance (rls: all of P
+// scaled; rls-log: every variance grown alike, b/h's too).
 TEST(RawRigBar, ExponentOnePrescribedMotion) {
   check_raw_bar(1.0, 512.0, Motion::kPrescribed);
 }
 
-// Known failure, kept visible: rls-log's per-parameter reopening still lets b/h wander at the end
-// of the 3000 W contact (b -56 %); ukf, ukf-n and rls are within the bar.
-TEST(RawRigBar, DISABLED_ExponentOneAndAHalfPrescribedMotion) {
+TEST(RawRigBar, ExponentOneAndAHalfPrescribedMotion) {
   check_raw_bar(1.5, 512.0, Motion::kPrescribed);
 }
 

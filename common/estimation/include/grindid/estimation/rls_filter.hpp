@@ -97,12 +97,16 @@ class ForgettingRls {
         const double norm2 = phi.squaredNorm();
         if (norm2 > 0.0) prior += (needed / (norm2 * norm2)) * (phi * phi.transpose());
       } else {
-        // Per parameter: each variance grows as its own forgetting would make it grow, for as
-        // many steps as the shift needs, so a parameter with lambda = 1 keeps its information.
+        // Per parameter: the variance goes to the parameters that can explain the shift, each
+        // in proportion to its forgetting growth g_i and to how much this sample sees it
+        // (phi_i^2): dP_ii = needed g_i^2 phi_i^2 / sum_j g_j^2 phi_j^4, the smallest such
+        // increase in the metric of g. A parameter with lambda = 1 (g = 0) keeps its
+        // information, and one the sample barely sees (b/h when x-dot is small) is not reopened
+        // to explain a shift it cannot explain.
         const Vector growth = inflation_.cwiseProduct(prior.diagonal());
-        const double per_step = phi.cwiseAbs2().dot(growth);
-        const double steps = per_step > 0.0 ? std::clamp(needed / per_step, 0.0, 1.0e12) : 0.0;
-        prior.diagonal() += steps * growth;
+        const Vector share = growth.cwiseProduct(phi.cwiseAbs2());
+        const double norm = share.cwiseAbs2().sum();
+        if (norm > 0.0) prior.diagonal() += (needed / norm) * share.cwiseProduct(growth);
       }
       pphi = prior * phi;
       explained = phi.dot(pphi);
