@@ -35,11 +35,10 @@ TEST(Schema, CreatesTheContractTablesAndColumns) {
   testing::TempDb temp;
   Database db(temp.path(), Database::Mode::kReadWriteCreate);
   create_schema(db);
-  EXPECT_EQ(
-      columns_of(db, "samples"),
-      (std::vector<std::string>{"run_id", "source_id", "seq", "stamp_s", "penetration_m",
-                                "velocity_mps", "force_n", "power_setpoint_w", "in_contact",
-                                "utc_s"}));
+  EXPECT_EQ(columns_of(db, "samples"),
+            (std::vector<std::string>{"run_id", "source_id", "seq", "stamp_s", "penetration_m",
+                                      "velocity_mps", "force_n", "power_setpoint_w", "in_contact",
+                                      "utc_s"}));
   EXPECT_EQ(columns_of(db, "truth"),
             (std::vector<std::string>{"run_id", "source_id", "seq_begin", "stamp_s",
                                       "power_setpoint_w", "stiffness", "damping", "exponent"}));

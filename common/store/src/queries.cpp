@@ -116,8 +116,7 @@ std::vector<SampleRow> read_samples(Database& db, const RowFilter& filter) {
       db,
       std::string("SELECT run_id, source_id, seq, stamp_s, penetration_m, velocity_mps, force_n, "
                   "power_setpoint_w, in_contact, ") +
-          utc_column + " FROM samples" +
-          where.sql + " ORDER BY source_id, seq",
+          utc_column + " FROM samples" + where.sql + " ORDER BY source_id, seq",
       filter);
   std::vector<SampleRow> rows;
   while (statement.step()) {

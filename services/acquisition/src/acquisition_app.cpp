@@ -179,7 +179,8 @@ int AcquisitionApp::run() {
   const double elapsed = seconds_between(started, Clock::now());
   const double mean_rate = elapsed > 0.0 ? publisher.published() / elapsed : 0.0;
   const bool acknowledged =
-      publisher.finish(mean_rate, last, config::milliseconds_from_seconds(options_.ack_timeout_s), source->counters());
+      publisher.finish(mean_rate, last, config::milliseconds_from_seconds(options_.ack_timeout_s),
+                       source->counters());
   // The second figure includes waiting for every reader's acknowledgement: end to end.
   const double until_acknowledged = seconds_between(started, Clock::now());
   spdlog::info("finished: {} samples in {:.2f} s ({:.0f} samples/s), {} in {:.2f} s ({:.0f}/s)",
