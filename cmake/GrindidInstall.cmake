@@ -23,9 +23,9 @@ install(TARGETS ${GRINDID_EXECUTABLES} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDI
 install(PROGRAMS deploy/security/setup.sh DESTINATION ${CMAKE_INSTALL_DATADIR}/grindid/security
   RENAME grindid-security-setup.sh)
 
-set(_configs
-  configs/acquisition.yaml configs/estimator.yaml configs/logger.yaml configs/report.yaml
-  configs/offline.yaml configs/sim.yaml configs/demo.yaml configs/qos.xml)
+# Every example config, so a new one cannot be left out of the install by a forgotten list entry.
+file(GLOB _configs RELATIVE ${PROJECT_SOURCE_DIR} CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/configs/*.yaml ${PROJECT_SOURCE_DIR}/configs/*.xml)
 install(FILES ${_configs} DESTINATION ${CMAKE_INSTALL_DATADIR}/grindid/configs)
 install(FILES configs/qos.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/grindid)
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})

@@ -4,9 +4,10 @@
 #   - the installed logger finds <prefix>/etc/grindid/qos.xml by itself (no --qos, no source tree);
 #   - `systemd-analyze verify` accepts every unit, the estimator as instance grindid-estimator@ukf
 #     (skipped with a message where systemd is absent). Any warning it prints fails the test.
-# usage: run_install_check.sh BUILD_DIR DOMAIN
+#   - every file of the source tree's configs/ is among them.
+# usage: run_install_check.sh BUILD_DIR DOMAIN SOURCE_DIR
 set -u
-build=$1 domain=$2
+build=$1 domain=$2 source=$3
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 failures=0
@@ -25,6 +26,10 @@ for file in acquisition.yaml estimator.yaml logger.yaml qos.xml grindid.env; do
   check "etc/grindid/$file installed" '[ -f "$prefix/etc/grindid/$file" ]'
 done
 check "share/grindid/qos.xml installed" '[ -f "$prefix/share/grindid/qos.xml" ]'
+for config in "$source"/configs/*; do
+  name=$(basename "$config")
+  check "configs/$name installed to etc/grindid" '[ -f "$prefix/etc/grindid/$name" ]'
+done
 units=$prefix/lib/systemd/system
 for unit in grindid.target grindid-acquisition.service grindid-estimator@.service \
   grindid-logger.service grindid-discovery@.service; do
