@@ -23,9 +23,12 @@ const std::vector<ContactMeasurement>& contact_data(double n) {
   return d;
 }
 
-void bench_update(benchmark::State& state, const std::string& algorithm, double n) {
+void bench_update(benchmark::State& state, const std::string& algorithm, double n,
+                  bool estimate_force_offset = false) {
   const auto& data = contact_data(n);
-  auto estimator = make_estimator(testing::config_for(algorithm, n));
+  auto config = testing::config_for(algorithm, n);
+  config.estimate_force_offset = estimate_force_offset;
+  auto estimator = make_estimator(config);
   for (const auto& m : data) estimator->update(m);  // converge first: steady-state cost
   std::size_t i = 0;
   for (auto _ : state) {
@@ -48,6 +51,10 @@ BENCHMARK_CAPTURE(bench_update, ukf_exponent_1_5, std::string("ukf"), 1.5);
 BENCHMARK_CAPTURE(bench_update, ukf_n_exponent_1_5, std::string("ukf-n"), 1.5);
 BENCHMARK_CAPTURE(bench_update, rls_exponent_1_5, std::string("rls"), 1.5);
 BENCHMARK_CAPTURE(bench_update, rls_log_exponent_1_5, std::string("rls-log"), 1.5);
+// With the force-offset state (estimate_force_offset: true).
+BENCHMARK_CAPTURE(bench_update, ukf_force_offset, std::string("ukf"), 1.0, true);
+BENCHMARK_CAPTURE(bench_update, ukf_n_force_offset, std::string("ukf-n"), 1.0, true);
+BENCHMARK_CAPTURE(bench_update, rls_force_offset, std::string("rls"), 1.0, true);
 
 }  // namespace
 

@@ -78,6 +78,46 @@ TEST(EstimatorEntry, InvalidTuningIsReportedAtTheFieldLine) {
   EXPECT_EQ(message.rfind("test.yaml:4: estimators[0].force_noise_sd: ", 0), 0u) << message;
 }
 
+TEST(EstimatorEntry, ForceOffsetKeysAreParsed) {
+  const auto configs = parse(
+      "estimators:\n"
+      "  - algorithm: ukf\n"
+      "    estimate_force_offset: true\n"
+      "    initial_force_offset_sd: 2.0\n"
+      "    force_offset_process_sd: 1.0e-3\n"
+      "  - algorithm: rls\n");
+  ASSERT_EQ(configs.size(), 2u);
+  EXPECT_TRUE(configs[0].estimate_force_offset);
+  EXPECT_DOUBLE_EQ(configs[0].initial_force_offset_sd, 2.0);
+  EXPECT_DOUBLE_EQ(configs[0].force_offset_process_sd, 1.0e-3);
+  EXPECT_FALSE(configs[1].estimate_force_offset);  // off by default
+}
+
+TEST(EstimatorEntry, ForceOffsetErrorsNameFileLineAndKey) {
+  EXPECT_EQ(
+      error("estimators:\n"
+            "  - algorithm: rls-log\n"
+            "    estimate_force_offset: true\n")
+          .rfind("test.yaml:3: estimators[0].estimate_force_offset: not available for rls-log", 0),
+      0u);
+  EXPECT_EQ(error("estimators:\n"
+                  "  - algorithm: ukf\n"
+                  "    estimate_force_offset: maybe\n")
+                .rfind("test.yaml:3: estimators[0].estimate_force_offset: ", 0),
+            0u);
+  EXPECT_EQ(error("estimators:\n"
+                  "  - algorithm: ukf-n\n"
+                  "    estimate_force_offset: true\n"
+                  "    force_offset_process_sd: -1\n")
+                .rfind("test.yaml:4: estimators[0].force_offset_process_sd: ", 0),
+            0u);
+  EXPECT_EQ(error("estimators:\n"
+                  "  - algorithm: rls\n"
+                  "    initial_force_offset_sd: 0\n")
+                .rfind("test.yaml:3: estimators[0].initial_force_offset_sd: ", 0),
+            0u);
+}
+
 TEST(EstimatorEntry, DuplicateIdsAndEmptyListsAreErrors) {
   EXPECT_EQ(error("estimators:\n  - {algorithm: ukf}\n  - {algorithm: ukf}\n"),
             "test.yaml:3: estimators[1].id: duplicate estimator id 'ukf'");
@@ -113,7 +153,10 @@ TEST(EstimatorEntry, KeysAreTheConfigFieldNames) {
                           "contact_reopen_rel",
                           "min_penetration_m",
                           "min_force_n",
-                          "nis_gate"}) {
+                          "nis_gate",
+                          "estimate_force_offset",
+                          "initial_force_offset_sd",
+                          "force_offset_process_sd"}) {
     EXPECT_NE(std::find(keys.begin(), keys.end(), key), keys.end()) << key;
   }
 }

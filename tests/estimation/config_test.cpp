@@ -70,6 +70,9 @@ const std::vector<Case>& invalid_cases() {
       {"huber_threshold", [=](EstimatorConfig& c) { c.huber_threshold = nan; }},
       {"contact_reopen_rel", [](EstimatorConfig& c) { c.contact_reopen_rel = -0.1; }},
       {"change_detection_samples", [](EstimatorConfig& c) { c.change_detection_samples = -1; }},
+      {"initial_force_offset_sd", [](EstimatorConfig& c) { c.initial_force_offset_sd = 0.0; }},
+      {"force_offset_process_sd", [=](EstimatorConfig& c) { c.force_offset_process_sd = nan; }},
+      {"force_offset_process_sd", [](EstimatorConfig& c) { c.force_offset_process_sd = -1e-4; }},
   };
   return cases;
 }
@@ -110,6 +113,33 @@ TEST(EstimatorConfig, EveryInvalidValueIsRejectedNamingItsField) {
       EXPECT_EQ(message.rfind(std::string(c.field) + ":", 0), 0u)
           << algorithm << ", " << c.field << ": got '" << message << "'";
     }
+  }
+}
+
+TEST(EstimatorConfig, ForceOffsetIsRejectedForRlsLogOnly) {
+  for (const auto& algorithm : known_algorithms()) {
+    EstimatorConfig c = config_for(algorithm);
+    c.estimate_force_offset = true;
+    const std::string message = rejection(c);
+    if (algorithm == "rls-log") {
+      EXPECT_EQ(message.rfind("estimate_force_offset:", 0), 0u) << message;
+    } else {
+      EXPECT_EQ(message, "") << algorithm;
+    }
+  }
+}
+
+TEST(EstimatorConfig, ForceOffsetStateIsReportedOnlyWhenEstimated) {
+  for (const char* algorithm : {"ukf", "ukf-n", "rls"}) {
+    EstimatorConfig c = config_for(algorithm);
+    const Estimate off = make_estimator(c)->current();
+    EXPECT_EQ(off.force_offset_n, 0.0) << algorithm;
+    EXPECT_EQ(off.force_offset_sd, 0.0) << algorithm;
+    c.estimate_force_offset = true;
+    c.initial_force_offset_sd = 0.7;
+    const Estimate on = make_estimator(c)->current();
+    EXPECT_EQ(on.force_offset_n, 0.0) << algorithm;
+    EXPECT_DOUBLE_EQ(on.force_offset_sd, 0.7) << algorithm;
   }
 }
 

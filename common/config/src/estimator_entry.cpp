@@ -43,6 +43,8 @@ const std::vector<NumberField>& number_fields() {
       {"nis_gate", &EstimatorConfig::nis_gate},
       {"huber_threshold", &EstimatorConfig::huber_threshold},
       {"contact_reopen_rel", &EstimatorConfig::contact_reopen_rel},
+      {"initial_force_offset_sd", &EstimatorConfig::initial_force_offset_sd},
+      {"force_offset_process_sd", &EstimatorConfig::force_offset_process_sd},
   };
   return fields;
 }
@@ -72,6 +74,7 @@ const std::vector<std::string>& estimator_keys() {
     std::vector<std::string> k = {"id", "algorithm"};
     for (const auto& f : number_fields()) k.emplace_back(f.key);
     for (const auto& f : integer_fields()) k.emplace_back(f.key);
+    k.emplace_back("estimate_force_offset");
     return k;
   }();
   return keys;
@@ -93,6 +96,8 @@ EstimatorConfig parse_estimator(const MappingReader& entry) {
   for (const auto& field : integer_fields()) {
     config.*field.member = entry.optional<int>(field.key, config.*field.member);
   }
+  config.estimate_force_offset =
+      entry.optional<bool>("estimate_force_offset", config.estimate_force_offset);
   entry.reject_unknown_keys();
   try {
     estimation::make_estimator(config);

@@ -68,6 +68,13 @@ void validate_config(const EstimatorConfig& c) {
   finite("huber_threshold", c.huber_threshold);
   non_negative("contact_reopen_rel", c.contact_reopen_rel);
   if (c.change_detection_samples < 0) invalid("change_detection_samples", "must be >= 0");
+  positive("initial_force_offset_sd", c.initial_force_offset_sd);
+  non_negative("force_offset_process_sd", c.force_offset_process_sd);
+  if (c.estimate_force_offset && c.algorithm == "rls-log") {
+    invalid("estimate_force_offset",
+            "not available for rls-log (it fits ln F, where an additive force offset is not a "
+            "parameter); use ukf, ukf-n or rls");
+  }
 }
 
 }  // namespace grindid::estimation

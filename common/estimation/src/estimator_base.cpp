@@ -35,7 +35,9 @@ void EstimatorBase::warn(const std::string& message) const {
 
 double EstimatorBase::predicted_force(const ContactMeasurement& m) const {
   const Estimate e = current();
-  return hunt_crossley_force(e.stiffness, e.damping, e.exponent, m.penetration_m, m.velocity_mps);
+  const double f =
+      hunt_crossley_force(e.stiffness, e.damping, e.exponent, m.penetration_m, m.velocity_mps);
+  return config_.estimate_force_offset ? f + e.force_offset_n : f;
 }
 
 Estimate EstimatorBase::update(const ContactMeasurement& m) {

@@ -5,6 +5,10 @@
 // reported sds use P scaled by the noise variance the residuals show (an exponentially
 // weighted mean of the NIS, same memory as the forgetting), so they stay honest when
 // force_noise_sd is off. NIS = e^2 / (sigma_F^2 + phi^T P- phi) with the a-priori residual e.
+// With estimate_force_offset the regressor gains a constant 1 for the offset f0 (in N): the
+// forgetting applies to it as to h and b, and its variance also grows by
+// force_offset_process_sd^2 per sample (a random walk). Without it the two-parameter filter is
+// compiled as before.
 #include <Eigen/Core>
 
 #include "estimate_format.hpp"
@@ -15,21 +19,44 @@
 namespace grindid::estimation::detail {
 namespace {
 
-using Vector2 = Eigen::Vector2d;
-using Matrix2 = Eigen::Matrix2d;
+// N = 2: [h/h0, b/b0]; N = 3: [h/h0, b/b0, f0].
+template <int N>
+using Vector = Eigen::Matrix<double, N, 1>;
+template <int N>
+using Matrix = Eigen::Matrix<double, N, N>;
 
+template <int N>
+Vector<N> initial_parameters(const EstimatorConfig& c, double h0, double b0) {
+  Vector<N> theta = Vector<N>::Zero();  // f0 starts at 0
+  theta(0) = c.initial_stiffness / h0;
+  theta(1) = c.initial_damping / b0;
+  return theta;
+}
+
+template <int N>
+Matrix<N> initial_covariance(const EstimatorConfig& c, double h0, double b0) {
+  Vector<N> variance;
+  variance(0) = square(c.initial_stiffness_sd / h0);
+  variance(1) = square(c.initial_damping_sd / b0);
+  if constexpr (N == 3) variance(2) = square(c.initial_force_offset_sd);
+  return variance.asDiagonal();
+}
+
+template <int N>
 class RlsEstimator final : public EstimatorBase {
+  using Params = Vector<N>;
+
  public:
   RlsEstimator(const EstimatorConfig& c, const WarningSink& warn)
       : EstimatorBase(c, warn),
         h0_(c.initial_stiffness),
         b0_(damping_scale(c)),
         noise_variance_(c.force_noise_sd * c.force_noise_sd),
-        rls_(Vector2(c.initial_stiffness / h0_, c.initial_damping / b0_),
-             Vector2(square(c.initial_stiffness_sd / h0_), square(c.initial_damping_sd / b0_))
-                 .asDiagonal(),
-             Vector2::Constant(c.forgetting_factor), ForgettingMode::kUniform,
-             c.max_covariance_trace) {}
+        rls_(initial_parameters<N>(c, h0_, b0_), initial_covariance<N>(c, h0_, b0_),
+             Params::Constant(c.forgetting_factor), ForgettingMode::kUniform,
+             c.max_covariance_trace) {
+    if constexpr (N == 3) offset_walk_(2) = square(c.force_offset_process_sd);
+  }
 
   Estimate current() const override {
     const auto& theta = rls_.parameters();
@@ -40,6 +67,10 @@ class RlsEstimator final : public EstimatorBase {
     e.exponent = config().exponent;
     e.stiffness_sd = h0_ * sd_from_variance(P(0, 0) * variance_scale_);
     e.damping_sd = b0_ * sd_from_variance(P(1, 1) * variance_scale_);
+    if constexpr (N == 3) {
+      e.force_offset_n = theta(2);
+      e.force_offset_sd = sd_from_variance(P(2, 2) * variance_scale_);
+    }
     return e;
   }
 
@@ -47,28 +78,39 @@ class RlsEstimator final : public EstimatorBase {
     const auto& c = config();
     return "rls (n fixed = " + number(c.exponent) + "): forgetting " + number(c.forgetting_factor) +
            ", max trace " + number(c.max_covariance_trace) + ", sigma_F " +
-           number(c.force_noise_sd) + " N, gate " + number(c.nis_gate);
+           number(c.force_noise_sd) + " N, gate " + number(c.nis_gate) +
+           (N == 3 ? ", force offset q " + number(c.force_offset_process_sd) + " N" : "");
   }
 
   Eigen::MatrixXd parameter_covariance() const override {
-    const Vector2 scale(h0_, b0_);
+    Params scale = Params::Ones();
+    scale(0) = h0_;
+    scale(1) = b0_;
     return variance_scale_ * (scale.asDiagonal() * rls_.covariance() * scale.asDiagonal());
   }
 
   void inject_internal_covariance(const Eigen::MatrixXd& P) override {
-    rls_.set_covariance(checked_square<2>(P));
+    rls_.set_covariance(checked_square<N>(P));
   }
 
  protected:
   void open_for_new_contact(double rel) override {
-    const Vector2& theta = rls_.parameters();
-    rls_.add_variance(
-        Vector2(square(rel * relative_scale(theta(0))), square(rel * relative_scale(theta(1)))));
+    const Params& theta = rls_.parameters();
+    Params variance = Params::Zero();  // f0 is a property of the sensor, not of the contact
+    variance(0) = square(rel * relative_scale(theta(0)));
+    variance(1) = square(rel * relative_scale(theta(1)));
+    rls_.add_variance(variance);
   }
 
   Fused fuse(const ContactMeasurement& m, Estimate& e) override {
     const double xn = penetration_power(m.penetration_m, config().exponent);
-    const Vector2 phi(xn * h0_, xn * m.velocity_mps * b0_);
+    Params phi;
+    phi(0) = xn * h0_;
+    phi(1) = xn * m.velocity_mps * b0_;
+    if constexpr (N == 3) {
+      phi(2) = 1.0;
+      rls_.add_variance(offset_walk_);
+    }
     const RlsStep step = rls_.update(phi, m.force_n, noise_variance_, robust(), detector());
     if (step.fused) {
       const double lambda = config().forgetting_factor;
@@ -81,15 +123,17 @@ class RlsEstimator final : public EstimatorBase {
   double h0_;
   double b0_;
   double noise_variance_;
-  double variance_scale_ = 1.0;  // estimated / configured noise variance
-  ForgettingRls<2> rls_;
+  double variance_scale_ = 1.0;          // estimated / configured noise variance
+  Params offset_walk_ = Params::Zero();  // per-sample variance growth of f0 (N = 3)
+  ForgettingRls<N> rls_;
 };
 
 }  // namespace
 
 std::unique_ptr<EstimatorBase> make_rls(const EstimatorConfig& config, const WarningSink& warn) {
   validate_config(config);
-  return std::make_unique<RlsEstimator>(config, warn);
+  if (config.estimate_force_offset) return std::make_unique<RlsEstimator<3>>(config, warn);
+  return std::make_unique<RlsEstimator<2>>(config, warn);
 }
 
 }  // namespace grindid::estimation::detail

@@ -3,6 +3,8 @@
 // initial values) so both components are O(1); this changes no result, only conditioning.
 // h and b are not constrained here (the paper's form); for a linear measurement the filter is
 // the linear Kalman filter.
+// With estimate_force_offset the state is [h/h0, b/b0, f0] (f0 in N; L = 7, 15 sigma points);
+// without it the two-state filter is compiled exactly as before.
 #include <Eigen/Core>
 
 #include "estimate_format.hpp"
@@ -13,38 +15,61 @@
 namespace grindid::estimation::detail {
 namespace {
 
-using Vector2 = Eigen::Vector2d;
-using Matrix2 = Eigen::Matrix2d;
+// N = 2: [h/h0, b/b0]; N = 3: [h/h0, b/b0, f0].
+template <int N>
+using Vector = Eigen::Matrix<double, N, 1>;
+template <int N>
+using Matrix = Eigen::Matrix<double, N, N>;
 
-// g(s) = x^n h0 s_h + x^n x-dot b0 s_b: linear in the scaled state.
+// g(s) = x^n h0 s_h + x^n x-dot b0 s_b (+ f0): linear in the scaled state.
+template <int N>
 class FixedExponentModel {
  public:
   void prepare(double xn, double velocity, double h0, double b0) {
-    phi_ << xn * h0, xn * velocity * b0;
+    phi_(0) = xn * h0;
+    phi_(1) = xn * velocity * b0;
+    if constexpr (N == 3) phi_(2) = 1.0;
   }
-  double at(const Vector2& s) const { return phi_.dot(s); }
-  void deviations(const Vector2& d, double& plus, double& minus) const {
+  double at(const Vector<N>& s) const { return phi_.dot(s); }
+  void deviations(const Vector<N>& d, double& plus, double& minus) const {
     plus = phi_.dot(d);
     minus = -plus;
   }
-  bool constrain(Vector2&, const Matrix2&) const { return false; }
+  bool constrain(Vector<N>&, const Matrix<N>&) const { return false; }
 
  private:
-  Vector2 phi_ = Vector2::Zero();
+  Vector<N> phi_ = Vector<N>::Zero();
 };
 
+template <int N>
+Vector<N> initial_state(const EstimatorConfig& c, double h0, double b0) {
+  Vector<N> s = Vector<N>::Zero();  // f0 starts at 0
+  s(0) = c.initial_stiffness / h0;
+  s(1) = c.initial_damping / b0;
+  return s;
+}
+
+template <int N>
+Matrix<N> initial_covariance(const EstimatorConfig& c, double h0, double b0) {
+  Vector<N> variance;
+  variance(0) = square(c.initial_stiffness_sd / h0);
+  variance(1) = square(c.initial_damping_sd / b0);
+  if constexpr (N == 3) variance(2) = square(c.initial_force_offset_sd);
+  return variance.asDiagonal();
+}
+
+template <int N>
 class UkfEstimator final : public EstimatorBase {
+  using State = Vector<N>;
+
  public:
   UkfEstimator(const EstimatorConfig& c, const WarningSink& warn)
       : EstimatorBase(c, warn),
         h0_(c.initial_stiffness),
         b0_(damping_scale(c)),
-        filter_(
-            Vector2(c.initial_stiffness / h0_, c.initial_damping / b0_),
-            Vector2(square(c.initial_stiffness_sd / h0_), square(c.initial_damping_sd / b0_))
-                .asDiagonal(),
-            process_sd(c, Vector2(c.initial_stiffness / h0_, c.initial_damping / b0_)).cwiseAbs2(),
-            square(c.force_noise_sd), make_sigma_weights(5, c.alpha, c.beta, c.kappa, warn)) {}
+        filter_(initial_state<N>(c, h0_, b0_), initial_covariance<N>(c, h0_, b0_),
+                process_sd(c, initial_state<N>(c, h0_, b0_)).cwiseAbs2(), square(c.force_noise_sd),
+                make_sigma_weights(2 * N + 1, c.alpha, c.beta, c.kappa, warn)) {}
 
   Estimate current() const override {
     const auto& s = filter_.state();
@@ -55,6 +80,10 @@ class UkfEstimator final : public EstimatorBase {
     e.exponent = config().exponent;
     e.stiffness_sd = h0_ * sd_from_variance(P(0, 0));
     e.damping_sd = b0_ * sd_from_variance(P(1, 1));
+    if constexpr (N == 3) {
+      e.force_offset_n = s(2);
+      e.force_offset_sd = sd_from_variance(P(2, 2));
+    }
     return e;
   }
 
@@ -63,23 +92,28 @@ class UkfEstimator final : public EstimatorBase {
     return "ukf (paper form, n fixed = " + number(c.exponent) + "): alpha " + number(c.alpha) +
            ", beta " + number(c.beta) + ", kappa " + number(c.kappa) + ", q_h " +
            number(c.stiffness_process_rel) + ", q_b " + number(c.damping_process_rel) +
-           " (relative), sigma_F " + number(c.force_noise_sd) + " N, gate " + number(c.nis_gate);
+           " (relative), sigma_F " + number(c.force_noise_sd) + " N, gate " + number(c.nis_gate) +
+           (N == 3 ? ", force offset q " + number(c.force_offset_process_sd) + " N" : "");
   }
 
   Eigen::MatrixXd parameter_covariance() const override {
-    const Vector2 scale(h0_, b0_);
+    State scale = State::Ones();
+    scale(0) = h0_;
+    scale(1) = b0_;
     return scale.asDiagonal() * filter_.covariance() * scale.asDiagonal();
   }
 
   void inject_internal_covariance(const Eigen::MatrixXd& P) override {
-    filter_.set_covariance(checked_square<2>(P));
+    filter_.set_covariance(checked_square<N>(P));
   }
 
  protected:
   void open_for_new_contact(double rel) override {
-    const Vector2& s = filter_.state();
-    filter_.add_variance(
-        Vector2(square(rel * relative_scale(s(0))), square(rel * relative_scale(s(1)))));
+    const State& s = filter_.state();
+    State variance = State::Zero();  // f0 is a property of the sensor, not of the contact
+    variance(0) = square(rel * relative_scale(s(0)));
+    variance(1) = square(rel * relative_scale(s(1)));
+    filter_.add_variance(variance);
   }
 
   Fused fuse(const ContactMeasurement& m, Estimate& e) override {
@@ -91,22 +125,26 @@ class UkfEstimator final : public EstimatorBase {
 
  private:
   // The relative random walk (estimator.hpp) in the scaled state.
-  static Vector2 process_sd(const EstimatorConfig& c, const Vector2& s) {
-    return Vector2(c.stiffness_process_rel * relative_scale(s(0)),
-                   c.damping_process_rel * relative_scale(s(1)));
+  static State process_sd(const EstimatorConfig& c, const State& s) {
+    State sd;
+    sd(0) = c.stiffness_process_rel * relative_scale(s(0));
+    sd(1) = c.damping_process_rel * relative_scale(s(1));
+    if constexpr (N == 3) sd(2) = c.force_offset_process_sd;
+    return sd;
   }
 
   double h0_;
   double b0_;
-  FixedExponentModel model_;
-  UnscentedFilter<2> filter_;
+  FixedExponentModel<N> model_;
+  UnscentedFilter<N> filter_;
 };
 
 }  // namespace
 
 std::unique_ptr<EstimatorBase> make_ukf(const EstimatorConfig& config, const WarningSink& warn) {
   validate_config(config);
-  return std::make_unique<UkfEstimator>(config, warn);
+  if (config.estimate_force_offset) return std::make_unique<UkfEstimator<3>>(config, warn);
+  return std::make_unique<UkfEstimator<2>>(config, warn);
 }
 
 }  // namespace grindid::estimation::detail

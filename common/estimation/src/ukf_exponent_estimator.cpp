@@ -14,6 +14,8 @@
 // Cost: ln x once per update; x^n and e^(ln h) at the mean once; each sigma-point pair whose
 // n or ln h differs from the mean costs one expm1 per differing component (the mirrored point
 // follows from the same expm1), the others none.
+// With estimate_force_offset the state gains f0 in N ([ln(h/h0), b/b0, n, f0], L = 9, 19 sigma
+// points), which enters g additively; without it the three-state filter is compiled as before.
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
@@ -26,8 +28,11 @@
 namespace grindid::estimation::detail {
 namespace {
 
-using Vector3 = Eigen::Vector3d;
-using Matrix3 = Eigen::Matrix3d;
+// N = 3: [ln(h/h0), b/b0, n]; N = 4: [ln(h/h0), b/b0, n, f0].
+template <int N>
+using Vector = Eigen::Matrix<double, N, 1>;
+template <int N>
+using Matrix = Eigen::Matrix<double, N, N>;
 
 constexpr double kPositiveFloor = 1.0e-9;  // b in units of b0
 
@@ -37,7 +42,11 @@ inline void expm1_pair(double d, double& plus, double& minus) {
   minus = -plus / (1.0 + plus);
 }
 
+template <int N>
 class ExponentModel {
+  using State = Vector<N>;
+  using StateMatrix = Matrix<N>;
+
  public:
   ExponentModel(double h0, double b0, double n_min, double n_max)
       : h0_(h0), b0_(b0), n_min_(n_min), n_max_(n_max) {}
@@ -48,10 +57,11 @@ class ExponentModel {
   }
 
   // Caches x^n, h and b x-dot at the mean for deviations().
-  double at(const Vector3& s) {
+  double at(const State& s) {
     xn_ = std::exp(s(2) * log_x_);
     stiffness_ = h0_ * std::exp(s(0));
     damping_force_ = b_coefficient_ * s(1);
+    if constexpr (N == 4) return xn_ * (stiffness_ + damping_force_) + s(3);
     return xn_ * (stiffness_ + damping_force_);
   }
 
@@ -59,7 +69,7 @@ class ExponentModel {
   //   g(s + d) - g(s) = x^n [ (x^dn - 1)(H e^du + B + dB) + H (e^du - 1) + dB ]
   // and the mirrored point with -d; x^dn - 1 and e^du - 1 come from expm1, so no difference of
   // two nearly equal forces is ever formed.
-  void deviations(const Vector3& d, double& plus, double& minus) const {
+  void deviations(const State& d, double& plus, double& minus) const {
     const double db = b_coefficient_ * d(1);
     double eu_plus = 0.0;
     double eu_minus = 0.0;
@@ -71,9 +81,13 @@ class ExponentModel {
     const double h_minus = stiffness_ * eu_minus;  // h e^-du - h
     plus = xn_ * (xn_plus * (stiffness_ + h_plus + damping_force_ + db) + h_plus + db);
     minus = xn_ * (xn_minus * (stiffness_ + h_minus + damping_force_ - db) + h_minus - db);
+    if constexpr (N == 4) {
+      plus += d(3);
+      minus -= d(3);
+    }
   }
 
-  bool constrain(Vector3& s, const Matrix3& P) const {
+  bool constrain(State& s, const StateMatrix& P) const {
     bool changed = false;
     const double n = std::clamp(s(2), n_min_, n_max_);
     if (n != s(2)) {
@@ -81,6 +95,7 @@ class ExponentModel {
       if (P(2, 2) > 0.0) {
         s(0) += P(0, 2) / P(2, 2) * shift;
         s(1) += P(1, 2) / P(2, 2) * shift;
+        if constexpr (N == 4) s(3) += P(3, 2) / P(2, 2) * shift;
       }
       s(2) = n;
       changed = true;
@@ -104,19 +119,37 @@ class ExponentModel {
   double damping_force_ = 0.0;
 };
 
+template <int N>
+Vector<N> initial_state(const EstimatorConfig& c, double b0) {
+  Vector<N> s = Vector<N>::Zero();  // ln(h/h0) = 0, f0 = 0
+  s(1) = std::max(c.initial_damping / b0, kPositiveFloor);
+  s(2) = c.exponent;
+  return s;
+}
+
+template <int N>
+Matrix<N> initial_covariance(const EstimatorConfig& c, double h0, double b0) {
+  Vector<N> variance;
+  variance(0) = square(c.initial_stiffness_sd / h0);
+  variance(1) = square(c.initial_damping_sd / b0);
+  variance(2) = square(c.initial_exponent_sd);
+  if constexpr (N == 4) variance(3) = square(c.initial_force_offset_sd);
+  return variance.asDiagonal();
+}
+
+template <int N>
 class UkfExponentEstimator final : public EstimatorBase {
+  using State = Vector<N>;
+
  public:
   UkfExponentEstimator(const EstimatorConfig& c, const WarningSink& warn)
       : EstimatorBase(c, warn),
         h0_(c.initial_stiffness),
         b0_(damping_scale(c)),
         model_(h0_, b0_, c.exponent_min, c.exponent_max),
-        filter_(Vector3(0.0, std::max(c.initial_damping / b0_, kPositiveFloor), c.exponent),
-                Vector3(square(c.initial_stiffness_sd / h0_), square(c.initial_damping_sd / b0_),
-                        square(c.initial_exponent_sd))
-                    .asDiagonal(),
+        filter_(initial_state<N>(c, b0_), initial_covariance<N>(c, h0_, b0_),
                 process_sd(c, c.initial_damping / b0_).cwiseAbs2(), square(c.force_noise_sd),
-                make_sigma_weights(7, c.alpha, c.beta, c.kappa, warn)) {}
+                make_sigma_weights(2 * N + 1, c.alpha, c.beta, c.kappa, warn)) {}
 
   Estimate current() const override {
     const auto& s = filter_.state();
@@ -128,6 +161,10 @@ class UkfExponentEstimator final : public EstimatorBase {
     e.stiffness_sd = e.stiffness * sd_from_variance(P(0, 0));  // delta method
     e.damping_sd = b0_ * sd_from_variance(P(1, 1));
     e.exponent_sd = sd_from_variance(P(2, 2));
+    if constexpr (N == 4) {
+      e.force_offset_n = s(3);
+      e.force_offset_sd = sd_from_variance(P(3, 3));
+    }
     return e;
   }
 
@@ -137,22 +174,27 @@ class UkfExponentEstimator final : public EstimatorBase {
            "]): alpha " + number(c.alpha) + ", beta " + number(c.beta) + ", kappa " +
            number(c.kappa) + ", q_h " + number(c.stiffness_process_rel) + ", q_b " +
            number(c.damping_process_rel) + " (relative), q_n " + number(c.exponent_process_sd) +
-           ", sigma_F " + number(c.force_noise_sd) + " N, gate " + number(c.nis_gate);
+           ", sigma_F " + number(c.force_noise_sd) + " N, gate " + number(c.nis_gate) +
+           (N == 4 ? ", force offset q " + number(c.force_offset_process_sd) + " N" : "");
   }
 
   Eigen::MatrixXd parameter_covariance() const override {
-    const Vector3 jacobian(h0_ * std::exp(filter_.state()(0)), b0_, 1.0);
+    State jacobian = State::Ones();
+    jacobian(0) = h0_ * std::exp(filter_.state()(0));
+    jacobian(1) = b0_;
     return jacobian.asDiagonal() * filter_.covariance() * jacobian.asDiagonal();
   }
 
   void inject_internal_covariance(const Eigen::MatrixXd& P) override {
-    filter_.set_covariance(checked_square<3>(P));
+    filter_.set_covariance(checked_square<N>(P));
   }
 
  protected:
   void open_for_new_contact(double rel) override {
-    filter_.add_variance(
-        Vector3(square(rel), square(rel * relative_scale(filter_.state()(1))), 0.0));
+    State variance = State::Zero();  // n and f0 keep their information
+    variance(0) = square(rel);
+    variance(1) = square(rel * relative_scale(filter_.state()(1)));
+    filter_.add_variance(variance);
   }
 
   Fused fuse(const ContactMeasurement& m, Estimate& e) override {
@@ -164,15 +206,19 @@ class UkfExponentEstimator final : public EstimatorBase {
 
  private:
   // Random walk of [ln h, b/b0, n] per sample; a relative walk of h is a walk of ln h.
-  static Vector3 process_sd(const EstimatorConfig& c, double scaled_damping) {
-    return Vector3(c.stiffness_process_rel, c.damping_process_rel * relative_scale(scaled_damping),
-                   c.exponent_process_sd);
+  static State process_sd(const EstimatorConfig& c, double scaled_damping) {
+    State sd;
+    sd(0) = c.stiffness_process_rel;
+    sd(1) = c.damping_process_rel * relative_scale(scaled_damping);
+    sd(2) = c.exponent_process_sd;
+    if constexpr (N == 4) sd(3) = c.force_offset_process_sd;
+    return sd;
   }
 
   double h0_;
   double b0_;
-  ExponentModel model_;
-  UnscentedFilter<3> filter_;
+  ExponentModel<N> model_;
+  UnscentedFilter<N> filter_;
 };
 
 }  // namespace
@@ -180,7 +226,8 @@ class UkfExponentEstimator final : public EstimatorBase {
 std::unique_ptr<EstimatorBase> make_ukf_exponent(const EstimatorConfig& config,
                                                  const WarningSink& warn) {
   validate_config(config);
-  return std::make_unique<UkfExponentEstimator>(config, warn);
+  if (config.estimate_force_offset) return std::make_unique<UkfExponentEstimator<4>>(config, warn);
+  return std::make_unique<UkfExponentEstimator<3>>(config, warn);
 }
 
 }  // namespace grindid::estimation::detail

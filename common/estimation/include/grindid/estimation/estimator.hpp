@@ -45,6 +45,10 @@ struct Estimate {
   double predicted_force_n = 0.0;  // model force from the prior state at this sample
   double innovation_n = 0.0;       // F_measured - predicted (0 when skipped)
   double nis = 0.0;                // innovation^2 / innovation variance (0 when skipped)
+  // Estimated dynamometer offset f0 (F_measured = model + f0), N, and its sd; both 0 unless
+  // estimate_force_offset is on. predicted_force_n includes f0.
+  double force_offset_n = 0.0;
+  double force_offset_sd = 0.0;
   std::uint32_t flags = 0;
 };
 
@@ -144,6 +148,18 @@ struct EstimatorConfig {
   // tool was off, and b (which changes by 15-20 % between the simulated power levels while h
   // may change by only 2 %) cannot wait for the detector. 0 disables.
   double contact_reopen_rel = 0.3;
+
+  // Residual dynamometer offset (ukf, ukf-n, rls): F_measured = h x^n + b x^n x-dot + f0 with f0
+  // an extra state (initially 0). Without it a constant +0.5 N offset biased h by 1.2-5 % on the
+  // five simulated levels (force_offset_test.cpp); with it h was within 0.25 %. f0 is told apart
+  // from h by the variation of x^n (vibration, depth variation, ramps). It follows a random walk
+  // of force_offset_process_sd N per sample: 1e-4 is a memory of ~sqrt(r)/q = 250 samples, and a
+  // drift of 0.5 N per minute was followed with a lag below 0.02 N. rls forgets f0 with
+  // forgetting_factor as well. rls-log fits ln F, where an additive offset is no parameter: it
+  // rejects the option. Off (default), the estimators compute exactly what they did without it.
+  bool estimate_force_offset = false;
+  double initial_force_offset_sd = 1.0;     // N, > 0 (initial f0 is 0)
+  double force_offset_process_sd = 1.0e-4;  // N per sample, >= 0
 };
 
 // Receives human-readable warnings (e.g. badly conditioned sigma-point weights).
