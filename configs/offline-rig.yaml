@@ -76,6 +76,10 @@ estimators:
     huber_threshold: 3.0           # innovations beyond 3 sd are fused with a bounded weight
     change_detection_samples: 64   # one-sided innovations this long are a real change, not a burst
     contact_reopen_rel: 0.3        # a new contact widens the relative sd of h and b by this
+    # Residual dynamometer offset f0 as an extra state (ukf, ukf-n, rls; not rls-log):
+    # estimate_force_offset: false   # true: F = h x^n + b x^n x-dot + f0 (0.5 N is ~3 % of h)
+    # initial_force_offset_sd: 1.0   # N (f0 starts at 0)
+    # force_offset_process_sd: 1.0e-4  # N per sample random walk: follows a slow drift
 
   # UKF on [h, b, n]: n estimated too, clamped to [exponent_min, exponent_max].
   - id: ukf-n
