@@ -13,6 +13,7 @@
 
 #include "estimate_format.hpp"
 #include "estimators.hpp"
+#include "fixed_exponent_prior.hpp"
 #include "grindid/estimation/hunt_crossley.hpp"
 #include "grindid/estimation/rls_filter.hpp"
 
@@ -22,25 +23,6 @@ namespace {
 // N = 2: [h/h0, b/b0]; N = 3: [h/h0, b/b0, f0].
 template <int N>
 using Vector = Eigen::Matrix<double, N, 1>;
-template <int N>
-using Matrix = Eigen::Matrix<double, N, N>;
-
-template <int N>
-Vector<N> initial_parameters(const EstimatorConfig& c, double h0, double b0) {
-  Vector<N> theta = Vector<N>::Zero();  // f0 starts at 0
-  theta(0) = c.initial_stiffness / h0;
-  theta(1) = c.initial_damping / b0;
-  return theta;
-}
-
-template <int N>
-Matrix<N> initial_covariance(const EstimatorConfig& c, double h0, double b0) {
-  Vector<N> variance;
-  variance(0) = square(c.initial_stiffness_sd / h0);
-  variance(1) = square(c.initial_damping_sd / b0);
-  if constexpr (N == 3) variance(2) = square(c.initial_force_offset_sd);
-  return variance.asDiagonal();
-}
 
 template <int N>
 class RlsEstimator final : public EstimatorBase {
@@ -52,7 +34,8 @@ class RlsEstimator final : public EstimatorBase {
         h0_(c.initial_stiffness),
         b0_(damping_scale(c)),
         noise_variance_(c.force_noise_sd * c.force_noise_sd),
-        rls_(initial_parameters<N>(c, h0_, b0_), initial_covariance<N>(c, h0_, b0_),
+        rls_(fixed_exponent_initial_state<N>(c, h0_, b0_),
+             fixed_exponent_initial_covariance<N>(c, h0_, b0_),
              Params::Constant(c.forgetting_factor), ForgettingMode::kUniform,
              c.max_covariance_trace) {
     if constexpr (N == 3) offset_walk_(2) = square(c.force_offset_process_sd);

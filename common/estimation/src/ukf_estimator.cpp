@@ -9,6 +9,7 @@
 
 #include "estimate_format.hpp"
 #include "estimators.hpp"
+#include "fixed_exponent_prior.hpp"
 #include "grindid/estimation/hunt_crossley.hpp"
 #include "grindid/estimation/unscented_filter.hpp"
 
@@ -42,23 +43,6 @@ class FixedExponentModel {
 };
 
 template <int N>
-Vector<N> initial_state(const EstimatorConfig& c, double h0, double b0) {
-  Vector<N> s = Vector<N>::Zero();  // f0 starts at 0
-  s(0) = c.initial_stiffness / h0;
-  s(1) = c.initial_damping / b0;
-  return s;
-}
-
-template <int N>
-Matrix<N> initial_covariance(const EstimatorConfig& c, double h0, double b0) {
-  Vector<N> variance;
-  variance(0) = square(c.initial_stiffness_sd / h0);
-  variance(1) = square(c.initial_damping_sd / b0);
-  if constexpr (N == 3) variance(2) = square(c.initial_force_offset_sd);
-  return variance.asDiagonal();
-}
-
-template <int N>
 class UkfEstimator final : public EstimatorBase {
   using State = Vector<N>;
 
@@ -67,8 +51,10 @@ class UkfEstimator final : public EstimatorBase {
       : EstimatorBase(c, warn),
         h0_(c.initial_stiffness),
         b0_(damping_scale(c)),
-        filter_(initial_state<N>(c, h0_, b0_), initial_covariance<N>(c, h0_, b0_),
-                process_sd(c, initial_state<N>(c, h0_, b0_)).cwiseAbs2(), square(c.force_noise_sd),
+        filter_(fixed_exponent_initial_state<N>(c, h0_, b0_),
+                fixed_exponent_initial_covariance<N>(c, h0_, b0_),
+                process_sd(c, fixed_exponent_initial_state<N>(c, h0_, b0_)).cwiseAbs2(),
+                square(c.force_noise_sd),
                 make_sigma_weights(2 * N + 1, c.alpha, c.beta, c.kappa, warn)) {}
 
   Estimate current() const override {
