@@ -27,6 +27,17 @@ check() {  # check DESCRIPTION CONDITION (a shell condition, evaluated)
 }
 sql() { sqlite3 "$1" "$2"; }
 show_logs() { for f in "$work"/*.log; do echo "----- $(basename "$f")"; tail -n 25 "$f"; done; }
+# wait_for PID SECONDS NAME: its exit code, or 137 after a SIGKILL when it has not exited within
+# SECONDS, so a process stuck at shutdown shows as a failed check instead of hanging the test.
+wait_for() {
+  local pid=$1 seconds=$2 name=$3
+  for _ in $(seq 1 $((seconds * 10))); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
+  if kill -0 "$pid" 2>/dev/null; then
+    echo "note: $name did not exit within $seconds s; killed"
+    kill -KILL "$pid" 2>/dev/null
+  fi
+  wait "$pid"
+}
 
 "$setup" "$work/sec" >"$work/setup.log" 2>&1 || { cat "$work/setup.log"; exit 1; }
 GRINDID_CA_NAME="another plant's CA" "$setup" "$work/other" >>"$work/setup.log" 2>&1 || exit 1
@@ -54,25 +65,26 @@ pids+=($!)
 "$bin/grindid-acquisition" "${common[@]}" --security "$work/other" --config "$sim" \
   --source-id foreign-ca --speed 0 >"$work/foreign_acquisition.log" 2>&1 &
 pids+=($!) && foreign_acq_pid=$!
-"$bin/grindid-acquisition" "${common[@]}" --security "$work/sec/estimator" --config "$sim" \
-  --source-id wrong-role --speed 0 >"$work/wrong_role_acquisition.log" 2>&1
+timeout -k 5 20 "$bin/grindid-acquisition" "${common[@]}" --security "$work/sec/estimator" \
+  --config "$sim" --source-id wrong-role --speed 0 >"$work/wrong_role_acquisition.log" 2>&1
 wrong_role_rc=$?
 
-# The secure stream: starts once the two estimators and the logger matched.
-"$bin/grindid-acquisition" "${common[@]}" --security "$work/sec" --config "$sim" \
-  --source-id secure --speed 0 --wait-readers 3 --wait-timeout 30 >"$work/acquisition.log" 2>&1
+# The secure stream: starts once the two estimators and the logger matched. The acquisition
+# only waits for its own sample readers; the estimators' estimate writers and the logger's
+# reader finish their DDS-Security handshake on their own, sometimes seconds later, and the
+# estimate topic is volatile: give that handshake time, or the first estimates are lost.
+sleep 6
+timeout -k 5 120 "$bin/grindid-acquisition" "${common[@]}" --security "$work/sec" --config "$sim" \
+  --source-id secure --speed 0 --wait-readers 3 --wait-timeout 90 >"$work/acquisition.log" 2>&1
 acquisition_rc=$?
-for pid in $ukf_pid $rls_pid; do
-  for _ in $(seq 1 300); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
-done
-wait $ukf_pid; ukf_rc=$?
-wait $rls_pid; rls_rc=$?
-wait $foreign_acq_pid
+wait_for $ukf_pid 30 "the ukf estimator"; ukf_rc=$?
+wait_for $rls_pid 10 "the rls estimator"; rls_rc=$?
+wait_for $foreign_acq_pid 10 "the other CA's acquisition"
 sleep 0.5
 kill -INT $logger_pid $foreign_logger_pid
-wait $logger_pid; logger_rc=$?
-wait $foreign_logger_pid
-wait $sub_pid
+wait_for $logger_pid 10 "the logger"; logger_rc=$?
+wait_for $foreign_logger_pid 10 "the other CA's logger"
+wait_for $sub_pid 15 "the Cyclone subscriber"
 
 published=$(sed -n 's/.*source secure finished: \([0-9]*\) samples published.*/\1/p' \
   "$work/logger.log" | head -1)
@@ -117,13 +129,13 @@ sed -i 's#<topic>rt/grindid/estimates</topic>#<topic>rt/grindid/*</topic>#' \
 check "the tampered copy differs from the signed file" \
   '! cmp -s "$work/tampered/permissions.p7s" "$work/sec/logger/permissions.p7s"'
 # The untouched copy starts (so the refusal below is the tampering's doing).
-timeout 2 "$bin/grindid-logger" "${common[@]}" --security "$work/sec/logger" \
+timeout -k 5 2 "$bin/grindid-logger" "${common[@]}" --security "$work/sec/logger" \
   --db "$work/untouched.db" >"$work/untouched_logger.log" 2>&1
 untouched_rc=$?
 check "the untouched logger identity starts (exit $untouched_rc, 124: ran until the timeout)" \
   '[ "$untouched_rc" -eq 124 ]'
 
-timeout 20 "$bin/grindid-logger" "${common[@]}" --security "$work/tampered" \
+timeout -k 5 20 "$bin/grindid-logger" "${common[@]}" --security "$work/tampered" \
   --db "$work/tampered.db" >"$work/tampered_logger.log" 2>&1
 tampered_rc=$?
 check "a tampered permissions file stops the logger at start (exit $tampered_rc)" \
