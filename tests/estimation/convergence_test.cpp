@@ -8,6 +8,7 @@
 #include <tuple>
 #include <vector>
 
+#include "algorithm_params.hpp"
 #include "contact_signal.hpp"
 
 namespace grindid::estimation::testing {
@@ -34,7 +35,7 @@ void expect_within_bar(const Estimate& settled, const Truth& truth, const std::s
   }
 }
 
-class Convergence : public ::testing::TestWithParam<std::tuple<std::string, double>> {};
+class Convergence : public ::testing::TestWithParam<AlgorithmAndExponent> {};
 
 TEST_P(Convergence, SettlesWithinTheBarFromTheDefaultInitialState) {
   const auto& [algorithm, n] = GetParam();
@@ -140,16 +141,8 @@ TEST_P(Convergence, TracksAStepChangeOfDampingAlone) {
   expect_within_bar(settled_mean(estimates, step, data.size()), after, algorithm, "after the step");
 }
 
-INSTANTIATE_TEST_SUITE_P(AllAlgorithms, Convergence,
-                         ::testing::Combine(::testing::Values("ukf", "ukf-n", "rls", "rls-log"),
-                                            ::testing::Values(1.0, 1.5)),
-                         [](const ::testing::TestParamInfo<Convergence::ParamType>& info) {
-                           std::string name = std::get<0>(info.param) +
-                                              (std::get<1>(info.param) == 1.0 ? "_n1" : "_n1_5");
-                           for (auto& c : name)
-                             if (c == '-') c = '_';
-                           return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(AllAlgorithms, Convergence, every_algorithm_at_both_exponents(),
+                         algorithm_and_exponent_name);
 
 }  // namespace
 }  // namespace grindid::estimation::testing

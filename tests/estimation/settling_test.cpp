@@ -10,6 +10,7 @@
 #include <tuple>
 #include <vector>
 
+#include "algorithm_params.hpp"
 #include "contact_signal.hpp"
 #include "grindid/sim/grinding_simulator.hpp"
 
@@ -36,7 +37,7 @@ double settling_time(const std::vector<double>& time_s, const std::vector<double
   return time_s[first_inside] - time_s.front();
 }
 
-class Settling : public ::testing::TestWithParam<std::tuple<std::string, double>> {};
+class Settling : public ::testing::TestWithParam<AlgorithmAndExponent> {};
 
 TEST_P(Settling, AfterEachContactOnsetHSettlesInHalfASecondAndBInThree) {
   const auto& [algorithm, n] = GetParam();
@@ -67,16 +68,8 @@ TEST_P(Settling, AfterEachContactOnsetHSettlesInHalfASecondAndBInThree) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(AllAlgorithms, Settling,
-                         ::testing::Combine(::testing::Values("ukf", "ukf-n", "rls", "rls-log"),
-                                            ::testing::Values(1.0, 1.5)),
-                         [](const ::testing::TestParamInfo<Settling::ParamType>& info) {
-                           std::string name = std::get<0>(info.param) +
-                                              (std::get<1>(info.param) == 1.0 ? "_n1" : "_n1_5");
-                           for (auto& c : name)
-                             if (c == '-') c = '_';
-                           return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(AllAlgorithms, Settling, every_algorithm_at_both_exponents(),
+                         algorithm_and_exponent_name);
 
 }  // namespace
 }  // namespace grindid::estimation::testing

@@ -8,13 +8,14 @@
 #include <tuple>
 #include <vector>
 
+#include "algorithm_params.hpp"
 #include "contact_signal.hpp"
 #include "grindid/sim/grinding_simulator.hpp"
 
 namespace grindid::estimation::testing {
 namespace {
 
-class SimulatorBar : public ::testing::TestWithParam<std::tuple<std::string, double>> {};
+class SimulatorBar : public ::testing::TestWithParam<AlgorithmAndExponent> {};
 
 TEST_P(SimulatorBar, DefaultTuningMeetsTheBarOnEverySegment) {
   const auto& [algorithm, n] = GetParam();
@@ -49,16 +50,8 @@ TEST_P(SimulatorBar, DefaultTuningMeetsTheBarOnEverySegment) {
   EXPECT_EQ(estimator->counters().repaired, 0u);
 }
 
-INSTANTIATE_TEST_SUITE_P(AllAlgorithms, SimulatorBar,
-                         ::testing::Combine(::testing::Values("ukf", "ukf-n", "rls", "rls-log"),
-                                            ::testing::Values(1.0, 1.5)),
-                         [](const ::testing::TestParamInfo<SimulatorBar::ParamType>& info) {
-                           std::string name = std::get<0>(info.param) +
-                                              (std::get<1>(info.param) == 1.0 ? "_n1" : "_n1_5");
-                           for (auto& c : name)
-                             if (c == '-') c = '_';
-                           return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(AllAlgorithms, SimulatorBar, every_algorithm_at_both_exponents(),
+                         algorithm_and_exponent_name);
 
 }  // namespace
 }  // namespace grindid::estimation::testing
