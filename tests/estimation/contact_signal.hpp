@@ -143,7 +143,7 @@ inline EstimatorConfig config_for(const std::string& algorithm, double true_expo
   EstimatorConfig config;
   config.id = algorithm + "-test";
   config.algorithm = algorithm;
-  if (algorithm == "ukf" || algorithm == "rls") config.exponent = true_exponent;
+  if (!estimates_exponent(algorithm)) config.exponent = true_exponent;
   return config;
 }
 

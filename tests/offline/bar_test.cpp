@@ -12,6 +12,7 @@
 #include <iostream>
 
 #include "grindid/analysis/settled_table.hpp"
+#include "grindid/estimation/estimator.hpp"
 #include "grindid/sim/simulation_csv.hpp"
 #include "offline_config.hpp"
 #include "offline_run.hpp"
@@ -20,9 +21,7 @@
 namespace grindid::offline {
 namespace {
 
-bool estimates_exponent(const std::string& algorithm) {
-  return algorithm == "ukf-n" || algorithm == "rls-log";
-}
+using estimation::estimates_exponent;
 
 void check_bar(double exponent) {
   sim::SimulationConfig simulation;

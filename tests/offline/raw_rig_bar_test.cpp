@@ -16,6 +16,7 @@
 #include <string>
 
 #include "grindid/analysis/settled_table.hpp"
+#include "grindid/estimation/estimator.hpp"
 #include "grindid/sim/simulation_csv.hpp"
 #include "offline_config.hpp"
 #include "offline_run.hpp"
@@ -24,11 +25,9 @@
 namespace grindid::offline {
 namespace {
 
-const std::string kConfigDir = GRINDID_CONFIG_DIR;
+using estimation::estimates_exponent;
 
-bool estimates_exponent(const std::string& algorithm) {
-  return algorithm == "ukf-n" || algorithm == "rls-log";
-}
+const std::string kConfigDir = GRINDID_CONFIG_DIR;
 
 std::string text_from(const std::string& path, const std::string& marker) {
   std::ifstream in(path);

@@ -246,7 +246,7 @@ void fill_synthetic_run(TestDatabase& db, std::int64_t run_id, const SyntheticRu
           .bind(2, named.id)
           .bind(3, named.algorithm)
           .bind(4, run.source_id);
-      const bool with_n = named.algorithm == "rls-log";
+      const bool with_n = estimation::estimates_exponent(named.algorithm);
       insert_estimate.bind(5, s.seq).bind(6, s.t).bind(7, h).bind(8, b);
       insert_estimate.bind(9, with_n ? 1.0 + 0.5 * e.eh : 1.0);
       insert_estimate.bind(10, 0.001 * h).bind(11, 0.01 * b).bind(12, with_n ? 0.01 : 0.0);

@@ -1,12 +1,12 @@
-// Tuning checks shared by make_estimator and config parsing. Messages start with the field
-// name so the YAML layer can point at the key.
+// The tuning checks every algorithm shares (an algorithm's own checks live in its source file).
+// Messages start with the field name so the YAML layer can point at the key.
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-#include "grindid/estimation/estimator_base.hpp"
+#include "estimators.hpp"
 
-namespace grindid::estimation {
+namespace grindid::estimation::detail {
 namespace {
 
 [[noreturn]] void invalid(const char* field, const std::string& message) {
@@ -31,14 +31,14 @@ void forgetting(const char* field, double value) {
 
 }  // namespace
 
-void validate_config(const EstimatorConfig& c) {
+void validate_shared_config(const EstimatorConfig& c, const Algorithm& algorithm) {
   positive("exponent", c.exponent);
   positive("exponent_min", c.exponent_min);
   positive("exponent_max", c.exponent_max);
   if (!(c.exponent_min < c.exponent_max)) {
     invalid("exponent_min", "must be below exponent_max (" + std::to_string(c.exponent_max) + ")");
   }
-  if (estimates_exponent(c.algorithm) &&
+  if (algorithm.estimates_exponent &&
       (c.exponent < c.exponent_min || c.exponent > c.exponent_max)) {
     invalid("exponent", "initial exponent must lie within [exponent_min, exponent_max]");
   }
@@ -46,7 +46,7 @@ void validate_config(const EstimatorConfig& c) {
   non_negative("initial_damping", c.initial_damping);
   positive("initial_stiffness_sd", c.initial_stiffness_sd);
   positive("initial_damping_sd", c.initial_damping_sd);
-  if (estimates_exponent(c.algorithm)) {
+  if (algorithm.estimates_exponent) {
     positive("initial_exponent_sd", c.initial_exponent_sd);
   } else {
     non_negative("initial_exponent_sd", c.initial_exponent_sd);
@@ -70,11 +70,6 @@ void validate_config(const EstimatorConfig& c) {
   if (c.change_detection_samples < 0) invalid("change_detection_samples", "must be >= 0");
   positive("initial_force_offset_sd", c.initial_force_offset_sd);
   non_negative("force_offset_process_sd", c.force_offset_process_sd);
-  if (c.estimate_force_offset && c.algorithm == "rls-log") {
-    invalid("estimate_force_offset",
-            "not available for rls-log (it fits ln F, where an additive force offset is not a "
-            "parameter); use ukf, ukf-n or rls");
-  }
 }
 
-}  // namespace grindid::estimation
+}  // namespace grindid::estimation::detail

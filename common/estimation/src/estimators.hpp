@@ -1,4 +1,5 @@
-// Constructors of the concrete estimators (private to the library; use make_estimator).
+// What an algorithm tells the registry (factory.cpp), and helpers shared by the estimators.
+// Private to the library: use make_estimator.
 #pragma once
 
 #include <algorithm>
@@ -9,11 +10,22 @@
 
 namespace grindid::estimation::detail {
 
-std::unique_ptr<EstimatorBase> make_ukf(const EstimatorConfig& config, const WarningSink& warn);
-std::unique_ptr<EstimatorBase> make_ukf_exponent(const EstimatorConfig& config,
-                                                 const WarningSink& warn);
-std::unique_ptr<EstimatorBase> make_rls(const EstimatorConfig& config, const WarningSink& warn);
-std::unique_ptr<EstimatorBase> make_log_rls(const EstimatorConfig& config, const WarningSink& warn);
+// One algorithm, defined in its own source file and listed once in the registry (factory.cpp).
+// make_estimator runs the shared checks (config_validation.cpp), then `validate`, then `make`.
+struct Algorithm {
+  const char* name;         // the `algorithm` key, e.g. "ukf-n"
+  bool estimates_exponent;  // n is a state (bounded by exponent_min/max) rather than fixed
+  // The checks only this algorithm needs; throws std::invalid_argument("field: reason"). May be
+  // null when the shared checks are all it needs.
+  void (*validate)(const EstimatorConfig& config);
+  // Builds the estimator from a validated config.
+  std::unique_ptr<EstimatorBase> (*make)(const EstimatorConfig& config, const WarningSink& warn);
+};
+
+// The checks every algorithm shares: every tuning field's range, whether or not the algorithm
+// uses it (a typo in an unused key is still a typo), and the exponent bounds where n is a state.
+// Throws std::invalid_argument("field: reason") for the first invalid value.
+void validate_shared_config(const EstimatorConfig& config, const Algorithm& algorithm);
 
 inline double square(double v) {
   return v * v;

@@ -24,6 +24,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "estimate_format.hpp"
 #include "estimators.hpp"
@@ -166,12 +167,22 @@ class LogRlsEstimator final : public EstimatorBase {
   ForgettingRls<3> rls_;
 };
 
-}  // namespace
+// ln F has no additive term: a force offset is not a parameter of this model.
+void validate_log_rls(const EstimatorConfig& config) {
+  if (config.estimate_force_offset) {
+    throw std::invalid_argument(
+        "estimate_force_offset: not available for rls-log (it fits ln F, where an additive force "
+        "offset is not a parameter); use ukf, ukf-n or rls");
+  }
+}
 
 std::unique_ptr<EstimatorBase> make_log_rls(const EstimatorConfig& config,
                                             const WarningSink& warn) {
-  validate_config(config);
   return std::make_unique<LogRlsEstimator>(config, warn);
 }
+
+}  // namespace
+
+extern const Algorithm kLogRlsAlgorithm{"rls-log", true, validate_log_rls, make_log_rls};
 
 }  // namespace grindid::estimation::detail

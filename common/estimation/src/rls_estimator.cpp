@@ -111,12 +111,13 @@ class RlsEstimator final : public EstimatorBase {
   ForgettingRls<N> rls_;
 };
 
-}  // namespace
-
 std::unique_ptr<EstimatorBase> make_rls(const EstimatorConfig& config, const WarningSink& warn) {
-  validate_config(config);
   if (config.estimate_force_offset) return std::make_unique<RlsEstimator<3>>(config, warn);
   return std::make_unique<RlsEstimator<2>>(config, warn);
 }
+
+}  // namespace
+
+extern const Algorithm kRlsAlgorithm{"rls", false, nullptr, make_rls};
 
 }  // namespace grindid::estimation::detail

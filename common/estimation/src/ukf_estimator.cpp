@@ -125,12 +125,13 @@ class UkfEstimator final : public EstimatorBase {
   UnscentedFilter<N> filter_;
 };
 
-}  // namespace
-
 std::unique_ptr<EstimatorBase> make_ukf(const EstimatorConfig& config, const WarningSink& warn) {
-  validate_config(config);
   if (config.estimate_force_offset) return std::make_unique<UkfEstimator<3>>(config, warn);
   return std::make_unique<UkfEstimator<2>>(config, warn);
 }
+
+}  // namespace
+
+extern const Algorithm kUkfAlgorithm{"ukf", false, nullptr, make_ukf};
 
 }  // namespace grindid::estimation::detail

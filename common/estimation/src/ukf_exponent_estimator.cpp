@@ -221,13 +221,14 @@ class UkfExponentEstimator final : public EstimatorBase {
   UnscentedFilter<N> filter_;
 };
 
-}  // namespace
-
 std::unique_ptr<EstimatorBase> make_ukf_exponent(const EstimatorConfig& config,
                                                  const WarningSink& warn) {
-  validate_config(config);
   if (config.estimate_force_offset) return std::make_unique<UkfExponentEstimator<4>>(config, warn);
   return std::make_unique<UkfExponentEstimator<3>>(config, warn);
 }
+
+}  // namespace
+
+extern const Algorithm kUkfExponentAlgorithm{"ukf-n", true, nullptr, make_ukf_exponent};
 
 }  // namespace grindid::estimation::detail

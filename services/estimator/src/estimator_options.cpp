@@ -5,6 +5,7 @@
 #include "grindid/config/yaml_document.hpp"
 #include "grindid/dds/qos_profiles.hpp"
 #include "grindid/dds/settings.hpp"
+#include "grindid/estimation/estimator.hpp"
 
 namespace grindid::estimator {
 namespace {
@@ -31,8 +32,11 @@ void add_command_line(CLI::App& cli, CommandLine& line) {
   app::add_qos_option(cli, line.qos_file);
   app::add_deployment_options(cli, line.common.deployment);
   cli.add_option("--id", line.id, "estimator instance name (default: the algorithm)");
-  cli.add_option("--algorithm", line.algorithm,
-                 "ukf, ukf-n, rls or rls-log (overrides the config)");
+  std::string algorithms;
+  for (const auto& name : estimation::known_algorithms()) {
+    algorithms += (algorithms.empty() ? "" : ", ") + name;
+  }
+  cli.add_option("--algorithm", line.algorithm, algorithms + " (overrides the config)");
   cli.add_option("--source-id", line.source_id,
                  "follow only this source (default: the first seen)");
   cli.add_flag("--exit-when-finished", line.exit_when_finished,

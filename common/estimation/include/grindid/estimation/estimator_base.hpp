@@ -79,7 +79,4 @@ class EstimatorBase : public Estimator {
   bool seen_contact_ = false;
 };
 
-// Throws std::invalid_argument("field: reason") for the first invalid tuning value.
-void validate_config(const EstimatorConfig& config);
-
 }  // namespace grindid::estimation
