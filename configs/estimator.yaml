@@ -16,7 +16,7 @@ service:
   source_id: ""                       # follow only this source; empty: the first one seen
   exit_when_finished: false           # exit after the source's FINISHED, every sample answered
   skip_no_contact: false              # answer in_contact=false samples without an update
-  status_period_s: 1.0                # EstimatorStatus_ period
+  status_period_s: 1.0                # EstimatorStatusV2_ period
   progress_period_s: 5.0              # progress log period
   ack_timeout_s: 10.0                 # wait for acknowledgements before the final status
   wait_readers: 0                     # estimate readers (e.g. the logger) to wait for first

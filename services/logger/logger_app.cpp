@@ -35,7 +35,7 @@ LoggerApp::LoggerApp(const LoggerConfig& config, int domain_id)
       participant_, dds::kSamplesReaderProfile);
   estimates_ = std::make_unique<dds::TypedReader<dds::msg::Estimate_>>(
       participant_, dds::kEstimatesReaderProfile);
-  estimator_status_ = std::make_unique<dds::TypedReader<dds::msg::EstimatorStatus_>>(
+  estimator_status_ = std::make_unique<dds::TypedReader<dds::msg::EstimatorStatusV2_>>(
       participant_, dds::kEstimatorStatusReaderProfile);
   source_status_ = std::make_unique<dds::TypedReader<dds::msg::SourceStatusV2_>>(
       participant_, dds::kSourceStatusReaderProfile);

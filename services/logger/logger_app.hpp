@@ -49,7 +49,7 @@ class LoggerApp {
   // before the participant, and the writer (run row already closed by run()) last.
   std::unique_ptr<dds::TypedReader<dds::msg::ContactSampleV2_>> samples_;
   std::unique_ptr<dds::TypedReader<dds::msg::Estimate_>> estimates_;
-  std::unique_ptr<dds::TypedReader<dds::msg::EstimatorStatus_>> estimator_status_;
+  std::unique_ptr<dds::TypedReader<dds::msg::EstimatorStatusV2_>> estimator_status_;
   std::unique_ptr<dds::TypedReader<dds::msg::SourceStatusV2_>> source_status_;
   std::unique_ptr<dds::TypedReader<dds::msg::SimTruth_>> truth_;
   dds::DataWaiter waiter_;

@@ -37,7 +37,7 @@ store::EstimateRow to_row(const dds::msg::Estimate_& estimate) {
   return row;
 }
 
-store::StatusRow to_row(const dds::msg::EstimatorStatus_& status) {
+store::StatusRow to_row(const dds::msg::EstimatorStatusV2_& status) {
   store::StatusRow row;  // received_utc is left to the writer: the time it is recorded
   row.estimator_id = status.estimator_id();
   row.algorithm = status.algorithm();
@@ -45,6 +45,7 @@ store::StatusRow to_row(const dds::msg::EstimatorStatus_& status) {
   row.skipped = status.skipped();
   row.rejected = status.rejected();
   row.repaired = status.repaired();
+  row.reopened = status.reopened();
   row.samples_received = status.samples_received();
   row.config_summary = status.config_summary();
   row.finished = status.finished();

@@ -8,7 +8,7 @@ namespace grindid::logger {
 
 store::SampleRow to_row(const dds::msg::ContactSampleV2_& sample);
 store::EstimateRow to_row(const dds::msg::Estimate_& estimate);
-store::StatusRow to_row(const dds::msg::EstimatorStatus_& status);
+store::StatusRow to_row(const dds::msg::EstimatorStatusV2_& status);
 store::TruthRow to_row(const dds::msg::SimTruth_& truth);
 
 }  // namespace grindid::logger

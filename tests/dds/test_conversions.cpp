@@ -62,7 +62,7 @@ TEST(Conversions, StatusCountsSkipsOutsideContactWithTheCore) {
   estimation::EstimatorConfig config;
   config.id = "rls-1";
   config.algorithm = "rls";
-  estimation::EstimatorCounters counters{10, 5, 2, 1};
+  estimation::EstimatorCounters counters{10, 5, 2, 1, 3};
   StreamCounts stream{"sim-1", 20, 3, 4};
   const auto status = to_status_message(config, counters, stream, "rls lambda=0.9998", true);
   EXPECT_EQ(status.estimator_id(), "rls-1");
@@ -72,6 +72,7 @@ TEST(Conversions, StatusCountsSkipsOutsideContactWithTheCore) {
   EXPECT_EQ(status.skipped(), 9u);
   EXPECT_EQ(status.rejected(), 2u);
   EXPECT_EQ(status.repaired(), 1u);
+  EXPECT_EQ(status.reopened(), 3u);
   EXPECT_EQ(status.samples_received(), 20u);
   EXPECT_EQ(status.samples_missed(), 3u);
   EXPECT_EQ(status.config_summary(), "rls lambda=0.9998");
@@ -79,6 +80,8 @@ TEST(Conversions, StatusCountsSkipsOutsideContactWithTheCore) {
   const auto back = to_counters(status);
   EXPECT_EQ(back.updates, 10u);
   EXPECT_EQ(back.skipped, 9u);
+  EXPECT_EQ(back.repaired, 1u);
+  EXPECT_EQ(back.reopened, 3u);
 }
 
 TEST(Conversions, SourceCountersRoundTripFieldByField) {

@@ -15,5 +15,6 @@ inline constexpr int kMidRunJoin = 51;
 inline constexpr int kBadProfile = 52;
 inline constexpr int kReplay = 53;
 inline constexpr int kNoReadersProcess = 55;
+inline constexpr int kStatusCounters = 230;
 
 }  // namespace grindid::test::domains

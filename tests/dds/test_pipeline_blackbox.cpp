@@ -114,6 +114,40 @@ TEST_F(PipelineBlackbox, TwoEstimatorsAnswerEverySampleExactlyOnce) {
   EXPECT_EQ(collector.truths().at(0).stiffness(), 1.64e4);
 }
 
+// The status carries every counter of the estimator: reopened is the number of estimates flagged
+// reopened (the second contact reopens the covariance at least once).
+TEST_F(PipelineBlackbox, StatusCarriesTheReopenedCount) {
+  const int domain = domains::kStatusCounters;
+  StreamCollector collector(domain);
+  const std::string d = std::to_string(domain);
+  auto& rls = start(GRINDID_ESTIMATOR_EXE,
+                    {"--domain", d, "--id", "rls-r", "--algorithm", "rls", "--exit-when-finished",
+                     "--wait-readers", "1"},
+                    "status_rls");
+  auto& acquisition = start(GRINDID_ACQUISITION_EXE,
+                            {"--config", kData + "/two_contacts_sim.yaml", "--domain", d, "--speed",
+                             "0", "--wait-readers", "2", "--source-id", "two"},
+                            "status_acquisition");
+  expect_clean_exit(acquisition, 30s, "grindid-acquisition");
+  expect_clean_exit(rls, 20s, "grindid-estimator rls-r");
+
+  const auto finished = collector.finished("two");
+  ASSERT_TRUE(finished) << "no FINISHED status";
+  const auto estimates = collector.estimates("rls-r");
+  ASSERT_EQ(estimates.size(), finished->samples_published());
+  std::uint64_t reopened = 0, repaired = 0;
+  for (const auto& e : estimates) {
+    if (e.flags() & estimation::kReopened) ++reopened;
+    if (e.flags() & estimation::kCovarianceRepaired) ++repaired;
+  }
+  EXPECT_GE(reopened, 1u);
+  const auto status = collector.last_status("rls-r");
+  ASSERT_TRUE(status);
+  EXPECT_TRUE(status->finished());
+  EXPECT_EQ(status->reopened(), reopened);
+  EXPECT_EQ(status->repaired(), repaired);
+}
+
 TEST_F(PipelineBlackbox, SecondEstimatorJoinsMidRun) {
   const int domain = domains::kMidRunJoin;
   StreamCollector collector(domain);

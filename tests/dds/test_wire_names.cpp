@@ -27,7 +27,8 @@ TEST(WireNames, TopicNamesFollowTheRos2Convention) {
 TEST(WireNames, GeneratedTypesRegisterRos2TypeNames) {
   EXPECT_EQ(registered_type_name<msg::ContactSampleV2_>(), "grindid::msg::dds_::ContactSampleV2_");
   EXPECT_EQ(registered_type_name<msg::Estimate_>(), "grindid::msg::dds_::Estimate_");
-  EXPECT_EQ(registered_type_name<msg::EstimatorStatus_>(), "grindid::msg::dds_::EstimatorStatus_");
+  EXPECT_EQ(registered_type_name<msg::EstimatorStatusV2_>(),
+            "grindid::msg::dds_::EstimatorStatusV2_");
   EXPECT_EQ(registered_type_name<msg::SourceStatusV2_>(), "grindid::msg::dds_::SourceStatusV2_");
   EXPECT_EQ(registered_type_name<msg::SimTruth_>(), "grindid::msg::dds_::SimTruth_");
 }
@@ -49,8 +50,8 @@ TEST(WireNames, ParticipantTopicsCarryTheirTypes) {
         "grindid::msg::dds_::ContactSampleV2_");
   check(participant.topic<msg::Estimate_>(), "rt/grindid/estimates",
         "grindid::msg::dds_::Estimate_");
-  check(participant.topic<msg::EstimatorStatus_>(), "rt/grindid/estimator_status",
-        "grindid::msg::dds_::EstimatorStatus_");
+  check(participant.topic<msg::EstimatorStatusV2_>(), "rt/grindid/estimator_status",
+        "grindid::msg::dds_::EstimatorStatusV2_");
   check(participant.topic<msg::SourceStatusV2_>(), "rt/grindid/source_status",
         "grindid::msg::dds_::SourceStatusV2_");
   check(participant.topic<msg::SimTruth_>(), "rt/grindid/sim_truth",

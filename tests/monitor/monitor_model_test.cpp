@@ -137,21 +137,24 @@ TEST(MonitorModel, CountsComeFromStatusWhenKnownElseFromFlags) {
   e.flags = estimation::kRejectedGate;
   m.on_estimate(e, "w", t0);
   e.seq = 1;
-  e.flags = estimation::kUpdated | estimation::kCovarianceRepaired;
+  e.flags = estimation::kUpdated | estimation::kCovarianceRepaired | estimation::kReopened;
   m.on_estimate(e, "w", t0 + 1ms);
   Snapshot s = m.snapshot(t0 + 2ms);
   EXPECT_EQ(row(s, "rls-1").rejected, 1u);
   EXPECT_EQ(row(s, "rls-1").repaired, 1u);
+  EXPECT_EQ(row(s, "rls-1").reopened, 1u);
 
   EstimatorStatusUpdate status;
   status.estimator_id = "rls-1";
   status.rejected = 17;
   status.repaired = 4;
+  status.reopened = 6;
   status.finished = true;
   m.on_estimator_status(status, "sw", t0 + 3ms);
   s = m.snapshot(t0 + 4ms);
   EXPECT_EQ(row(s, "rls-1").rejected, 17u);
   EXPECT_EQ(row(s, "rls-1").repaired, 4u);
+  EXPECT_EQ(row(s, "rls-1").reopened, 6u);
   EXPECT_EQ(row(s, "rls-1").presence, Presence::kFinished);
   EXPECT_TRUE(has_event(s, "rls-1 finished"));
 }

@@ -24,10 +24,12 @@ echo "$(row ukf-t)" | grep -q " ukf " || fail "ukf-t's algorithm missing"
 echo "$(row ukf-t)" | grep -q "164[0-9][0-9] +- 12" || fail "ukf-t's latest h +- sd missing"
 echo "$(row rls-gone)" | grep -q " gone " || fail "rls-gone not shown as gone"
 echo "$(row ukf-t)" | grep -q " gone " && fail "ukf-t shown as gone"
-rate=$(row ukf-t | awk '{print $(NF-3)}')
+rate=$(row ukf-t | awk '{print $(NF-4)}')
 awk -v r="$rate" 'BEGIN { exit !(r > 100 && r < 300) }' || fail "ukf-t rate $rate not near 200/s"
-rejected=$(row rls-t | awk '{print $(NF-2)}')
+rejected=$(row rls-t | awk '{print $(NF-3)}')
 [ "$rejected" = "3" ] || fail "rls-t rejected count '$rejected' is not the status' 3"
+reopened=$(row rls-t | awk '{print $(NF-1)}')
+[ "$reopened" = "2" ] || fail "rls-t reopened count '$reopened' is not the status' 2"
 echo "$out" | awk '$1 == "sim-t"' | grep -q "512.0" || fail "source sim-t with its rate missing"
 echo "$out" | grep -q "rls-gone disappeared" || fail "no disappearance event"
 echo "PASS"

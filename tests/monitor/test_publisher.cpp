@@ -1,5 +1,5 @@
 // A small stand-in for running estimators and a source, for the grindid-monitor tests: publishes
-// Estimate_ and EstimatorStatus_ for a few estimators and SourceStatusV2_ for one source. One
+// Estimate_ and EstimatorStatusV2_ for a few estimators and SourceStatusV2_ for one source. One
 // estimator can be made to leave the domain shortly after a reader has seen it.
 #include <CLI/CLI.hpp>
 #include <chrono>
@@ -24,7 +24,7 @@ struct FakeEstimator {
   std::string id;
   std::string algorithm;
   std::unique_ptr<gd::TypedWriter<gd::msg::Estimate_>> estimates;
-  std::unique_ptr<gd::TypedWriter<gd::msg::EstimatorStatus_>> status;
+  std::unique_ptr<gd::TypedWriter<gd::msg::EstimatorStatusV2_>> status;
   std::uint64_t published = 0;
 };
 
@@ -46,13 +46,14 @@ void publish_estimate(FakeEstimator& e, const std::string& source, std::uint64_t
 }
 
 void publish_status(FakeEstimator& e) {
-  gd::msg::EstimatorStatus_ m;
+  gd::msg::EstimatorStatusV2_ m;
   m.estimator_id(e.id);
   m.algorithm(e.algorithm);
   m.updates(e.published);
   m.samples_received(e.published);
   m.rejected(3);
   m.repaired(1);
+  m.reopened(2);
   m.config_summary(e.algorithm + " (test publisher)");
   e.status->try_write(m);
 }
@@ -89,7 +90,7 @@ int main(int argc, char** argv) {
       e.algorithm = colon == std::string::npos ? "ukf" : spec.substr(colon + 1);
       e.estimates = std::make_unique<gd::TypedWriter<gd::msg::Estimate_>>(
           participant, gd::kEstimatesWriterProfile);
-      e.status = std::make_unique<gd::TypedWriter<gd::msg::EstimatorStatus_>>(
+      e.status = std::make_unique<gd::TypedWriter<gd::msg::EstimatorStatusV2_>>(
           participant, gd::kEstimatorStatusWriterProfile);
       return e;
     };

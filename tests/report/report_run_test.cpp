@@ -211,6 +211,35 @@ TEST_F(ReportRun, ForceNisCountsAndCostAgreeWithDirectSql) {
   EXPECT_GT(r.analyses[0].metrics[0].rejected + r.analyses[0].metrics[1].rejected, 0u);
 }
 
+TEST_F(ReportRun, EstimatorTableShowsTheLastStatusCountsWithReopened) {
+  const RunReport r = analyse(truth_run_);
+  const Table t = estimator_table(r.analyses[0], r.data->status);
+  const std::size_t id = t.column_index("estimator_id");
+  ASSERT_EQ(t.rows.size(), 2u);
+  // The synthetic status counts what the synthetic estimates' flags say.
+  for (const auto& [key, flag] :
+       std::vector<std::pair<std::string, int>>{{"status_repaired", 16}, {"status_reopened", 32}}) {
+    for (const auto& row : t.rows) {
+      const std::string estimator = std::get<std::string>(row[id]);
+      sqlite3* raw = nullptr;
+      sqlite3_open_v2(db_path_.c_str(), &raw, SQLITE_OPEN_READONLY, nullptr);
+      const std::string sql =
+          "SELECT SUM((flags & " + std::to_string(flag) +
+          ") != 0) FROM estimates WHERE run_id = " + std::to_string(truth_run_) +
+          " AND estimator_id = '" + estimator + "'";
+      sqlite3_stmt* stmt = nullptr;
+      ASSERT_EQ(sqlite3_prepare_v2(raw, sql.c_str(), -1, &stmt, nullptr), SQLITE_OK);
+      ASSERT_EQ(sqlite3_step(stmt), SQLITE_ROW);
+      const std::int64_t from_flags = sqlite3_column_int64(stmt, 0);
+      sqlite3_finalize(stmt);
+      sqlite3_close(raw);
+      EXPECT_EQ(std::get<std::int64_t>(row[t.column_index(key)]), from_flags)
+          << estimator << " " << key;
+      if (estimator == "rls-b") EXPECT_GT(from_flags, 0) << key;
+    }
+  }
+}
+
 TEST_F(ReportRun, IntervalsContainTheMeanAndRespectAutocorrelation) {
   const RunReport r = analyse(truth_run_);
   for (const auto& m : r.analyses[0].metrics) {

@@ -98,6 +98,7 @@ void record_simulated_run(const std::string& path) {
     status.skipped = estimators[i]->counters().skipped;
     status.rejected = estimators[i]->counters().rejected;
     status.repaired = estimators[i]->counters().repaired;
+    status.reopened = estimators[i]->counters().reopened;
     status.samples_received = simulator.total_samples();
     status.config_summary = estimators[i]->summary();
     status.finished = true;

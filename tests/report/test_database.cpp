@@ -28,7 +28,7 @@ CREATE TABLE estimates(run_id INTEGER NOT NULL, estimator_id TEXT NOT NULL, algo
   update_ns INTEGER, UNIQUE(estimator_id, source_id, seq));
 CREATE TABLE status(run_id INTEGER NOT NULL, received_utc TEXT, estimator_id TEXT, algorithm TEXT, updates INTEGER,
   skipped INTEGER, rejected INTEGER, repaired INTEGER, samples_received INTEGER, config_summary TEXT,
-  finished INTEGER);
+  finished INTEGER, reopened INTEGER);
 CREATE TABLE truth(run_id INTEGER NOT NULL, source_id TEXT NOT NULL, seq_begin INTEGER NOT NULL, stamp_s REAL,
   power_setpoint_w REAL, stiffness REAL, damping REAL, exponent REAL, UNIQUE(source_id, seq_begin));
 )";
@@ -207,10 +207,10 @@ void fill_synthetic_run(TestDatabase& db, std::int64_t run_id, const SyntheticRu
       "?15, ?16, ?17)");
   Statement insert_status(db.handle(),
                           "INSERT INTO status VALUES(?1, '2024-01-01T00:00:10Z', ?2, ?3, ?4, ?5, "
-                          "?6, ?7, ?8, ?9, 1)");
+                          "?6, ?7, ?8, ?9, 1, ?10)");
   for (auto& named : estimators) {
     FakeEstimator& e = named.e;
-    std::int64_t updates = 0, skipped = 0, rejected = 0, repaired = 0;
+    std::int64_t updates = 0, skipped = 0, rejected = 0, repaired = 0, reopened = 0;
     for (const auto& s : samples) {
       std::uint32_t flags = 0;
       if (s.contact) {
@@ -232,6 +232,10 @@ void fill_synthetic_run(TestDatabase& db, std::int64_t run_id, const SyntheticRu
         if (named.id == "rls-b" && s.seq % 1000 == 11) {
           flags |= estimation::kCovarianceRepaired;
           ++repaired;
+        }
+        if (named.id == "rls-b" && s.seq % 700 == 3) {
+          flags |= estimation::kReopened;
+          ++reopened;
         }
       } else {
         flags = estimation::kSkippedNoContact;
@@ -258,7 +262,7 @@ void fill_synthetic_run(TestDatabase& db, std::int64_t run_id, const SyntheticRu
     insert_status.bind(1, run_id).bind(2, named.id).bind(3, named.algorithm).bind(4, updates);
     insert_status.bind(5, skipped).bind(6, rejected).bind(7, repaired);
     insert_status.bind(8, static_cast<std::int64_t>(samples.size()));
-    insert_status.bind(9, named.algorithm + " synthetic").run();
+    insert_status.bind(9, named.algorithm + " synthetic").bind(10, reopened).run();
   }
   db.exec("UPDATE runs SET samples_stored = " + std::to_string(samples.size()) +
           ", estimates_stored = " + std::to_string(2 * samples.size()) +

@@ -106,3 +106,30 @@ TEST_F(Queries, ReadsTruthAndRuns) {
 
 }  // namespace
 }  // namespace grindid::store
+
+namespace grindid::store {
+namespace {
+
+// A database recorded before the status carried `reopened`, opened read-only (a report does
+// not add columns): the rows read with no reopened count rather than 0 or an error.
+TEST(QueriesOfOldFiles, StatusWithoutReopenedReadsAsNone) {
+  testing::TempDb temp;
+  {
+    Database db(temp.path(), Database::Mode::kReadWriteCreate);
+    db.exec(
+        "CREATE TABLE status(run_id INTEGER NOT NULL, received_utc TEXT, estimator_id TEXT, "
+        "algorithm TEXT, updates INTEGER, skipped INTEGER, rejected INTEGER, repaired INTEGER, "
+        "samples_received INTEGER, config_summary TEXT, finished INTEGER)");
+    db.exec("INSERT INTO status VALUES(1, 'utc', 'rls-1', 'rls', 9, 1, 2, 3, 15, 'rls', 1)");
+  }
+  Database db(temp.path(), Database::Mode::kReadOnly);
+  const auto rows = read_status(db);
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].estimator_id, "rls-1");
+  EXPECT_EQ(rows[0].repaired, 3u);
+  EXPECT_EQ(rows[0].samples_received, 15u);
+  EXPECT_FALSE(rows[0].reopened);
+}
+
+}  // namespace
+}  // namespace grindid::store

@@ -143,6 +143,41 @@ TEST(RecordWriter, StoresNanAsNull) {
   EXPECT_EQ(samples[0].force_n, 20.5);
 }
 
+TEST(RecordWriter, StoresStatusCountersIncludingReopened) {
+  testing::TempDb temp;
+  StatusRow with;
+  with.estimator_id = "rls-1";
+  with.algorithm = "rls";
+  with.updates = 900;
+  with.skipped = 80;
+  with.rejected = 7;
+  with.repaired = 2;
+  with.reopened = 5;
+  with.samples_received = 989;
+  with.config_summary = "rls (n fixed = 1)";
+  with.finished = true;
+  StatusRow without = with;  // as read from a database recorded before the column existed
+  without.estimator_id = "rls-2";
+  without.reopened.reset();
+  {
+    RecordWriter writer(temp.path(), RunStart{});
+    writer.add(with);
+    writer.add(without);
+    writer.close();
+  }
+  Database db(temp.path(), Database::Mode::kReadOnly);
+  const auto rows = read_status(db);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].estimator_id, "rls-1");
+  EXPECT_EQ(rows[0].updates, 900u);
+  EXPECT_EQ(rows[0].repaired, 2u);
+  ASSERT_TRUE(rows[0].reopened);
+  EXPECT_EQ(*rows[0].reopened, 5u);
+  EXPECT_EQ(rows[0].samples_received, 989u);
+  EXPECT_TRUE(rows[0].finished);
+  EXPECT_FALSE(rows[1].reopened);  // no value, not a count of 0
+}
+
 TEST(RecordWriter, OpensAndClosesARunRow) {
   testing::TempDb temp;
   RecordWriter writer(temp.path(), RunStart{7, "", "cfg text"});

@@ -46,7 +46,7 @@ TEST(Schema, CreatesTheContractTablesAndColumns) {
     EXPECT_EQ(columns_of(db, table), expected) << table;
   }
   EXPECT_EQ(columns_of(db, "estimates").size(), 17u);
-  EXPECT_EQ(columns_of(db, "status").size(), 11u);
+  EXPECT_EQ(columns_of(db, "status").size(), 12u);
   EXPECT_EQ(columns_of(db, "runs").size(), 9u);
 }
 
@@ -102,6 +102,27 @@ TEST(Schema, ADatabaseWithoutUtcGetsTheColumnAndKeepsItsRows) {
   ASSERT_TRUE(old.step());
   EXPECT_EQ(old.column_text(0), "old");
   EXPECT_TRUE(std::isnan(old.column_double(1)));
+}
+
+TEST(Schema, AStatusTableWithoutReopenedGetsTheColumnAndKeepsItsRows) {
+  testing::TempDb temp;
+  {
+    Database db(temp.path(), Database::Mode::kReadWriteCreate);
+    // The status table as grindid wrote it before the status carried `reopened`.
+    db.exec(
+        "CREATE TABLE status(run_id INTEGER NOT NULL, received_utc TEXT, estimator_id TEXT, "
+        "algorithm TEXT, updates INTEGER, skipped INTEGER, rejected INTEGER, repaired INTEGER, "
+        "samples_received INTEGER, config_summary TEXT, finished INTEGER)");
+    db.exec("INSERT INTO status(run_id, estimator_id, updates) VALUES(1, 'old', 12)");
+  }
+  Database db(temp.path(), Database::Mode::kReadWriteCreate);
+  create_schema(db);
+  EXPECT_EQ(columns_of(db, "status").back(), "reopened");
+  auto old = db.prepare("SELECT estimator_id, updates, reopened FROM status");
+  ASSERT_TRUE(old.step());
+  EXPECT_EQ(old.column_text(0), "old");
+  EXPECT_EQ(old.column_int64(1), 12);
+  EXPECT_TRUE(old.is_null(2));
 }
 
 TEST(Schema, RejectsAForeignDatabase) {

@@ -49,11 +49,11 @@ estimation::Estimate to_estimate(const msg::Estimate_& message) {
   return estimate;
 }
 
-msg::EstimatorStatus_ to_status_message(const estimation::EstimatorConfig& config,
-                                        const estimation::EstimatorCounters& counters,
-                                        const StreamCounts& stream, const std::string& summary,
-                                        bool finished) {
-  msg::EstimatorStatus_ message;
+msg::EstimatorStatusV2_ to_status_message(const estimation::EstimatorConfig& config,
+                                          const estimation::EstimatorCounters& counters,
+                                          const StreamCounts& stream, const std::string& summary,
+                                          bool finished) {
+  msg::EstimatorStatusV2_ message;
   message.estimator_id(config.id);
   message.algorithm(config.algorithm);
   message.source_id(stream.source_id);
@@ -61,6 +61,7 @@ msg::EstimatorStatus_ to_status_message(const estimation::EstimatorConfig& confi
   message.skipped(counters.skipped + stream.skipped_outside_contact);
   message.rejected(counters.rejected);
   message.repaired(counters.repaired);
+  message.reopened(counters.reopened);
   message.samples_received(stream.samples_received);
   message.samples_missed(stream.samples_missed);
   message.config_summary(summary);
@@ -68,12 +69,13 @@ msg::EstimatorStatus_ to_status_message(const estimation::EstimatorConfig& confi
   return message;
 }
 
-estimation::EstimatorCounters to_counters(const msg::EstimatorStatus_& message) {
+estimation::EstimatorCounters to_counters(const msg::EstimatorStatusV2_& message) {
   estimation::EstimatorCounters counters;
   counters.updates = message.updates();
   counters.skipped = message.skipped();
   counters.rejected = message.rejected();
   counters.repaired = message.repaired();
+  counters.reopened = message.reopened();
   return counters;
 }
 

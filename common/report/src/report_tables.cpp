@@ -295,17 +295,12 @@ Table estimator_table(const SourceAnalysis& a, const std::vector<store::StatusRo
   t.name = "estimators";
   t.title = "Estimators, source " + a.source->source_id;
   t.note = "Totals over the whole run; updates..finished from the estimator's last status message.";
-  t.columns = {{"source_id", "source"},
-               {"estimator_id", "estimator"},
-               {"algorithm", "algorithm"},
-               {"estimates", "estimates"},
-               {"status_updates", "updates"},
-               {"status_skipped", "skipped"},
-               {"status_rejected", "rejected"},
-               {"status_repaired", "repaired"},
-               {"status_samples_received", "received"},
-               {"finished", "finished"},
-               {"config_summary", "config"}};
+  t.columns = {{"source_id", "source"},         {"estimator_id", "estimator"},
+               {"algorithm", "algorithm"},      {"estimates", "estimates"},
+               {"status_updates", "updates"},   {"status_skipped", "skipped"},
+               {"status_rejected", "rejected"}, {"status_repaired", "repaired"},
+               {"status_reopened", "reopened"}, {"status_samples_received", "received"},
+               {"finished", "finished"},        {"config_summary", "config"}};
   for (const auto& series : a.source->estimators) {
     const store::StatusRow* last = nullptr;
     for (const auto& s : status) {
@@ -314,10 +309,12 @@ Table estimator_table(const SourceAnalysis& a, const std::vector<store::StatusRo
     std::vector<Cell> row = {text(a.source->source_id), text(series.estimator_id),
                              text(series.algorithm), integer(series.rows.size())};
     if (last) {
-      for (std::uint64_t v :
-           {last->updates, last->skipped, last->rejected, last->repaired, last->samples_received}) {
+      for (std::uint64_t v : {last->updates, last->skipped, last->rejected, last->repaired}) {
         row.push_back(static_cast<std::int64_t>(v));
       }
+      // Empty for a status recorded before it carried the count.
+      row.push_back(last->reopened ? Cell{static_cast<std::int64_t>(*last->reopened)} : Cell{});
+      row.push_back(static_cast<std::int64_t>(last->samples_received));
       row.push_back(Cell{last->finished});
       row.push_back(text(last->config_summary));
     } else {

@@ -150,11 +150,14 @@ std::vector<EstimateRow> read_estimates(Database& db, const RowFilter& filter) {
 
 std::vector<StatusRow> read_status(Database& db, const RowFilter& filter) {
   const auto where = where_for(filter, true, false);
+  // A file written before status.reopened existed is read with that column as NULL (none).
+  const std::string reopened_column =
+      table_has_column(db, "status", "reopened") ? "reopened" : "NULL";
   auto statement = prepare_filtered(
       db,
       "SELECT run_id, received_utc, estimator_id, algorithm, updates, skipped, rejected, "
-      "repaired, samples_received, config_summary, finished FROM status" +
-          where.sql + " ORDER BY rowid",
+      "repaired, samples_received, config_summary, finished, " +
+          reopened_column + " FROM status" + where.sql + " ORDER BY rowid",
       filter);
   std::vector<StatusRow> rows;
   while (statement.step()) {
@@ -170,6 +173,7 @@ std::vector<StatusRow> read_status(Database& db, const RowFilter& filter) {
     s.samples_received = as_uint(statement.column_int64(8));
     s.config_summary = statement.column_text(9);
     s.finished = statement.column_int64(10) != 0;
+    if (!statement.is_null(11)) s.reopened = as_uint(statement.column_int64(11));
     rows.push_back(std::move(s));
   }
   return rows;

@@ -18,8 +18,8 @@ constexpr const char* kInsertEstimate =
     "VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17)";
 constexpr const char* kInsertStatus =
     "INSERT INTO status(run_id, received_utc, estimator_id, algorithm, updates, skipped, "
-    "rejected, repaired, samples_received, config_summary, finished) "
-    "VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11)";
+    "rejected, repaired, samples_received, config_summary, finished, reopened) "
+    "VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12)";
 constexpr const char* kInsertTruth =
     "INSERT OR IGNORE INTO truth(run_id, source_id, seq_begin, stamp_s, power_setpoint_w, "
     "stiffness, damping, exponent) VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)";
@@ -110,6 +110,11 @@ void RecordWriter::add(const StatusRow& row) {
   s.bind(6, as_int(row.skipped)).bind(7, as_int(row.rejected)).bind(8, as_int(row.repaired));
   s.bind(9, as_int(row.samples_received)).bind(10, row.config_summary);
   s.bind(11, std::int64_t{row.finished ? 1 : 0});
+  if (row.reopened) {
+    s.bind(12, as_int(*row.reopened));
+  } else {
+    s.bind_null(12);
+  }
   s.step();
   s.reset();
   ++counters_.status_stored;

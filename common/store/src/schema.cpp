@@ -18,7 +18,7 @@ CREATE TABLE IF NOT EXISTS estimates(run_id INTEGER NOT NULL, estimator_id TEXT 
   UNIQUE(estimator_id, source_id, seq));
 CREATE TABLE IF NOT EXISTS status(run_id INTEGER NOT NULL, received_utc TEXT, estimator_id TEXT,
   algorithm TEXT, updates INTEGER, skipped INTEGER, rejected INTEGER, repaired INTEGER,
-  samples_received INTEGER, config_summary TEXT, finished INTEGER);
+  samples_received INTEGER, config_summary TEXT, finished INTEGER, reopened INTEGER);
 CREATE TABLE IF NOT EXISTS truth(run_id INTEGER NOT NULL, source_id TEXT NOT NULL,
   seq_begin INTEGER NOT NULL, stamp_s REAL, power_setpoint_w REAL, stiffness REAL, damping REAL,
   exponent REAL, UNIQUE(source_id, seq_begin));
@@ -31,12 +31,16 @@ std::vector<std::string> table_columns(Database& db, const std::string& table) {
   return names;
 }
 
-// A database written before samples.utc_s existed gets the column (NULL in its old rows), so
-// a new logger keeps appending to an old file.
+// A database written before samples.utc_s or status.reopened existed gets the column (NULL in
+// its old rows), so a new logger keeps appending to an old file.
 void add_columns_of_later_versions(Database& db) {
   const auto samples = table_columns(db, "samples");
   if (!samples.empty() && samples.back() == "in_contact") {
     db.exec("ALTER TABLE samples ADD COLUMN utc_s REAL");
+  }
+  const auto status = table_columns(db, "status");
+  if (!status.empty() && status.back() == "finished") {
+    db.exec("ALTER TABLE status ADD COLUMN reopened INTEGER");
   }
 }
 
@@ -63,7 +67,7 @@ const std::vector<std::pair<std::string, std::vector<std::string>>>& schema_colu
         "innovation_n", "nis", "flags", "update_ns"}},
       {"status",
        {"run_id", "received_utc", "estimator_id", "algorithm", "updates", "skipped", "rejected",
-        "repaired", "samples_received", "config_summary", "finished"}},
+        "repaired", "samples_received", "config_summary", "finished", "reopened"}},
       {"truth",
        {"run_id", "source_id", "seq_begin", "stamp_s", "power_setpoint_w", "stiffness", "damping",
         "exponent"}},

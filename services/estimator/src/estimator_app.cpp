@@ -42,7 +42,7 @@ int EstimatorApp::run() {
   dds::Participant participant(dds::ParticipantOptions{
       options_.domain_id, options_.participant_profile, "grindid-estimator/" + config.id});
   dds::TypedWriter<msg::Estimate_> estimates(participant, dds::kEstimatesWriterProfile);
-  dds::TypedWriter<msg::EstimatorStatus_> status(participant, dds::kEstimatorStatusWriterProfile);
+  dds::TypedWriter<msg::EstimatorStatusV2_> status(participant, dds::kEstimatorStatusWriterProfile);
   dds::TypedReader<msg::SourceStatusV2_> sources(participant, dds::kSourceStatusReaderProfile);
   dds::TypedReader<msg::ContactSampleV2_> samples(participant, dds::kSamplesReaderProfile);
   dds::DataWaiter waiter;

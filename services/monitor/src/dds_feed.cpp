@@ -42,7 +42,7 @@ EstimateUpdate to_update(const dds::msg::Estimate_& m) {
   return u;
 }
 
-EstimatorStatusUpdate to_update(const dds::msg::EstimatorStatus_& m) {
+EstimatorStatusUpdate to_update(const dds::msg::EstimatorStatusV2_& m) {
   EstimatorStatusUpdate u;
   u.estimator_id = m.estimator_id();
   u.algorithm = m.algorithm();
@@ -50,6 +50,7 @@ EstimatorStatusUpdate to_update(const dds::msg::EstimatorStatus_& m) {
   u.skipped = m.skipped();
   u.rejected = m.rejected();
   u.repaired = m.repaired();
+  u.reopened = m.reopened();
   u.samples_received = m.samples_received();
   u.config_summary = m.config_summary();
   u.finished = m.finished();
@@ -157,7 +158,7 @@ class DdsFeed::Readers {
     try {
       estimates_ = create_reader(subscriber, participant.topic<dds::msg::Estimate_>(), estimates,
                                  &estimates_listener_);
-      status_ = create_reader(subscriber, participant.topic<dds::msg::EstimatorStatus_>(),
+      status_ = create_reader(subscriber, participant.topic<dds::msg::EstimatorStatusV2_>(),
                               reader_qos(subscriber, dds::kEstimatorStatusReaderProfile),
                               &status_listener_);
       source_ =
@@ -185,7 +186,7 @@ class DdsFeed::Readers {
 
   dds::Participant& participant_;
   FeedListener<dds::msg::Estimate_> estimates_listener_;
-  FeedListener<dds::msg::EstimatorStatus_> status_listener_;
+  FeedListener<dds::msg::EstimatorStatusV2_> status_listener_;
   FeedListener<dds::msg::SourceStatusV2_> source_listener_;
   fdds::DataReader* estimates_ = nullptr;
   fdds::DataReader* status_ = nullptr;

@@ -115,7 +115,7 @@ int main(int argc, char** argv) {
   options.common.log_level = "warn";  // log lines would tear the live screen
   CLI::App cli{
       "grindid-monitor: live view of every estimator and source on a DDS domain "
-      "(latest h, b, n +- sd, rates, rejected/repaired counts, ages, presence)"};
+      "(latest h, b, n +- sd, rates, rejected/repaired/reopened counts, ages, presence)"};
   app::add_common_options(cli, options.common);
   app::add_qos_option(cli, options.qos_file);
   app::add_deployment_options(cli, options.common.deployment);

@@ -66,6 +66,7 @@ void MonitorModel::on_estimate(const EstimateUpdate& update, const std::string& 
   if (update.flags & (estimation::kRejectedGate | estimation::kRejectedNonFinite))
     ++e.rejected_seen;
   if (update.flags & estimation::kCovarianceRepaired) ++e.repaired_seen;
+  if (update.flags & estimation::kReopened) ++e.reopened_seen;
 }
 
 void MonitorModel::on_estimator_status(const EstimatorStatusUpdate& update,
@@ -143,6 +144,7 @@ Snapshot MonitorModel::snapshot(TimePoint now) {
     row.rate_hz = rate_of(e, now);
     row.rejected = e.status ? e.status->rejected : e.rejected_seen;
     row.repaired = e.status ? e.status->repaired : e.repaired_seen;
+    row.reopened = e.status ? e.status->reopened : e.reopened_seen;
     if (e.latest) row.estimate_age_s = seconds_between(e.last_estimate, now);
     row.heard_age_s = seconds_between(e.last_heard, now);
     row.presence = presence_of(e, e.status && e.status->finished, now);

@@ -82,7 +82,8 @@ std::string render(const Snapshot& snapshot, const ViewOptions& options) {
     out << "  (none seen yet)\n";
   } else {
     std::vector<Row> rows = {{"estimator", "algorithm", "state", "source", "h (N/m^n)",
-                              "b (N s/m^(n+1))", "n", "rate/s", "rejected", "repaired", "age s"}};
+                              "b (N s/m^(n+1))", "n", "rate/s", "rejected", "repaired", "reopened",
+                              "age s"}};
     for (const auto& e : snapshot.estimators) {
       const auto& l = e.latest;
       rows.push_back({e.estimator_id, e.algorithm.empty() ? "-" : e.algorithm,
@@ -90,7 +91,8 @@ std::string render(const Snapshot& snapshot, const ViewOptions& options) {
                       l ? value_with_sd(l->stiffness, l->stiffness_sd) : "-",
                       l ? value_with_sd(l->damping, l->damping_sd) : "-",
                       l ? value_with_sd(l->exponent, l->exponent_sd) : "-", fixed(e.rate_hz, 1),
-                      count(e.rejected), count(e.repaired), fixed(e.estimate_age_s, 2)});
+                      count(e.rejected), count(e.repaired), count(e.reopened),
+                      fixed(e.estimate_age_s, 2)});
     }
     out << columns(rows);
   }

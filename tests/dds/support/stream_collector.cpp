@@ -26,7 +26,7 @@ StreamCollector::StreamCollector(int domain_id)
                        finished_[s.source_id()] = s;
                      }),
       status_reader_(participant_, dds::kEstimatorStatusReaderProfile,
-                     [this](const msg::EstimatorStatus_& s, const Info&) {
+                     [this](const msg::EstimatorStatusV2_& s, const Info&) {
                        std::lock_guard<std::mutex> lock(mutex_);
                        status_[s.estimator_id()] = s;
                      }),
@@ -66,7 +66,7 @@ std::optional<msg::SourceStatusV2_> StreamCollector::finished(const std::string&
   return found->second;
 }
 
-std::optional<msg::EstimatorStatus_> StreamCollector::last_status(
+std::optional<msg::EstimatorStatusV2_> StreamCollector::last_status(
     const std::string& estimator_id) const {
   std::lock_guard<std::mutex> lock(mutex_);
   const auto found = status_.find(estimator_id);

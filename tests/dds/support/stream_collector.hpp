@@ -25,7 +25,7 @@ class StreamCollector {
   std::vector<dds::msg::ContactSampleV2_> samples() const;
   // The FINISHED status of a source, once seen.
   std::optional<dds::msg::SourceStatusV2_> finished(const std::string& source_id) const;
-  std::optional<dds::msg::EstimatorStatus_> last_status(const std::string& estimator_id) const;
+  std::optional<dds::msg::EstimatorStatusV2_> last_status(const std::string& estimator_id) const;
   std::vector<dds::msg::SimTruth_> truths() const;
 
  private:
@@ -33,7 +33,7 @@ class StreamCollector {
   std::map<std::string, std::vector<dds::msg::Estimate_>> estimates_;
   std::vector<dds::msg::ContactSampleV2_> samples_;
   std::map<std::string, dds::msg::SourceStatusV2_> finished_;
-  std::map<std::string, dds::msg::EstimatorStatus_> status_;
+  std::map<std::string, dds::msg::EstimatorStatusV2_> status_;
   std::vector<dds::msg::SimTruth_> truths_;
 
   // Declared last: destroyed first, so no callback runs into a destroyed container.
@@ -41,7 +41,7 @@ class StreamCollector {
   dds::TypedReader<dds::msg::ContactSampleV2_> sample_reader_;
   dds::TypedReader<dds::msg::Estimate_> estimate_reader_;
   dds::TypedReader<dds::msg::SourceStatusV2_> source_reader_;
-  dds::TypedReader<dds::msg::EstimatorStatus_> status_reader_;
+  dds::TypedReader<dds::msg::EstimatorStatusV2_> status_reader_;
   dds::TypedReader<dds::msg::SimTruth_> truth_reader_;
 };
 

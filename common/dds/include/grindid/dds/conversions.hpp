@@ -25,11 +25,11 @@ struct StreamCounts {
   std::uint64_t skipped_outside_contact = 0;  // not fed to the core (--skip-no-contact)
 };
 
-msg::EstimatorStatus_ to_status_message(const estimation::EstimatorConfig& config,
-                                        const estimation::EstimatorCounters& counters,
-                                        const StreamCounts& stream, const std::string& summary,
-                                        bool finished);
-estimation::EstimatorCounters to_counters(const msg::EstimatorStatus_& message);
+msg::EstimatorStatusV2_ to_status_message(const estimation::EstimatorConfig& config,
+                                          const estimation::EstimatorCounters& counters,
+                                          const StreamCounts& stream, const std::string& summary,
+                                          bool finished);
+estimation::EstimatorCounters to_counters(const msg::EstimatorStatusV2_& message);
 
 // Bad input an acquisition source counted (SourceStatusV2_ documents each field).
 struct SourceCounters {

@@ -28,8 +28,8 @@ struct MessageTraits<msg::Estimate_> {
   static constexpr const char* topic = kEstimatesTopic;
 };
 template <>
-struct MessageTraits<msg::EstimatorStatus_> {
-  using PubSubType = msg::EstimatorStatus_PubSubType;
+struct MessageTraits<msg::EstimatorStatusV2_> {
+  using PubSubType = msg::EstimatorStatusV2_PubSubType;
   static constexpr const char* topic = kEstimatorStatusTopic;
 };
 template <>

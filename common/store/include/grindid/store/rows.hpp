@@ -56,6 +56,9 @@ struct StatusRow {
   std::uint64_t samples_received = 0;
   std::string config_summary;
   bool finished = false;
+  // Detected changes and new contacts that widened the covariance; none in rows recorded before
+  // the status carried it.
+  std::optional<std::uint64_t> reopened;
 };
 
 struct TruthRow {

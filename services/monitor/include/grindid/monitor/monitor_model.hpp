@@ -36,7 +36,8 @@ struct EstimateUpdate {
 struct EstimatorStatusUpdate {
   std::string estimator_id;
   std::string algorithm;
-  std::uint64_t updates = 0, skipped = 0, rejected = 0, repaired = 0, samples_received = 0;
+  std::uint64_t updates = 0, skipped = 0, rejected = 0, repaired = 0, reopened = 0;
+  std::uint64_t samples_received = 0;
   std::string config_summary;
   bool finished = false;
 };
@@ -64,6 +65,7 @@ struct EstimatorRow {
   double rate_hz = kNoValue;                    // estimates per second over the rate window
   std::uint64_t rejected = 0;  // status totals when known, else counted from flags seen
   std::uint64_t repaired = 0;
+  std::uint64_t reopened = 0;
   double estimate_age_s = kNoValue;  // since the last estimate arrived
   double heard_age_s = kNoValue;     // since anything (estimate or status) arrived
   Presence presence = Presence::kActive;
@@ -128,7 +130,7 @@ class MonitorModel {
     std::optional<EstimatorStatusUpdate> status;
     TimePoint last_estimate{};
     std::deque<std::pair<TimePoint, std::uint64_t>> arrivals;  // (time, seq) in the rate window
-    std::uint64_t rejected_seen = 0, repaired_seen = 0;
+    std::uint64_t rejected_seen = 0, repaired_seen = 0, reopened_seen = 0;
   };
   struct Source : Presenceful {
     SourceStatusUpdate status;

@@ -6,6 +6,7 @@ uint64 updates
 uint64 skipped
 uint64 rejected
 uint64 repaired
+uint64 reopened             # detected changes and new contacts that widened the covariance
 uint64 samples_received
 uint64 samples_missed       # seq gaps seen in the stream (reliable QoS: should stay 0)
 string config_summary
