@@ -41,30 +41,40 @@ double EstimatorBase::predicted_force(const ContactMeasurement& m) const {
 }
 
 Estimate EstimatorBase::update(const ContactMeasurement& m) {
-  if (!all_finite(m)) {
-    ++counters_.rejected;
-    Estimate e = current();
-    e.flags = kRejectedNonFinite;
-    return e;
-  }
+  if (!all_finite(m)) return rejected_non_finite();
   if (!(m.penetration_m > config_.min_penetration_m && m.force_n > config_.min_force_n &&
         m.penetration_m > 0.0 && m.force_n > 0.0)) {
-    ++counters_.skipped;
-    detector_.reset();  // a new contact starts afresh
-    ++samples_out_of_contact_;
-    Estimate e = current();
-    e.predicted_force_n = predicted_force(m);
-    e.flags = kSkippedNoContact;
-    return e;
+    return skipped(m);
   }
+  return fused(m);
+}
+
+Estimate EstimatorBase::rejected_non_finite() {
+  ++counters_.rejected;
+  Estimate e = current();
+  e.flags = kRejectedNonFinite;
+  return e;
+}
+
+Estimate EstimatorBase::skipped(const ContactMeasurement& m) {
+  ++counters_.skipped;
+  detector_.reset();  // a new contact starts afresh
+  ++samples_out_of_contact_;
+  Estimate e = current();
+  e.predicted_force_n = predicted_force(m);
+  e.flags = kSkippedNoContact;
+  return e;
+}
+
+Estimate EstimatorBase::fused(const ContactMeasurement& m) {
   const auto min_gap = static_cast<std::uint64_t>(std::max(config_.change_detection_samples, 1));
   const bool onset =
       config_.contact_reopen_rel > 0.0 && seen_contact_ && samples_out_of_contact_ >= min_gap;
   seen_contact_ = true;
   samples_out_of_contact_ = 0;
   if (onset) open_for_new_contact(config_.contact_reopen_rel);
-  Estimate e;
-  const Fused result = fuse(m, e);
+  Fused result;
+  Estimate e = fuse(m, result);
   e.flags = 0;
   if (result.fused) {
     e.flags |= kUpdated;

@@ -99,7 +99,7 @@ class LogRlsEstimator final : public EstimatorBase {
         Vector3(square(rel), 0.0, square(rel * relative_scale(rls_.parameters()(2)))));
   }
 
-  Fused fuse(const ContactMeasurement& m, Estimate& e) override {
+  Estimate fuse(const ContactMeasurement& m, Fused& outcome) override {
     const double log_x = std::log(m.penetration_m);
     if (!centred_) {
       recentre(log_x);
@@ -117,7 +117,7 @@ class LogRlsEstimator final : public EstimatorBase {
       const double lambda = config().forgetting_factor;
       variance_scale_ = lambda * variance_scale_ + (1.0 - lambda) * step.nis;
     }
-    return report(step, predicted, m.force_n - predicted, e);
+    return report(step, predicted, m.force_n - predicted, outcome);
   }
 
  private:

@@ -48,8 +48,11 @@ class RlsEstimator final : public EstimatorBase {
     e.stiffness = theta(0) * h0_;
     e.damping = theta(1) * b0_;
     e.exponent = config().exponent;
-    e.stiffness_sd = h0_ * sd_from_variance(P(0, 0) * variance_scale_);
-    e.damping_sd = b0_ * sd_from_variance(P(1, 1) * variance_scale_);
+    // Both square roots in one instruction (the divider is this update's bottleneck); the same
+    // values as sd_from_variance of each.
+    const Eigen::Array2d sd = (Eigen::Array2d(P(0, 0), P(1, 1)) * variance_scale_).max(0.0).sqrt();
+    e.stiffness_sd = h0_ * sd(0);
+    e.damping_sd = b0_ * sd(1);
     if constexpr (N == 3) {
       e.force_offset_n = theta(2);
       e.force_offset_sd = sd_from_variance(P(2, 2) * variance_scale_);
@@ -85,7 +88,7 @@ class RlsEstimator final : public EstimatorBase {
     rls_.add_variance(variance);
   }
 
-  Fused fuse(const ContactMeasurement& m, Estimate& e) override {
+  Estimate fuse(const ContactMeasurement& m, Fused& outcome) override {
     const double xn = penetration_power(m.penetration_m, config().exponent);
     Params phi;
     phi(0) = xn * h0_;
@@ -99,7 +102,7 @@ class RlsEstimator final : public EstimatorBase {
       const double lambda = config().forgetting_factor;
       variance_scale_ = lambda * variance_scale_ + (1.0 - lambda) * step.nis;
     }
-    return report(step, step.predicted, step.innovation, e);
+    return report(step, step.predicted, step.innovation, outcome);
   }
 
  private:

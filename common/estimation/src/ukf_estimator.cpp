@@ -102,11 +102,11 @@ class UkfEstimator final : public EstimatorBase {
     filter_.add_variance(variance);
   }
 
-  Fused fuse(const ContactMeasurement& m, Estimate& e) override {
+  Estimate fuse(const ContactMeasurement& m, Fused& outcome) override {
     filter_.set_process_sd(process_sd(config(), filter_.state()));
     model_.prepare(penetration_power(m.penetration_m, config().exponent), m.velocity_mps, h0_, b0_);
     const UnscentedStep step = filter_.update(model_, m.force_n, robust(), detector());
-    return report(step, step.predicted, step.innovation, e);
+    return report(step, step.predicted, step.innovation, outcome);
   }
 
  private:

@@ -197,11 +197,11 @@ class UkfExponentEstimator final : public EstimatorBase {
     filter_.add_variance(variance);
   }
 
-  Fused fuse(const ContactMeasurement& m, Estimate& e) override {
+  Estimate fuse(const ContactMeasurement& m, Fused& outcome) override {
     filter_.set_process_sd(process_sd(config(), filter_.state()(1)));
     model_.prepare(m.penetration_m, m.velocity_mps);
     const UnscentedStep step = filter_.update(model_, m.force_n, robust(), detector());
-    return report(step, step.predicted, step.innovation, e);
+    return report(step, step.predicted, step.innovation, outcome);
   }
 
  private:

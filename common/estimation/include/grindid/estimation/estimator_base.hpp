@@ -40,9 +40,11 @@ class EstimatorBase : public Estimator {
     bool reopened = false;
     bool repaired = false;
   };
-  // Fills `estimate` with the state after the update plus predicted force, innovation and NIS.
-  // Implementations pass robust() and detector() to their filter engine.
-  virtual Fused fuse(const ContactMeasurement& measurement, Estimate& estimate) = 0;
+  // Returns the state after the update plus predicted force, innovation and NIS, and says in
+  // `outcome` what the update did. Implementations pass robust() and detector() to their filter
+  // engine. (The estimate is returned, not filled in, so that it is built in place in the
+  // caller's result: no zeroing and no copy of it per update.)
+  virtual Estimate fuse(const ContactMeasurement& measurement, Fused& outcome) = 0;
   // A new contact begins (the first in-contact sample after samples out of contact): h and b
   // may have changed while the tool was off the part (another power level, another spot), so
   // their variances grow by (relative_sd * value)^2. n, a material constant, keeps its
@@ -53,13 +55,13 @@ class EstimatorBase : public Estimator {
 
   // The estimate after a filter step: the state now, with the step's prediction and NIS.
   template <class Step>
-  Fused report(const Step& step, double predicted_n, double innovation_n,
-               Estimate& estimate) const {
-    estimate = current();
+  Estimate report(const Step& step, double predicted_n, double innovation_n, Fused& outcome) const {
+    Estimate estimate = current();
     estimate.predicted_force_n = predicted_n;
     estimate.innovation_n = innovation_n;
     estimate.nis = step.nis;
-    return Fused{step.fused, step.gated, step.downweighted, step.reopened, step.repaired};
+    outcome = Fused{step.fused, step.gated, step.downweighted, step.reopened, step.repaired};
+    return estimate;
   }
 
   const RobustUpdate& robust() const { return robust_; }
@@ -68,6 +70,11 @@ class EstimatorBase : public Estimator {
   void warn(const std::string& message) const;
 
  private:
+  // The three outcomes of update(), each building its estimate in place (copy elision).
+  Estimate rejected_non_finite();
+  Estimate skipped(const ContactMeasurement& measurement);
+  Estimate fused(const ContactMeasurement& measurement);
+
   EstimatorConfig config_;
   WarningSink warn_;
   EstimatorCounters counters_;

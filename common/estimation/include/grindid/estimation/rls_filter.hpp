@@ -68,12 +68,14 @@ class ForgettingRls {
     P0_ = (J * P0_ * J.transpose()).eval();
   }
 
-  RlsStep update(const Vector& phi, double y, double r, const RobustUpdate& robust,
-                 ChangeDetector& detector) {
+  // The hot path is kept small enough to be inlined into the estimators; the rare paths
+  // (repair, reopening at a detected change) are out of line.
+  __attribute__((always_inline)) RlsStep update(const Vector& phi, double y, double r,
+                                                const RobustUpdate& robust,
+                                                ChangeDetector& detector) {
     RlsStep step;
     if (!is_positive_definite<N>(P_)) {
-      Matrix unused;
-      cholesky_or_repair<N>(P_, P0_, unused);
+      repair();
       step.repaired = true;
     }
     Matrix prior = forget(P_);
@@ -82,37 +84,13 @@ class ForgettingRls {
     step.predicted = phi.dot(theta_);
     step.innovation = y - step.predicted;
     step.variance = r + explained;
-    step.nis = step.innovation * step.innovation / step.variance;
-    if (detector.observe(step.innovation / std::sqrt(step.variance), step.innovation)) {
-      // The parameters moved: reopen the covariance just enough for the detected shift to be
-      // one predicted sd (how, per forgetting mode, below). The wind-up bound does not apply
-      // here: the shift says how much the parameters are now unknown.
-      const double shift = detector.shift();
-      const double needed = std::max(shift * shift - step.variance, 0.0);
-      if (mode_ == ForgettingMode::kUniform || !(inflation_.maxCoeff() > 0.0)) {
-        // Uniform: the smallest reopening that explains the shift, variance added along the
-        // regressor only (phi^T dP phi = needed). Scaling all of P instead also reopened the
-        // directions this sample does not see (b, when x-dot is small), which then wandered far
-        // off at the end of a contact on fused rig data.
-        const double norm2 = phi.squaredNorm();
-        if (norm2 > 0.0) prior += (needed / (norm2 * norm2)) * (phi * phi.transpose());
-      } else {
-        // Per parameter: the variance goes to the parameters that can explain the shift, each
-        // in proportion to its forgetting growth g_i and to how much this sample sees it
-        // (phi_i^2): dP_ii = needed g_i^2 phi_i^2 / sum_j g_j^2 phi_j^4, the smallest such
-        // increase in the metric of g. A parameter with lambda = 1 (g = 0) keeps its
-        // information, and one the sample barely sees (b/h when x-dot is small) is not reopened
-        // to explain a shift it cannot explain.
-        const Vector growth = inflation_.cwiseProduct(prior.diagonal());
-        const Vector share = growth.cwiseProduct(phi.cwiseAbs2());
-        const double norm = share.cwiseAbs2().sum();
-        if (norm > 0.0) prior.diagonal() += (needed / norm) * share.cwiseProduct(growth);
-      }
-      pphi = prior * phi;
-      explained = phi.dot(pphi);
-      step.variance = r + explained;
-      step.nis = step.innovation * step.innovation / step.variance;
-      step.reopened = true;
+    // One division for the NIS, the normalised innovation and (unweighted) the gain: the
+    // divider is this update's bottleneck.
+    double inverse = 1.0 / step.variance;
+    step.nis = step.innovation * step.innovation * inverse;
+    if (detector.observe(step.innovation * std::sqrt(inverse), step.innovation)) {
+      reopen(phi, r, detector.shift(), prior, pphi, step);
+      inverse = 1.0 / step.variance;
     } else if (robust.gated(step.nis)) {
       P_ = prior;
       step.gated = true;
@@ -120,7 +98,7 @@ class ForgettingRls {
     }
     const double weight = robust.variance_inflation(step.nis);
     step.downweighted = weight > 1.0;
-    const double inverse = 1.0 / (step.variance * weight);
+    if (step.downweighted) inverse = 1.0 / (step.variance * weight);
     const Vector updated = theta_ + pphi * (inverse * step.innovation);
     // prior - K phi^T prior = prior - (P phi)(P phi)^T / s: each entry is computed from the same
     // two factors in either order, so P stays exactly symmetric without averaging.
@@ -137,6 +115,45 @@ class ForgettingRls {
   }
 
  private:
+  // P lost positive definiteness (or finiteness): the nearest PD matrix, else P0.
+  __attribute__((noinline)) void repair() {
+    Matrix unused;
+    cholesky_or_repair<N>(P_, P0_, unused);
+  }
+
+  // The parameters moved: reopen the covariance just enough for the detected shift to be one
+  // predicted sd (how, per forgetting mode, below), and recompute the step's prediction
+  // variance. The wind-up bound does not apply here: the shift says how much the parameters
+  // are now unknown.
+  __attribute__((noinline)) void reopen(const Vector& phi, double r, double shift, Matrix& prior,
+                                        Vector& pphi, RlsStep& step) const {
+    const double needed = std::max(shift * shift - step.variance, 0.0);
+    if (mode_ == ForgettingMode::kUniform || !(inflation_.maxCoeff() > 0.0)) {
+      // Uniform: the smallest reopening that explains the shift, variance added along the
+      // regressor only (phi^T dP phi = needed). Scaling all of P instead also reopened the
+      // directions this sample does not see (b, when x-dot is small), which then wandered far
+      // off at the end of a contact on fused rig data.
+      const double norm2 = phi.squaredNorm();
+      if (norm2 > 0.0) prior += (needed / (norm2 * norm2)) * (phi * phi.transpose());
+    } else {
+      // Per parameter: the variance goes to the parameters that can explain the shift, each
+      // in proportion to its forgetting growth g_i and to how much this sample sees it
+      // (phi_i^2): dP_ii = needed g_i^2 phi_i^2 / sum_j g_j^2 phi_j^4, the smallest such
+      // increase in the metric of g. A parameter with lambda = 1 (g = 0) keeps its
+      // information, and one the sample barely sees (b/h when x-dot is small) is not reopened
+      // to explain a shift it cannot explain.
+      const Vector growth = inflation_.cwiseProduct(prior.diagonal());
+      const Vector share = growth.cwiseProduct(phi.cwiseAbs2());
+      const double norm = share.cwiseAbs2().sum();
+      if (norm > 0.0) prior.diagonal() += (needed / norm) * share.cwiseProduct(growth);
+    }
+    pphi = prior * phi;
+    const double explained = phi.dot(pphi);
+    step.variance = r + explained;
+    step.nis = step.innovation * step.innovation / step.variance;
+    step.reopened = true;
+  }
+
   Matrix forget(const Matrix& P) const {
     const double trace = P.trace();
     if (mode_ == ForgettingMode::kUniform) {
