@@ -3,6 +3,7 @@
 # writes tables (text, CSV, JSON), gnuplot figures and a self-contained HTML page. No DDS.
 add_library(grindid_report
   src/base64.cpp
+  src/batch_reference.cpp
   src/comparison.cpp
   src/gnuplot.cpp
   src/html_page.cpp
@@ -20,4 +21,4 @@ add_library(grindid_report
 # Only the flag bits of the estimation core are used, so its headers suffice.
 target_include_directories(grindid_report PUBLIC include
   ${PROJECT_SOURCE_DIR}/common/estimation/include)
-target_link_libraries(grindid_report PUBLIC grindid_store PRIVATE grindid_config grindid_analysis)
+target_link_libraries(grindid_report PUBLIC grindid_store grindid_analysis PRIVATE grindid_config)

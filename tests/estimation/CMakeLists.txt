@@ -21,6 +21,6 @@ if(TARGET grindid_sim)
                                              settling_test.cpp information_limit_test.cpp
                                              force_offset_test.cpp)
   target_link_libraries(grindid_estimation_sim_tests PRIVATE grindid_estimation grindid_sim
-                        GTest::gtest_main)
+                        grindid_analysis GTest::gtest_main)
   gtest_discover_tests(grindid_estimation_sim_tests PROPERTIES LABELS estimation)
 endif()

@@ -1,7 +1,7 @@
 // Every estimator against the information limit of the data: on 20 seeds x 5 power levels x
 // n in {1, 1.5} of the simulator, each segment's settled h, b (and n where estimated) must lie
-// within 2 sd of the batch least-squares fit (batch_fit.hpp) from the truth, and the
-// estimator's own reported sd must cover its error (|error| < 3 reported sd), each in >= 95 %
+// within 2 sd of the batch least-squares fit (grindid/analysis/batch_fit.hpp) from the truth, and
+// the estimator's own reported sd must cover its error (|error| < 3 reported sd), each in >= 95 %
 // of the segments. The fractions are printed.
 // Not yet met, hence disabled (run it with --gtest_also_run_disabled_tests): with the default
 // tuning the own-sd coverage is 99.5-100 % for every estimator, but within 2 batch sd were
@@ -16,12 +16,15 @@
 #include <string>
 #include <vector>
 
-#include "batch_fit.hpp"
 #include "contact_signal.hpp"
+#include "grindid/analysis/batch_fit.hpp"
 #include "grindid/sim/grinding_simulator.hpp"
 
 namespace grindid::estimation::testing {
 namespace {
+
+using analysis::batch_fit;
+using analysis::BatchFit;
 
 struct Tally {
   int segments = 0;

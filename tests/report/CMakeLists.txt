@@ -1,8 +1,8 @@
 # Tests of grindid_report and grindid-report on synthetic logger databases built with sqlite3.
 add_library(grindid_report_test_support STATIC test_database.cpp)
-target_include_directories(grindid_report_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
-  ${PROJECT_SOURCE_DIR}/common/estimation/include)
-target_link_libraries(grindid_report_test_support PUBLIC SQLite::SQLite3)
+target_include_directories(grindid_report_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The estimation core says which algorithms estimate n (the synthetic estimates follow it).
+target_link_libraries(grindid_report_test_support PUBLIC grindid_estimation SQLite::SQLite3)
 
 add_executable(grindid_report_tests
   statistics_test.cpp

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "grindid/analysis/batch_fit.hpp"
 #include "grindid/analysis/settled.hpp"
 #include "grindid/report/gnuplot.hpp"
 #include "grindid/report/report_tables.hpp"
@@ -235,8 +236,44 @@ TEST_F(ReportRun, EstimatorTableShowsTheLastStatusCountsWithReopened) {
       sqlite3_close(raw);
       EXPECT_EQ(std::get<std::int64_t>(row[t.column_index(key)]), from_flags)
           << estimator << " " << key;
-      if (estimator == "rls-b") EXPECT_GT(from_flags, 0) << key;
+      if (estimator == "rls-b") {
+        EXPECT_GT(from_flags, 0) << key;
+      }
     }
+  }
+}
+
+TEST_F(ReportRun, Table2ShowsTheBatchReferenceOfEverySegment) {
+  const RunReport r = analyse(truth_run_);
+  const SourceAnalysis& a = r.analyses[0];
+  const Table t = table2_table(a);
+  ASSERT_EQ(t.rows.size(), a.segments.size());
+  ASSERT_FALSE(a.any_estimates_exponent());  // the truth run's estimators have n fixed at 1
+  for (const auto& segment : a.segments) {
+    // Directly: the fit of the segment's in-contact samples, as read from the database.
+    store::Database db(db_path_, store::Database::Mode::kReadOnly);
+    std::vector<estimation::ContactMeasurement> data;
+    store::RowFilter filter;
+    filter.run_id = truth_run_;
+    for (const auto& s : store::read_samples(db, filter)) {
+      if (s.in_contact && s.seq >= segment.seq_first && s.seq <= segment.seq_last) {
+        data.push_back({s.stamp_s, s.penetration_m, s.velocity_mps, s.force_n});
+      }
+    }
+    ASSERT_GT(data.size(), 100u);
+    const analysis::BatchFit direct = analysis::batch_fit(data, false, 1.0);
+    const auto& row = t.rows.at(static_cast<std::size_t>(segment.index));
+    const auto cell = [&](const std::string& key) {
+      return std::get<double>(row.at(t.column_index(key)));
+    };
+    SCOPED_TRACE("segment " + std::to_string(segment.index));
+    EXPECT_NEAR(cell("stiffness_batch"), direct.stiffness, 1e-9 * direct.stiffness);
+    EXPECT_NEAR(cell("stiffness_batch_sd"), direct.stiffness_sd, 1e-9 * direct.stiffness_sd);
+    EXPECT_NEAR(cell("damping_batch"), direct.damping, 1e-9 * std::abs(direct.damping));
+    EXPECT_NEAR(cell("damping_batch_sd"), direct.damping_sd, 1e-9 * direct.damping_sd);
+    EXPECT_GT(cell("stiffness_batch_sd"), 0.0);
+    // The synthetic force is the truth's model plus noise: the fit finds the truth's h.
+    EXPECT_NEAR(cell("stiffness_batch"), segment.truth->stiffness, 0.02 * segment.truth->stiffness);
   }
 }
 

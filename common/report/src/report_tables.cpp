@@ -62,6 +62,16 @@ double truth_of(const ContactSegment& segment, const Parameter& p) {
   return segment.truth ? (*segment.truth).*(p.truth) : kNaN;
 }
 
+double batch_value(const analysis::BatchFit& fit, const Parameter& p) {
+  return p.key == "stiffness" ? fit.stiffness : p.key == "damping" ? fit.damping : fit.exponent;
+}
+
+double batch_sd(const analysis::BatchFit& fit, const Parameter& p) {
+  return p.key == "stiffness" ? fit.stiffness_sd
+         : p.key == "damping" ? fit.damping_sd
+                              : fit.exponent_sd;
+}
+
 const ContactSegment& segment_of(const SourceAnalysis& a, int index) {
   return a.segments.at(static_cast<std::size_t>(index));
 }
@@ -93,7 +103,9 @@ Table table2_table(const SourceAnalysis& a) {
   Table t;
   t.name = "table2";
   t.title = "Settled contact parameters per power level, source " + a.source->source_id;
-  t.note = "Mean of each estimate over the settled window. b in N s/m^(n+1), h in N/m^n.";
+  t.note =
+      "Mean of each estimate over the settled window. batch: the batch least-squares fit of all of "
+      "the segment's in-contact samples, with its sd. b in N s/m^(n+1), h in N/m^n.";
   t.columns = segment_columns();
   const auto ids = estimator_ids(a);
   const bool truth = a.has_truth();
@@ -103,14 +115,23 @@ Table table2_table(const SourceAnalysis& a) {
   for (const auto* p : shown) {
     for (const auto& id : ids)
       t.columns.push_back({p->key + "_" + id, p->name + " " + id, p->digits});
+    t.columns.push_back({p->key + "_batch", p->name + " batch", p->digits});
+    t.columns.push_back({p->key + "_batch_sd", p->name + " batch sd", 3});
     if (truth) t.columns.push_back({p->key + "_truth", p->name + " truth", p->digits});
   }
   for (const auto& segment : a.segments) {
     std::vector<Cell> row = segment_cells(a, segment.index);
+    const auto& batch = a.batch.at(static_cast<std::size_t>(segment.index));
     for (const auto* p : shown) {
       for (const auto& id : ids) {
         const auto* m = find_metrics(a, segment.index, id);
         row.push_back(m ? number((m->*(p->member)).settled.mean) : Cell{});
+      }
+      if (batch) {
+        row.push_back(number(batch_value(*batch, *p)));
+        row.push_back(number(batch_sd(*batch, *p)));
+      } else {
+        row.insert(row.end(), 2, Cell{});
       }
       if (truth) row.push_back(number(truth_of(segment, *p)));
     }

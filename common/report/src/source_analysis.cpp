@@ -1,5 +1,8 @@
 #include "grindid/report/source_analysis.hpp"
 
+#include <cmath>
+
+#include "grindid/report/batch_reference.hpp"
 #include "grindid/report/segment_trace.hpp"
 
 namespace grindid::report {
@@ -60,6 +63,17 @@ SourceAnalysis analyse_source(const SourceData& source, const AnalysisOptions& o
         result.comparisons.begin() + static_cast<std::ptrdiff_t>(first_comparison),
         result.comparisons.end());
     result.verdicts.push_back(verdict(result.metrics_of(segment.index), of_segment));
+  }
+  const bool free_exponent = result.any_estimates_exponent();
+  for (const auto& segment : result.segments) {
+    double fixed_exponent = 1.0;
+    for (const SegmentMetrics* m : result.metrics_of(segment.index)) {
+      if (!m->estimates_exponent && std::isfinite(m->exponent.settled.mean)) {
+        fixed_exponent = m->exponent.settled.mean;
+        break;
+      }
+    }
+    result.batch.push_back(batch_reference(source.samples, segment, free_exponent, fixed_exponent));
   }
   return result;
 }

@@ -2,9 +2,11 @@
 // differences and verdicts. Pure computation; tables and plots are made from this.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "grindid/analysis/batch_fit.hpp"
 #include "grindid/report/comparison.hpp"
 #include "grindid/report/report_options.hpp"
 #include "grindid/report/run_data.hpp"
@@ -20,6 +22,9 @@ struct SourceAnalysis {
   std::vector<SegmentMetrics> metrics;   // segment-major, then estimator_id
   std::vector<PairwiseComparison> comparisons;  // per segment, every pair once
   std::vector<std::string> verdicts;            // one per segment
+  // Per segment: the batch reference (batch_reference.hpp), with n free when some estimator
+  // estimates it, else fixed at the fixed-n estimators' n; none without recorded samples.
+  std::vector<std::optional<analysis::BatchFit>> batch;
   bool has_truth() const;
   bool any_estimates_exponent() const;
   // Metrics of one segment, in estimator order.

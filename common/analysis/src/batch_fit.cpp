@@ -1,31 +1,16 @@
-// The information limit of one contact segment: the batch least-squares fit of the same
-// Hunt-Crossley model F = h x^n + b x^n x-dot to all of the segment's samples, with its
-// standard deviations. For a fixed n the model is linear in [h, b]; with n free, n is found by
-// a golden-section search of the residual over [n_lo, n_hi] (for each n the best [h, b] is
-// linear), and the 3x3 covariance comes from the Jacobian [x^n, x^n x-dot, F_model ln x] at
-// the optimum with the residual variance. The sensor noise of x and x-dot is thereby counted
-// as force noise, as the recursive estimators see it too.
-#pragma once
+#include "grindid/analysis/batch_fit.hpp"
 
 #include <Eigen/Dense>
 #include <cmath>
-#include <vector>
 
-#include "grindid/estimation/estimator.hpp"
+namespace grindid::analysis {
 
-namespace grindid::estimation::testing {
+using estimation::ContactMeasurement;
 
-struct BatchFit {
-  double stiffness = 0.0, damping = 0.0, exponent = 0.0;
-  double stiffness_sd = 0.0, damping_sd = 0.0, exponent_sd = 0.0;  // exponent_sd 0: n fixed
-  double residual_sd = 0.0;
-};
-
-namespace detail_batch {
+namespace {
 
 // Linear fit of [h, b] for a given n; returns the residual sum of squares.
-inline double fit_linear(const std::vector<ContactMeasurement>& data, double n, double& h,
-                         double& b) {
+double fit_linear(const std::vector<ContactMeasurement>& data, double n, double& h, double& b) {
   Eigen::Matrix2d normal = Eigen::Matrix2d::Zero();
   Eigen::Vector2d rhs = Eigen::Vector2d::Zero();
   for (const auto& m : data) {
@@ -46,11 +31,10 @@ inline double fit_linear(const std::vector<ContactMeasurement>& data, double n, 
   return rss;
 }
 
-}  // namespace detail_batch
+}  // namespace
 
-// data: the segment's in-contact samples (x > 0). estimate_exponent false: n = fixed_n.
-inline BatchFit batch_fit(const std::vector<ContactMeasurement>& data, bool estimate_exponent,
-                          double fixed_n, double n_lo = 0.8, double n_hi = 2.2) {
+BatchFit batch_fit(const std::vector<ContactMeasurement>& data, bool estimate_exponent,
+                   double fixed_n, double n_lo, double n_hi) {
   BatchFit fit;
   double n = fixed_n;
   if (estimate_exponent) {
@@ -60,7 +44,7 @@ inline BatchFit batch_fit(const std::vector<ContactMeasurement>& data, bool esti
     for (int k = 0; k < 80 && d - a > 1e-9; ++k) {
       const double c1 = d - ratio * (d - a);
       const double c2 = a + ratio * (d - a);
-      if (detail_batch::fit_linear(data, c1, h, b) < detail_batch::fit_linear(data, c2, h, b)) {
+      if (fit_linear(data, c1, h, b) < fit_linear(data, c2, h, b)) {
         d = c2;
       } else {
         a = c1;
@@ -68,7 +52,7 @@ inline BatchFit batch_fit(const std::vector<ContactMeasurement>& data, bool esti
     }
     n = 0.5 * (a + d);
   }
-  const double rss = detail_batch::fit_linear(data, n, fit.stiffness, fit.damping);
+  const double rss = fit_linear(data, n, fit.stiffness, fit.damping);
   fit.exponent = n;
   const int p = estimate_exponent ? 3 : 2;
   const double variance = rss / static_cast<double>(data.size() - p);
@@ -93,4 +77,4 @@ inline BatchFit batch_fit(const std::vector<ContactMeasurement>& data, bool esti
   return fit;
 }
 
-}  // namespace grindid::estimation::testing
+}  // namespace grindid::analysis
