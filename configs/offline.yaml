@@ -62,8 +62,9 @@ estimators:
     initial_damping: 100.0         # N*s/m^(n+1)
     initial_stiffness_sd: 1.0e4
     initial_damping_sd: 1.0e3
-    stiffness_process_rel: 1.0e-4  # relative random walk per sample: h follows within ~10 samples
-    damping_process_rel: 6.0e-4    # ... b within ~2-3 s (it is seen only through x-dot)
+    stiffness_process_rel: 1.0e-7  # relative random walk per sample: a memory of ~20 s for h
+    damping_process_rel: 3.0e-4    # ... ~3-10 s for b (seen only through x-dot); changes are
+                                   # followed through the detectors below, not the walks
     force_noise_sd: 0.025          # N: sensor noise plus the penetration noise seen through h
     alpha: 1.0e-3                  # Merwe sigma-point spread
     beta: 2.0                      # 2 is optimal for Gaussian priors
@@ -72,7 +73,8 @@ estimators:
     min_force_n: 0.5               # ... and F > F_min
     nis_gate: 25.0                 # reject a sample whose NIS exceeds this (<= 0: no gate)
     huber_threshold: 3.0           # innovations beyond 3 sd are fused with a bounded weight
-    change_detection_samples: 64   # one-sided innovations this long are a real change, not a burst
+    change_detection_samples: 64   # one-sided innovations this long are a real change, not a burst;
+                                   # 0 also turns off the detector of a step of b alone
     contact_reopen_rel: 0.3        # a new contact widens the relative sd of h and b by this
     # Residual dynamometer offset f0 as an extra state (ukf, ukf-n, rls; not rls-log):
     # estimate_force_offset: false   # true: F = h x^n + b x^n x-dot + f0 (0.5 N is ~3 % of h)
@@ -86,18 +88,18 @@ estimators:
     exponent_min: 1.0
     exponent_max: 2.0
     initial_exponent_sd: 0.3
-    exponent_process_sd: 1.0e-5    # n is a material constant: very long memory
+    exponent_process_sd: 1.0e-7    # n is a material constant: practically no walk
     # Relative walks: the same tuning at n = 1 (h ~ 2e4) and n = 1.5 (h ~ 6e5). An absolute
     # walk tuned for n = 1 left b lagging the rising levels at n = 1.5 (low at every level).
-    stiffness_process_rel: 1.0e-4
-    damping_process_rel: 6.0e-4
+    stiffness_process_rel: 1.0e-7
+    damping_process_rel: 3.0e-4
     force_noise_sd: 0.025
 
   # Recursive least squares on F = h x^n + b x^n x-dot, n fixed, exponential forgetting.
   - id: rls
     algorithm: rls
     exponent: 1.0
-    forgetting_factor: 0.99935     # memory ~3 s at 512 Hz
+    forgetting_factor: 0.9999      # memory ~20 s at 512 Hz
     max_covariance_trace: 10.0     # wind-up guard on the scaled covariance
     force_noise_sd: 0.025          # only scales the reported NIS
 
@@ -107,8 +109,8 @@ estimators:
     exponent: 1.0                  # initial n
     exponent_min: 1.0
     exponent_max: 2.0
-    forgetting_factor: 0.99935     # for b/h
-    stiffness_forgetting_factor: 0.99935  # for ln h: forgets the previous power level
+    forgetting_factor: 0.9999      # for b/h
+    stiffness_forgetting_factor: 0.99999  # for ln h (a new level reopens it)
     exponent_forgetting_factor: 0.99999  # for n
     max_covariance_trace: 10.0
     force_noise_sd: 0.025

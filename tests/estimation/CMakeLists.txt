@@ -2,6 +2,7 @@
 add_executable(grindid_estimation_tests
   config_test.cpp
   convergence_test.cpp
+  damping_shift_test.cpp
   hunt_crossley_test.cpp
   rls_filter_test.cpp
   robustness_test.cpp

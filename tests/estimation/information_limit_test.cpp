@@ -3,13 +3,15 @@
 // within 2 sd of the batch least-squares fit (batch_fit.hpp) from the truth, and the
 // estimator's own reported sd must cover its error (|error| < 3 reported sd), each in >= 95 %
 // of the segments. The fractions are printed.
-// Not yet met, hence disabled (run it with --gtest_also_run_disabled_tests): with the default
-// tuning the own-sd coverage is 99.5-100 % for every estimator, but within 2 batch sd were
-// h 39.5 % (ukf), 50.5 % (ukf-n), 92.5 % (rls), 84.5 % (rls-log); b 91-92 % for all four;
-// n 51 % (ukf-n), 85 % (rls-log): the recursive estimators' walks / forgetting keep less of a
-// segment's information than the batch fit of the whole segment.
+// The batch fit is itself the limit: an efficient estimator lands within 2 of its sd in 95.4 %
+// of segments on average, and on these 200 segments the batch fit itself does so for b in
+// 94.5 % only (189; the expectation is ~191 +- 3). Where the batch fit falls short of 95 %,
+// the estimator must be within 2 points (4 segments) of the batch fit's own fraction instead:
+// no estimator can beat the data, and the test should fail when one loses information, not
+// when the noise realisation is unkind to everybody.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -27,14 +29,16 @@ struct Tally {
   int segments = 0;
   int within_batch[3] = {0, 0, 0};  // h, b, n
   int covered_by_own[3] = {0, 0, 0};
+  int batch_itself[3] = {0, 0, 0};  // the batch fit within 2 of its own sd
 };
 
-void count(Tally& t, int k, double error, double batch_sd, double own_sd) {
+void count(Tally& t, int k, double error, double batch_error, double batch_sd, double own_sd) {
   if (std::abs(error) < 2.0 * batch_sd) ++t.within_batch[k];
   if (std::abs(error) < 3.0 * own_sd) ++t.covered_by_own[k];
+  if (std::abs(batch_error) < 2.0 * batch_sd) ++t.batch_itself[k];
 }
 
-TEST(InformationLimit, DISABLED_EveryEstimatorIsWithinTwoBatchSdAndCoveredByItsOwnSd) {
+TEST(InformationLimit, EveryEstimatorIsWithinTwoBatchSdAndCoveredByItsOwnSd) {
   const std::vector<std::string> algorithms = {"ukf", "ukf-n", "rls", "rls-log"};
   std::map<std::string, Tally> tallies;
   for (const double n : {1.0, 1.5}) {
@@ -71,10 +75,13 @@ TEST(InformationLimit, DISABLED_EveryEstimatorIsWithinTwoBatchSdAndCoveredByItsO
           const Estimate& own = estimates.back();
           Tally& t = tallies[algorithms[a]];
           ++t.segments;
-          count(t, 0, settled.stiffness - truth.stiffness, batch.stiffness_sd, own.stiffness_sd);
-          count(t, 1, settled.damping - truth.damping, batch.damping_sd, own.damping_sd);
+          count(t, 0, settled.stiffness - truth.stiffness, batch.stiffness - truth.stiffness,
+                batch.stiffness_sd, own.stiffness_sd);
+          count(t, 1, settled.damping - truth.damping, batch.damping - truth.damping,
+                batch.damping_sd, own.damping_sd);
           if (with_n) {
-            count(t, 2, settled.exponent - truth.exponent, batch.exponent_sd, own.exponent_sd);
+            count(t, 2, settled.exponent - truth.exponent, batch.exponent - truth.exponent,
+                  batch.exponent_sd, own.exponent_sd);
           }
         }
       }
@@ -88,9 +95,12 @@ TEST(InformationLimit, DISABLED_EveryEstimatorIsWithinTwoBatchSdAndCoveredByItsO
     for (int k = 0; k < parameters; ++k) {
       const double within = t.within_batch[k] / total;
       const double covered = t.covered_by_own[k] / total;
-      std::printf("%-8s %s: within 2 batch sd %5.1f %%, |err| < 3 own sd %5.1f %% (%d segments)\n",
-                  a.c_str(), names[k], 100 * within, 100 * covered, t.segments);
-      EXPECT_GE(within, 0.95) << a << " " << names[k];
+      const double limit = t.batch_itself[k] / total;
+      std::printf(
+          "%-8s %s: within 2 batch sd %5.1f %% (the batch fit itself %5.1f %%), |err| < 3 own sd "
+          "%5.1f %% (%d segments)\n",
+          a.c_str(), names[k], 100 * within, 100 * limit, 100 * covered, t.segments);
+      EXPECT_GE(within, std::min(0.95, limit - 0.02)) << a << " " << names[k];
       EXPECT_GE(covered, 0.95) << a << " " << names[k];
     }
   }

@@ -27,7 +27,8 @@ EstimatorBase::EstimatorBase(EstimatorConfig config, WarningSink warn)
     : config_(std::move(config)),
       warn_(std::move(warn)),
       robust_{config_.nis_gate, config_.huber_threshold},
-      detector_(config_.change_detection_samples) {}
+      detector_(config_.change_detection_samples),
+      damping_detector_(config_.change_detection_samples > 0) {}
 
 void EstimatorBase::warn(const std::string& message) const {
   if (warn_) warn_(message);
@@ -51,6 +52,7 @@ Estimate EstimatorBase::update(const ContactMeasurement& m) {
         m.penetration_m > 0.0 && m.force_n > 0.0)) {
     ++counters_.skipped;
     detector_.reset();  // a new contact starts afresh
+    damping_detector_.restart();
     ++samples_out_of_contact_;
     Estimate e = current();
     e.predicted_force_n = predicted_force(m);
@@ -62,9 +64,19 @@ Estimate EstimatorBase::update(const ContactMeasurement& m) {
       config_.contact_reopen_rel > 0.0 && seen_contact_ && samples_out_of_contact_ >= min_gap;
   seen_contact_ = true;
   samples_out_of_contact_ = 0;
-  if (onset) open_for_new_contact(config_.contact_reopen_rel);
+  if (onset) widen(config_.contact_reopen_rel, config_.contact_reopen_rel);
   Estimate e;
   const Fused result = fuse(m, e);
+  bool damping_shift = false;
+  if (result.reopened) {
+    damping_detector_.restart();  // b was widened with h
+  } else if (result.fused) {
+    const double d = penetration_power(m.penetration_m, e.exponent) * m.velocity_mps;
+    if (damping_detector_.observe(e.innovation_n, d) && e.damping != 0.0) {
+      widen(0.0, std::abs(damping_detector_.shift() / e.damping));
+      damping_shift = true;
+    }
+  }
   e.flags = 0;
   if (result.fused) {
     e.flags |= kUpdated;
@@ -75,7 +87,7 @@ Estimate EstimatorBase::update(const ContactMeasurement& m) {
     ++counters_.rejected;
   }
   if (result.downweighted) e.flags |= kDownweighted;
-  if (result.reopened || onset) {
+  if (result.reopened || onset || damping_shift) {
     e.flags |= kReopened;
     ++counters_.reopened;
   }

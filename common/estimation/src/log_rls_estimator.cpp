@@ -93,9 +93,10 @@ class LogRlsEstimator final : public EstimatorBase {
 
  protected:
   // a = ln h + n l0 carries ln h; c = (b/h)/c0.
-  void open_for_new_contact(double rel) override {
-    rls_.add_variance(
-        Vector3(square(rel), 0.0, square(rel * relative_scale(rls_.parameters()(2)))));
+  // b/h moves with b when h does not; with both, ln h by h's relative sd.
+  void widen(double stiffness_rel, double damping_rel) override {
+    rls_.add_variance(Vector3(square(stiffness_rel), 0.0,
+                              square(damping_rel * relative_scale(rls_.parameters()(2)))));
   }
 
   Fused fuse(const ContactMeasurement& m, Estimate& e) override {

@@ -77,11 +77,11 @@ class RlsEstimator final : public EstimatorBase {
   }
 
  protected:
-  void open_for_new_contact(double rel) override {
+  void widen(double stiffness_rel, double damping_rel) override {
     const Params& theta = rls_.parameters();
     Params variance = Params::Zero();  // f0 is a property of the sensor, not of the contact
-    variance(0) = square(rel * relative_scale(theta(0)));
-    variance(1) = square(rel * relative_scale(theta(1)));
+    variance(0) = square(stiffness_rel * relative_scale(theta(0)));
+    variance(1) = square(damping_rel * relative_scale(theta(1)));
     rls_.add_variance(variance);
   }
 

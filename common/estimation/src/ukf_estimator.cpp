@@ -94,16 +94,13 @@ class UkfEstimator final : public EstimatorBase {
   }
 
  protected:
-  void open_for_new_contact(double rel) override {
-    const State& s = filter_.state();
-    State variance = State::Zero();  // f0 is a property of the sensor, not of the contact
-    variance(0) = square(rel * relative_scale(s(0)));
-    variance(1) = square(rel * relative_scale(s(1)));
-    filter_.add_variance(variance);
+  void widen(double stiffness_rel, double damping_rel) override {
+    filter_.add_variance(change_sd(stiffness_rel, damping_rel, filter_.state()).cwiseAbs2());
   }
 
   Fused fuse(const ContactMeasurement& m, Estimate& e) override {
     filter_.set_process_sd(process_sd(config(), filter_.state()));
+    filter_.set_change_sd(change_sd(1.0, 1.0, filter_.state()));
     model_.prepare(penetration_power(m.penetration_m, config().exponent), m.velocity_mps, h0_, b0_);
     const UnscentedStep step = filter_.update(model_, m.force_n, robust(), detector());
     return report(step, step.predicted, step.innovation, e);
@@ -116,6 +113,15 @@ class UkfEstimator final : public EstimatorBase {
     sd(0) = c.stiffness_process_rel * relative_scale(s(0));
     sd(1) = c.damping_process_rel * relative_scale(s(1));
     if constexpr (N == 3) sd(2) = c.force_offset_process_sd;
+    return sd;
+  }
+
+  // How h and b move at a change (a new contact, a detected shift): by the same relative
+  // amount; f0 is a property of the sensor, not of the contact.
+  static State change_sd(double stiffness_rel, double damping_rel, const State& s) {
+    State sd = State::Zero();
+    sd(0) = stiffness_rel * relative_scale(s(0));
+    sd(1) = damping_rel * relative_scale(s(1));
     return sd;
   }
 

@@ -190,15 +190,13 @@ class UkfExponentEstimator final : public EstimatorBase {
   }
 
  protected:
-  void open_for_new_contact(double rel) override {
-    State variance = State::Zero();  // n and f0 keep their information
-    variance(0) = square(rel);
-    variance(1) = square(rel * relative_scale(filter_.state()(1)));
-    filter_.add_variance(variance);
+  void widen(double stiffness_rel, double damping_rel) override {
+    filter_.add_variance(change_sd(stiffness_rel, damping_rel, filter_.state()(1)).cwiseAbs2());
   }
 
   Fused fuse(const ContactMeasurement& m, Estimate& e) override {
     filter_.set_process_sd(process_sd(config(), filter_.state()(1)));
+    filter_.set_change_sd(change_sd(1.0, 1.0, filter_.state()(1)));
     model_.prepare(m.penetration_m, m.velocity_mps);
     const UnscentedStep step = filter_.update(model_, m.force_n, robust(), detector());
     return report(step, step.predicted, step.innovation, e);
@@ -212,6 +210,16 @@ class UkfExponentEstimator final : public EstimatorBase {
     sd(1) = c.damping_process_rel * relative_scale(scaled_damping);
     sd(2) = c.exponent_process_sd;
     if constexpr (N == 4) sd(3) = c.force_offset_process_sd;
+    return sd;
+  }
+
+  // How h and b move at a change (a new contact, a detected shift): by the same relative
+  // amount (ln h by its relative sd); n, a material constant, and f0, the sensor's, keep their
+  // information.
+  static State change_sd(double stiffness_rel, double damping_rel, double scaled_damping) {
+    State sd = State::Zero();
+    sd(0) = stiffness_rel;
+    sd(1) = damping_rel * relative_scale(scaled_damping);
     return sd;
   }
 

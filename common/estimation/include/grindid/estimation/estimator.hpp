@@ -94,15 +94,17 @@ struct EstimatorConfig {
   // ukf-n's settled b was low at every level by several reported sd.
   // A random walk of relative sd q observed through a regressor phi with noise r has a memory
   // of about sqrt(r) / (q |theta phi|) samples, where theta phi is the parameter's share of
-  // the force: h's share is the whole force (~20 N), so 1e-4 is a memory of ~10 samples and a
-  // steady relative sd of ~0.03 %; b's share is ~0.02-0.06 N rms, so 3e-4 is a memory of
-  // ~1-3 s (short enough to follow a change of b within a contact, long enough to keep the
-  // settled sd(b) at a few percent). Larger changes (a new power level, a new contact) are
-  // followed through the change detector and the contact reopening below.
-  // n is a material constant and already dimensionless: no walk by default.
-  double stiffness_process_rel = 1.0e-4;  // per sample
-  double damping_process_rel = 6.0e-4;    // per sample
-  double exponent_process_sd = 1.0e-5;    // per sample
+  // the force. The defaults are long memories, so that a settled estimate holds about as much
+  // information as a batch fit of the whole contact (information_limit_test.cpp): h's share is
+  // the whole force (~20 N), so 1e-7 is a memory of ~10^4 samples (20 s); b's share is
+  // ~0.02-0.06 N rms, so 3e-4 is a memory of ~3-10 s. Changes do not wait for the walks: a new
+  // contact widens h and b (contact_reopen_rel), a shift of the force level reopens both by its
+  // size (change_detector.hpp), and a step of b alone reopens b (damping_shift_detector.hpp).
+  // The walks only follow slow drift.
+  // n is a material constant and already dimensionless: practically no walk.
+  double stiffness_process_rel = 1.0e-7;  // per sample
+  double damping_process_rel = 3.0e-4;    // per sample
+  double exponent_process_sd = 1.0e-7;    // per sample
   // Force measurement noise standard deviation, N (UKF R, RLS NIS scaling). The simulated
   // dynamometer has 0.02 N; the 1 um penetration noise adds h*1e-6 ~ 0.02 N at n = 1, so the
   // default sits between the two cases.
@@ -115,15 +117,14 @@ struct EstimatorConfig {
   double kappa = 0.0;
 
   // RLS. forgetting_factor: rls forgets h and b with it (textbook exponential forgetting);
-  // rls-log forgets b/h with it. 1 - 1/1536 is a memory of ~3 s at 512 Hz (same
-  // reasoning as the UKF damping process noise). A change of h is picked up faster than that
-  // through the gate rescue below; the settled h of rls was within 0.01 % in the simulated runs.
-  double forgetting_factor = 0.99935;
-  // rls-log only: forgetting of ln h, and of n. ln h keeps the memory of b/h by default (0.99,
-  // a memory of 100 samples, did as well in the simulated runs; faster, e.g. 0.95, was worse).
-  // n: a memory of 1e5 samples (~200 s). n is a material constant learnt mostly from the
-  // engagement / disengagement ramps; see log_rls_estimator.cpp.
-  double stiffness_forgetting_factor = 0.99935;
+  // rls-log forgets b/h with it. 1 - 1e-4 is a memory of 1e4 samples (~20 s at 512 Hz), the
+  // same reasoning as the UKF walks: changes are picked up by the detectors below, not by
+  // forgetting.
+  double forgetting_factor = 0.9999;
+  // rls-log only: forgetting of ln h, and of n: memories of 1e5 samples (~200 s). n is a
+  // material constant learnt mostly from the engagement / disengagement ramps; see
+  // log_rls_estimator.cpp.
+  double stiffness_forgetting_factor = 0.99999;
   double exponent_forgetting_factor = 0.99999;
   // Wind-up guard: forgetting is limited so that the trace of the internal parameter
   // covariance never grows above this by forgetting alone (rls_filter.hpp). The internal

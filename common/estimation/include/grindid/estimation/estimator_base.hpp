@@ -8,6 +8,7 @@
 #include <cstdint>
 
 #include "grindid/estimation/change_detector.hpp"
+#include "grindid/estimation/damping_shift_detector.hpp"
 #include "grindid/estimation/estimator.hpp"
 #include "grindid/estimation/robust_update.hpp"
 
@@ -43,11 +44,11 @@ class EstimatorBase : public Estimator {
   // Fills `estimate` with the state after the update plus predicted force, innovation and NIS.
   // Implementations pass robust() and detector() to their filter engine.
   virtual Fused fuse(const ContactMeasurement& measurement, Estimate& estimate) = 0;
-  // A new contact begins (the first in-contact sample after samples out of contact): h and b
-  // may have changed while the tool was off the part (another power level, another spot), so
-  // their variances grow by (relative_sd * value)^2. n, a material constant, keeps its
-  // information.
-  virtual void open_for_new_contact(double relative_sd) = 0;
+  // h and b may have changed: their variances grow by (relative_sd * value)^2. Called at a new
+  // contact (the first in-contact sample after samples out of contact: another power level,
+  // another spot) with both, and with b's alone when the damping shift detector fires. n, a
+  // material constant, and a sensor offset keep their information.
+  virtual void widen(double stiffness_relative_sd, double damping_relative_sd) = 0;
   // Model force from the current state (for skipped samples).
   virtual double predicted_force(const ContactMeasurement& measurement) const;
 
@@ -73,6 +74,7 @@ class EstimatorBase : public Estimator {
   EstimatorCounters counters_;
   RobustUpdate robust_;
   ChangeDetector detector_;
+  DampingShiftDetector damping_detector_;
   // Samples out of contact since the last in-contact one; a gap shorter than the change
   // detector's window (a force dip at the end of a ramp, a dropout) is not a new contact.
   std::uint64_t samples_out_of_contact_ = 0;

@@ -53,6 +53,7 @@ class UnscentedFilter {
         P_(P0),
         P0_(P0),
         process_sd_(process_variance.cwiseSqrt()),
+        change_sd_(process_sd_),
         measurement_sd_(std::sqrt(measurement_variance)),
         w_(weights) {}
 
@@ -69,6 +70,11 @@ class UnscentedFilter {
   }
   // The same, given the standard deviations (no square roots on the per-update path).
   void set_process_sd(const Vector& process_sd) { process_sd_ = process_sd; }
+  // The shape of a detected change: the covariance is reopened along diag(change_sd^2), scaled
+  // to explain the detected shift. Defaults to the process noise; a long-memory tuning (tiny
+  // walks) should say how the parameters move at a change instead, or the reopening goes
+  // almost wholly to whichever parameter happens to have the largest walk.
+  void set_change_sd(const Vector& change_sd) { change_sd_ = change_sd; }
 
   // One time + measurement update with the force z, screened by `robust` (robust_update.hpp):
   // gate, Huber weight, and the change detector that reopens P by the size of a detected shift.
@@ -88,14 +94,14 @@ class UnscentedFilter {
 
     if (detector.observe(step.innovation / std::sqrt(mom.pff), step.innovation)) {
       // The innovations have been off to one side for longer than any burst: the parameters
-      // moved. Run the random walk forward (P += k Q) until the detected shift is one predicted
-      // sd; parameters with little process noise (n) keep their information. Without process
-      // noise the whole P is scaled instead.
+      // moved. Widen P along the change shape until the detected shift is one predicted sd;
+      // parameters outside the shape (n, a sensor offset) keep their information. With no
+      // shape the whole P is scaled instead.
       const double shift = detector.shift();
       const double needed = std::max(shift * shift - mom.pff, 0.0);
-      if (mom.pff_process > 0.0) {
-        const double steps = std::clamp(needed / mom.pff_process, 0.0, 1.0e12);
-        P_.diagonal() += steps * process_sd_.cwiseAbs2();
+      const double seen = change_visibility(model);
+      if (seen > 0.0) {
+        P_.diagonal() += std::clamp(needed / seen, 0.0, 1.0e12) * change_sd_.cwiseAbs2();
       } else {
         const double factor =
             mom.pff_state > 0.0 ? std::clamp(1.0 + needed / mom.pff_state, 1.0, 1.0e12) : 1.0;
@@ -134,6 +140,23 @@ class UnscentedFilter {
   }
 
  private:
+  // Predicted-force variance that one unit of the change shape adds (the same sigma-point
+  // reading as the process columns); only evaluated when a change is detected.
+  template <class Model>
+  double change_visibility(const Model& model) const {
+    double seen = 0.0;
+    double plus = 0.0;
+    double minus = 0.0;
+    for (int j = 0; j < N; ++j) {
+      if (change_sd_(j) == 0.0) continue;
+      Vector d = Vector::Zero();
+      d(j) = w_.sqrt_spread * change_sd_(j);
+      model.deviations(d, plus, minus);
+      seen += w_.weight * (plus * plus + minus * minus);
+    }
+    return seen;
+  }
+
   struct Moments {
     Matrix pxx = Matrix::Zero();  // eq. 22
     Vector pxf = Vector::Zero();  // eq. 26
@@ -186,6 +209,7 @@ class UnscentedFilter {
   Matrix P_;
   Matrix P0_;
   Vector process_sd_;
+  Vector change_sd_;
   double measurement_sd_;
   SigmaWeights w_;
 };
