@@ -63,7 +63,7 @@ estimators:
     initial_stiffness: 1.0e4       # N/m^n; right order of magnitude matters more than value
     initial_damping: 100.0         # N*s/m^(n+1)
     initial_stiffness_sd: 1.0e4
-    initial_damping_sd: 1.0e3
+    initial_damping_sd: 2.0e3      # wide: the prior must not pull the first contact's b
     stiffness_process_rel: 1.0e-7  # relative random walk per sample: a memory of ~20 s for h
     damping_process_rel: 3.0e-4    # ... ~3-10 s for b (seen only through x-dot); changes are
                                    # followed through the detectors below, not the walks

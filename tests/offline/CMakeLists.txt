@@ -22,3 +22,10 @@ target_link_libraries(grindid_raw_rig_bar_test PRIVATE grindid_offline_service G
 target_compile_definitions(grindid_raw_rig_bar_test PRIVATE
   GRINDID_CONFIG_DIR="${GRINDID_CONFIG_DIR}")
 gtest_discover_tests(grindid_raw_rig_bar_test)
+
+# The estimation bar on held-out recordings (another cell, mm units), configs/offline.yaml.
+add_executable(grindid_held_out_bar_test held_out_bar_test.cpp)
+target_link_libraries(grindid_held_out_bar_test PRIVATE grindid_offline_service GTest::gtest_main)
+target_compile_definitions(grindid_held_out_bar_test PRIVATE
+  GRINDID_CONFIG_DIR="${GRINDID_CONFIG_DIR}")
+gtest_discover_tests(grindid_held_out_bar_test)

@@ -39,6 +39,9 @@ class RlsEstimator final : public EstimatorBase {
              Params::Constant(c.forgetting_factor), ForgettingMode::kUniform,
              c.max_covariance_trace) {
     if constexpr (N == 3) offset_walk_(2) = square(c.force_offset_process_sd);
+    Params relative_change = Params::Ones();         // h and b by the same relative amount
+    if constexpr (N == 3) relative_change(2) = 0.0;  // f0 is the sensor's, not the contact's
+    rls_.set_relative_change(relative_change);
   }
 
   Estimate current() const override {

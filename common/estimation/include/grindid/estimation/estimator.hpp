@@ -79,11 +79,14 @@ struct EstimatorConfig {
   // Initial state and its standard deviation. The initial h and b also set the internal scaling
   // (the filters work on h/h0 or ln(h/h0), and b/b0; b0 = initial_damping_sd when the initial
   // b is 0), so give the right order of magnitude. The wide initial sds let the first contact
-  // converge from the data alone.
+  // converge from the data alone. b's is 20 b0: with 1e3, the prior b = 100 still held ~5 % of
+  // the information of a 10 s first contact at n = 1.5 (b ~ 7e3) and pulled ukf-n's settled b
+  // 11 % low there (the others ~5 %); much wider (1e4) let ukf-n's h and n wander on a contact
+  // that starts at full depth (no engagement ramp to tell them apart).
   double initial_stiffness = 1.0e4;     // N/m^n, > 0
   double initial_damping = 1.0e2;       // N*s/m^(n+1), >= 0
   double initial_stiffness_sd = 1.0e4;  // > 0
-  double initial_damping_sd = 1.0e3;    // > 0
+  double initial_damping_sd = 2.0e3;    // > 0
   double initial_exponent_sd = 0.3;     // > 0 for ukf-n/rls-log
 
   // Random-walk process noise of the UKFs, RELATIVE standard deviation per sample: h and b

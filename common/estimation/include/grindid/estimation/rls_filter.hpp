@@ -56,6 +56,10 @@ class ForgettingRls {
   }
 
   const Vector& parameters() const { return theta_; }
+  // Uniform mode: how the parameters move at a detected change, as relative sds (1 for h and
+  // b: both by the same relative amount; 0 for what keeps its information). Unset, the
+  // reopening goes along the regressor only.
+  void set_relative_change(const Vector& relative) { relative_change_ = relative; }
   const Matrix& covariance() const { return P_; }
   void set_covariance(const Matrix& P) { P_ = P; }
   void set_parameters(const Vector& theta) { theta_ = theta; }
@@ -90,12 +94,20 @@ class ForgettingRls {
       const double shift = detector.shift();
       const double needed = std::max(shift * shift - step.variance, 0.0);
       if (mode_ == ForgettingMode::kUniform || !(inflation_.maxCoeff() > 0.0)) {
-        // Uniform: the smallest reopening that explains the shift, variance added along the
-        // regressor only (phi^T dP phi = needed). Scaling all of P instead also reopened the
-        // directions this sample does not see (b, when x-dot is small), which then wandered far
-        // off at the end of a contact on fused rig data.
+        // Uniform: along the relative change shape when one is set (its variances scaled to
+        // explain the shift); otherwise the smallest reopening that explains it, variance added
+        // along the regressor only (phi^T dP phi = needed). Scaling all of P instead also
+        // reopened the directions this sample does not see (b, when x-dot is small), which
+        // then wandered far off at the end of a contact on fused rig data.
+        const Vector shape =
+            relative_change_.cwiseProduct(theta_.cwiseAbs().cwiseMax(1.0e-3)).cwiseAbs2();
+        const double seen = phi.cwiseAbs2().dot(shape);
         const double norm2 = phi.squaredNorm();
-        if (norm2 > 0.0) prior += (needed / (norm2 * norm2)) * (phi * phi.transpose());
+        if (seen > 0.0) {
+          prior.diagonal() += (needed / seen) * shape;
+        } else if (norm2 > 0.0) {
+          prior += (needed / (norm2 * norm2)) * (phi * phi.transpose());
+        }
       } else {
         // Per parameter: the variance goes to the parameters that can explain the shift, each
         // in proportion to its forgetting growth g_i and to how much this sample sees it
@@ -159,6 +171,7 @@ class ForgettingRls {
   Matrix P_;
   Matrix P0_;
   ForgettingMode mode_;
+  Vector relative_change_ = Vector::Zero();
   double max_trace_;
   Vector inflation_;
   double uniform_inverse_ = 1.0;
