@@ -39,6 +39,9 @@ class RlsEstimator final : public EstimatorBase {
              Params::Constant(c.forgetting_factor), ForgettingMode::kUniform,
              c.max_covariance_trace) {
     if constexpr (N == 3) offset_walk_(2) = square(c.force_offset_process_sd);
+    Params relative_change = Params::Ones();         // h and b by the same relative amount
+    if constexpr (N == 3) relative_change(2) = 0.0;  // f0 is the sensor's, not the contact's
+    rls_.set_relative_change(relative_change);
   }
 
   Estimate current() const override {
@@ -80,11 +83,11 @@ class RlsEstimator final : public EstimatorBase {
   }
 
  protected:
-  void open_for_new_contact(double rel) override {
+  void widen(double stiffness_rel, double damping_rel) override {
     const Params& theta = rls_.parameters();
     Params variance = Params::Zero();  // f0 is a property of the sensor, not of the contact
-    variance(0) = square(rel * relative_scale(theta(0)));
-    variance(1) = square(rel * relative_scale(theta(1)));
+    variance(0) = square(stiffness_rel * relative_scale(theta(0)));
+    variance(1) = square(damping_rel * relative_scale(theta(1)));
     rls_.add_variance(variance);
   }
 
