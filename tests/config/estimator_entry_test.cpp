@@ -154,6 +154,7 @@ TEST(EstimatorEntry, KeysAreTheConfigFieldNames) {
                           "min_penetration_m",
                           "min_force_n",
                           "nis_gate",
+                          "force_saturation_n",
                           "estimate_force_offset",
                           "initial_force_offset_sd",
                           "force_offset_process_sd"}) {

@@ -67,6 +67,8 @@ const std::vector<Case>& invalid_cases() {
       {"min_penetration_m", [](EstimatorConfig& c) { c.min_penetration_m = -1e-6; }},
       {"min_force_n", [=](EstimatorConfig& c) { c.min_force_n = nan; }},
       {"nis_gate", [=](EstimatorConfig& c) { c.nis_gate = nan; }},
+      {"force_saturation_n", [](EstimatorConfig& c) { c.force_saturation_n = -500.0; }},
+      {"force_saturation_n", [=](EstimatorConfig& c) { c.force_saturation_n = nan; }},
       {"huber_threshold", [=](EstimatorConfig& c) { c.huber_threshold = nan; }},
       {"contact_reopen_rel", [](EstimatorConfig& c) { c.contact_reopen_rel = -0.1; }},
       {"change_detection_samples", [](EstimatorConfig& c) { c.change_detection_samples = -1; }},
@@ -217,6 +219,7 @@ TEST(DescribeFlags, NamesEverySetFlag) {
   EXPECT_EQ(describe_flags(kUpdated), "updated");
   EXPECT_EQ(describe_flags(kUpdated | kCovarianceRepaired), "updated|covariance_repaired");
   EXPECT_EQ(describe_flags(kSkippedNoContact), "skipped_no_contact");
+  EXPECT_EQ(describe_flags(kSaturated), "saturated");
   EXPECT_EQ(describe_flags(kRejectedGate | kRejectedNonFinite),
             "rejected_gate|rejected_non_finite");
   EXPECT_EQ(describe_flags(1u << 9), "unknown_0x200");

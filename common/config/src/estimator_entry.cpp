@@ -41,6 +41,7 @@ const std::vector<NumberField>& number_fields() {
       {"min_penetration_m", &EstimatorConfig::min_penetration_m},
       {"min_force_n", &EstimatorConfig::min_force_n},
       {"nis_gate", &EstimatorConfig::nis_gate},
+      {"force_saturation_n", &EstimatorConfig::force_saturation_n},
       {"huber_threshold", &EstimatorConfig::huber_threshold},
       {"contact_reopen_rel", &EstimatorConfig::contact_reopen_rel},
       {"initial_force_offset_sd", &EstimatorConfig::initial_force_offset_sd},

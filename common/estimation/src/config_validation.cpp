@@ -65,6 +65,7 @@ void validate_config(const EstimatorConfig& c) {
   non_negative("min_penetration_m", c.min_penetration_m);
   non_negative("min_force_n", c.min_force_n);
   finite("nis_gate", c.nis_gate);
+  non_negative("force_saturation_n", c.force_saturation_n);
   finite("huber_threshold", c.huber_threshold);
   non_negative("contact_reopen_rel", c.contact_reopen_rel);
   if (c.change_detection_samples < 0) invalid("change_detection_samples", "must be >= 0");

@@ -47,6 +47,16 @@ Estimate EstimatorBase::update(const ContactMeasurement& m) {
     e.flags = kRejectedNonFinite;
     return e;
   }
+  if (config_.force_saturation_n > 0.0 && std::abs(m.force_n) >= config_.force_saturation_n) {
+    // A clipped force says only "at least the rail": never fused. Contact bookkeeping is left
+    // as it is, the tool is (most likely) still in contact.
+    ++counters_.rejected;
+    ++counters_.saturated;
+    Estimate e = current();
+    e.predicted_force_n = predicted_force(m);
+    e.flags = kSaturated;
+    return e;
+  }
   if (!(m.penetration_m > config_.min_penetration_m && m.force_n > config_.min_force_n &&
         m.penetration_m > 0.0 && m.force_n > 0.0)) {
     ++counters_.skipped;

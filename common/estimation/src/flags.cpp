@@ -16,6 +16,7 @@ std::string describe_flags(std::uint32_t flags) {
       {kCovarianceRepaired, "covariance_repaired"},
       {kReopened, "reopened"},
       {kDownweighted, "downweighted"},
+      {kSaturated, "saturated"},
   };
   std::string text;
   std::uint32_t known = 0;

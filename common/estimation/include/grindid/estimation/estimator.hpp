@@ -29,6 +29,7 @@ enum EstimateFlag : std::uint32_t {
   kCovarianceRepaired = 1u << 4,  // Cholesky failed or P lost symmetry/PD and was repaired
   kReopened = 1u << 5,            // change detected: covariance reopened by the shift, fused
   kDownweighted = 1u << 6,        // fused with a Huber weight (innovation beyond huber_threshold)
+  kSaturated = 1u << 7,           // |F| at or beyond force_saturation_n: not fused, state untouched
 };
 
 // Names of the flags, for logs and CSV headers ("updated|covariance_repaired").
@@ -55,7 +56,8 @@ struct Estimate {
 struct EstimatorCounters {
   std::uint64_t updates = 0;
   std::uint64_t skipped = 0;   // no contact
-  std::uint64_t rejected = 0;  // gate or non-finite
+  std::uint64_t rejected = 0;  // gate, non-finite or saturated
+  std::uint64_t saturated = 0;  // of which: force at or beyond force_saturation_n
   std::uint64_t repaired = 0;  // covariance repairs
   std::uint64_t reopened = 0;  // detected changes (covariance reopened)
 };
@@ -135,6 +137,12 @@ struct EstimatorConfig {
   double min_penetration_m = 1.0e-6;  // update only while x > x_min
   double min_force_n = 0.5;           // ... and F > F_min
   double nis_gate = 25.0;             // reject when NIS exceeds this; <= 0 disables
+  // The force channel's rail, N (as the estimator sees F: after scale and tare). A sample with
+  // |F| >= force_saturation_n is clipped, not measured: it is flagged kSaturated, counted and
+  // never fused. A clipped peak read as a force biases h low and distorts b (the clipped part
+  // of the vibration looks like missing stiffness). Set it a little inside the true rail.
+  // 0 = off (no force is treated as clipped).
+  double force_saturation_n = 0.0;
   // Innovations beyond huber_threshold sd are fused with a bounded weight (robust_update.hpp);
   // <= 0 disables the weighting.
   double huber_threshold = 3.0;
