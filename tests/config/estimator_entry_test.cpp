@@ -155,6 +155,8 @@ TEST(EstimatorEntry, KeysAreTheConfigFieldNames) {
                           "min_force_n",
                           "nis_gate",
                           "force_saturation_n",
+                          "nis_alarm_mean",
+                          "nis_alarm_samples",
                           "estimate_force_offset",
                           "initial_force_offset_sd",
                           "force_offset_process_sd"}) {

@@ -42,6 +42,7 @@ const std::vector<NumberField>& number_fields() {
       {"min_force_n", &EstimatorConfig::min_force_n},
       {"nis_gate", &EstimatorConfig::nis_gate},
       {"force_saturation_n", &EstimatorConfig::force_saturation_n},
+      {"nis_alarm_mean", &EstimatorConfig::nis_alarm_mean},
       {"huber_threshold", &EstimatorConfig::huber_threshold},
       {"contact_reopen_rel", &EstimatorConfig::contact_reopen_rel},
       {"initial_force_offset_sd", &EstimatorConfig::initial_force_offset_sd},
@@ -58,6 +59,7 @@ struct IntegerField {
 const std::vector<IntegerField>& integer_fields() {
   static const std::vector<IntegerField> fields = {
       {"change_detection_samples", &EstimatorConfig::change_detection_samples},
+      {"nis_alarm_samples", &EstimatorConfig::nis_alarm_samples},
   };
   return fields;
 }

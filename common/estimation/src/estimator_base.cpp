@@ -27,7 +27,8 @@ EstimatorBase::EstimatorBase(EstimatorConfig config, WarningSink warn)
     : config_(std::move(config)),
       warn_(std::move(warn)),
       robust_{config_.nis_gate, config_.huber_threshold},
-      detector_(config_.change_detection_samples) {}
+      detector_(config_.change_detection_samples),
+      nis_monitor_(config_.nis_alarm_mean, config_.nis_alarm_samples) {}
 
 void EstimatorBase::warn(const std::string& message) const {
   if (warn_) warn_(message);
@@ -85,6 +86,10 @@ Estimate EstimatorBase::update(const ContactMeasurement& m) {
     ++counters_.rejected;
   }
   if (result.downweighted) e.flags |= kDownweighted;
+  if (result.fused || result.gated) {
+    if (nis_monitor_.observe(e.nis)) ++counters_.nis_alarms;
+  }
+  if (nis_monitor_.on()) e.flags |= kNisHigh;
   if (result.reopened || onset) {
     e.flags |= kReopened;
     ++counters_.reopened;

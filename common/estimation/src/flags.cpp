@@ -17,6 +17,7 @@ std::string describe_flags(std::uint32_t flags) {
       {kReopened, "reopened"},
       {kDownweighted, "downweighted"},
       {kSaturated, "saturated"},
+      {kNisHigh, "nis_high"},
   };
   std::string text;
   std::uint32_t known = 0;
