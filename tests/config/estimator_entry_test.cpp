@@ -156,7 +156,8 @@ TEST(EstimatorEntry, KeysAreTheConfigFieldNames) {
                           "nis_gate",
                           "force_saturation_n",
                           "nis_alarm_mean",
-                          "nis_alarm_samples",
+                          "correlation_alarm",
+                          "innovation_monitor_samples",
                           "estimate_force_offset",
                           "initial_force_offset_sd",
                           "force_offset_process_sd"}) {

@@ -43,6 +43,7 @@ const std::vector<NumberField>& number_fields() {
       {"nis_gate", &EstimatorConfig::nis_gate},
       {"force_saturation_n", &EstimatorConfig::force_saturation_n},
       {"nis_alarm_mean", &EstimatorConfig::nis_alarm_mean},
+      {"correlation_alarm", &EstimatorConfig::correlation_alarm},
       {"huber_threshold", &EstimatorConfig::huber_threshold},
       {"contact_reopen_rel", &EstimatorConfig::contact_reopen_rel},
       {"initial_force_offset_sd", &EstimatorConfig::initial_force_offset_sd},
@@ -59,7 +60,7 @@ struct IntegerField {
 const std::vector<IntegerField>& integer_fields() {
   static const std::vector<IntegerField> fields = {
       {"change_detection_samples", &EstimatorConfig::change_detection_samples},
-      {"nis_alarm_samples", &EstimatorConfig::nis_alarm_samples},
+      {"innovation_monitor_samples", &EstimatorConfig::innovation_monitor_samples},
   };
   return fields;
 }

@@ -67,7 +67,8 @@ void validate_config(const EstimatorConfig& c) {
   finite("nis_gate", c.nis_gate);
   non_negative("force_saturation_n", c.force_saturation_n);
   finite("nis_alarm_mean", c.nis_alarm_mean);
-  if (c.nis_alarm_samples < 0) invalid("nis_alarm_samples", "must be >= 0");
+  finite("correlation_alarm", c.correlation_alarm);
+  if (c.innovation_monitor_samples < 0) invalid("innovation_monitor_samples", "must be >= 0");
   finite("huber_threshold", c.huber_threshold);
   non_negative("contact_reopen_rel", c.contact_reopen_rel);
   if (c.change_detection_samples < 0) invalid("change_detection_samples", "must be >= 0");

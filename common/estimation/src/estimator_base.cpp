@@ -28,7 +28,8 @@ EstimatorBase::EstimatorBase(EstimatorConfig config, WarningSink warn)
       warn_(std::move(warn)),
       robust_{config_.nis_gate, config_.huber_threshold},
       detector_(config_.change_detection_samples),
-      nis_monitor_(config_.nis_alarm_mean, config_.nis_alarm_samples) {}
+      nis_monitor_(config_.nis_alarm_mean, config_.innovation_monitor_samples),
+      whiteness_(config_.correlation_alarm, config_.innovation_monitor_samples) {}
 
 void EstimatorBase::warn(const std::string& message) const {
   if (warn_) warn_(message);
@@ -62,6 +63,7 @@ Estimate EstimatorBase::update(const ContactMeasurement& m) {
         m.penetration_m > 0.0 && m.force_n > 0.0)) {
     ++counters_.skipped;
     detector_.reset();  // a new contact starts afresh
+    whiteness_.restart();
     ++samples_out_of_contact_;
     Estimate e = current();
     e.predicted_force_n = predicted_force(m);
@@ -88,8 +90,12 @@ Estimate EstimatorBase::update(const ContactMeasurement& m) {
   if (result.downweighted) e.flags |= kDownweighted;
   if (result.fused || result.gated) {
     if (nis_monitor_.observe(e.nis)) ++counters_.nis_alarms;
+    if (whiteness_.observe(std::copysign(std::sqrt(e.nis), e.innovation_n))) {
+      ++counters_.correlation_alarms;
+    }
   }
   if (nis_monitor_.on()) e.flags |= kNisHigh;
+  if (whiteness_.on()) e.flags |= kCorrelated;
   if (result.reopened || onset) {
     e.flags |= kReopened;
     ++counters_.reopened;

@@ -18,6 +18,7 @@ std::string describe_flags(std::uint32_t flags) {
       {kDownweighted, "downweighted"},
       {kSaturated, "saturated"},
       {kNisHigh, "nis_high"},
+      {kCorrelated, "correlated"},
   };
   std::string text;
   std::uint32_t known = 0;

@@ -31,6 +31,7 @@ enum EstimateFlag : std::uint32_t {
   kDownweighted = 1u << 6,        // fused with a Huber weight (innovation beyond huber_threshold)
   kSaturated = 1u << 7,           // |F| at or beyond force_saturation_n: not fused, state untouched
   kNisHigh = 1u << 8,             // running mean NIS above nis_alarm_mean: the sd are too small
+  kCorrelated = 1u << 9,          // innovations not white (lag-1 r > correlation_alarm): ditto
 };
 
 // Names of the flags, for logs and CSV headers ("updated|covariance_repaired").
@@ -60,6 +61,7 @@ struct EstimatorCounters {
   std::uint64_t rejected = 0;  // gate, non-finite or saturated
   std::uint64_t saturated = 0;  // of which: force at or beyond force_saturation_n
   std::uint64_t nis_alarms = 0;  // times the NIS monitor raised its alarm (kNisHigh begins)
+  std::uint64_t correlation_alarms = 0;  // times the whiteness monitor did (kCorrelated begins)
   std::uint64_t repaired = 0;  // covariance repairs
   std::uint64_t reopened = 0;  // detected changes (covariance reopened)
 };
@@ -145,16 +147,20 @@ struct EstimatorConfig {
   // of the vibration looks like missing stiffness). Set it a little inside the true rail.
   // 0 = off (no force is treated as clipped).
   double force_saturation_n = 0.0;
-  // NIS monitor (nis_monitor.hpp): while the running mean of the NIS over ~nis_alarm_samples
-  // in-contact samples exceeds nis_alarm_mean, estimates carry kNisHigh: the innovations are
-  // larger than force_noise_sd and the parameter sd explain, so the reported sd are too small
-  // (force noise above force_noise_sd, or a model mismatch such as a force/motion skew). It
-  // only flags; what is fused does not change. 2 is far above the 0.6-1.1 of a right model
-  // (the mean of 512 chi-square(1) values has sd ~0.06). The first contact from the default
-  // initial state raises it for about a second. nis_alarm_mean <= 0 or nis_alarm_samples 0
-  // disables it.
+  // Innovation monitors: they only flag, what is fused does not change. Both average over
+  // ~innovation_monitor_samples in-contact samples (512 = 1 s at 512 Hz; 0 disables both).
+  // NIS monitor (nis_monitor.hpp): while the running mean NIS exceeds nis_alarm_mean, estimates
+  // carry kNisHigh: the innovations are larger than force_noise_sd and the parameter sd
+  // explain, so the reported sd are too small (force noise above force_noise_sd, e.g. a coarse
+  // converter step, or a model mismatch such as a force/motion skew or a clipped channel). 2 is
+  // far above the 0.6-1.1 of a right model (the mean of 512 chi-square(1) values has sd ~0.06).
+  // Whiteness monitor (whiteness_monitor.hpp): while the lag-1 correlation of the normalised
+  // innovations exceeds correlation_alarm, estimates carry kCorrelated: the force noise is
+  // coloured and the sd, which assume white noise, are too small. White innovations give
+  // |r| < ~0.1. <= 0 disables either.
   double nis_alarm_mean = 2.0;
-  int nis_alarm_samples = 512;  // 1 s at 512 Hz
+  double correlation_alarm = 0.5;
+  int innovation_monitor_samples = 512;
   // Innovations beyond huber_threshold sd are fused with a bounded weight (robust_update.hpp);
   // <= 0 disables the weighting.
   double huber_threshold = 3.0;

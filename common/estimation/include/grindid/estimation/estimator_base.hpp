@@ -1,6 +1,6 @@
 // What every estimator shares: input screening (non-finite, saturated, no contact), the
-// bookkeeping of flags and counters, the robust-update settings, the change detector, the NIS
-// monitor, and warnings about covariance repairs.
+// bookkeeping of flags and counters, the robust-update settings, the change detector, the
+// innovation monitors (NIS, whiteness), and warnings about covariance repairs.
 // Algorithms implement fuse() and the state accessors.
 #pragma once
 
@@ -11,6 +11,7 @@
 #include "grindid/estimation/estimator.hpp"
 #include "grindid/estimation/nis_monitor.hpp"
 #include "grindid/estimation/robust_update.hpp"
+#include "grindid/estimation/whiteness_monitor.hpp"
 
 namespace grindid::estimation {
 
@@ -75,6 +76,7 @@ class EstimatorBase : public Estimator {
   RobustUpdate robust_;
   ChangeDetector detector_;
   NisMonitor nis_monitor_;
+  WhitenessMonitor whiteness_;
   // Samples out of contact since the last in-contact one; a gap shorter than the change
   // detector's window (a force dip at the end of a ramp, a dropout) is not a new contact.
   std::uint64_t samples_out_of_contact_ = 0;
