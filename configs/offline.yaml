@@ -78,6 +78,13 @@ estimators:
     # estimate_force_offset: false   # true: F = h x^n + b x^n x-dot + f0 (0.5 N is ~3 % of h)
     # initial_force_offset_sd: 1.0   # N (f0 starts at 0)
     # force_offset_process_sd: 1.0e-4  # N per sample random walk: follows a slow drift
+    # The force channel's rail, N (F after scale and tare); a sample at or beyond it is
+    # flagged saturated, counted and never fused. Set it a little inside the true rail:
+    # force_saturation_n: 0.0        # 0 = off
+    # Innovation monitors (flag only, nothing fused changes), over ~1 s of contact:
+    # nis_alarm_mean: 2.0            # mean NIS above this: flag nis_high (sd too small)
+    # correlation_alarm: 0.5         # lag-1 innovation correlation above this: flag correlated
+    # innovation_monitor_samples: 512  # window of both; 0 disables them
 
   # UKF on [h, b, n]: n estimated too, clamped to [exponent_min, exponent_max].
   - id: ukf-n

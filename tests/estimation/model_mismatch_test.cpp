@@ -258,7 +258,7 @@ TEST_P(ModelMismatch, FinelyQuantisedForceMeetsTheBarUnflagged) {
 
 // (d) The force clipped at a rail that the vibration peaks reach: the rail at the 95th
 // percentile of the contact's forces. Read as forces, the clipped peaks are gated and flagged
-// nis_high at n = 1 (clipped by up to 0.9 N), but at n = 1.5 (by up to 0.13 N) ukf-n and
+// nis_high at n = 1 (clipped by up to 0.85 N), but at n = 1.5 (by up to ~0.1 N) ukf-n and
 // rls-log bend n to fit them, h 3-4 % low, and no monitor sees it. With force_saturation_n at
 // the rail no clipped sample is fused (each is flagged saturated and counted) and every
 // estimate meets the bar.
