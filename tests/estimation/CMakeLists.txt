@@ -3,6 +3,7 @@ add_executable(grindid_estimation_tests
   config_test.cpp
   convergence_test.cpp
   hunt_crossley_test.cpp
+  innovation_monitor_test.cpp
   model_mismatch_test.cpp
   rls_filter_test.cpp
   robustness_test.cpp
