@@ -21,7 +21,8 @@ gtest_discover_tests(grindid_estimation_allocation_tests PROPERTIES LABELS estim
 if(TARGET grindid_sim)
   add_executable(grindid_estimation_sim_tests simulator_bar_test.cpp exponent_bias_test.cpp
                                              settling_test.cpp information_limit_test.cpp
-                                             force_offset_test.cpp)
+                                             force_offset_test.cpp
+                                             innovation_monitor_sim_test.cpp)
   target_link_libraries(grindid_estimation_sim_tests PRIVATE grindid_estimation grindid_sim
                         GTest::gtest_main)
   gtest_discover_tests(grindid_estimation_sim_tests PROPERTIES LABELS estimation)
