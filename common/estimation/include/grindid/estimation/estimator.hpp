@@ -57,13 +57,14 @@ struct Estimate {
 
 struct EstimatorCounters {
   std::uint64_t updates = 0;
-  std::uint64_t skipped = 0;             // no contact
-  std::uint64_t rejected = 0;            // gate, non-finite or saturated
-  std::uint64_t saturated = 0;           // of which: force at or beyond force_saturation_n
+  std::uint64_t skipped = 0;   // no contact
+  std::uint64_t rejected = 0;  // gate, non-finite or saturated
+  std::uint64_t repaired = 0;  // covariance repairs
+  std::uint64_t reopened = 0;  // detected changes (covariance reopened)
+  // Appended, so that positional initialisation of the fields above keeps its meaning.
+  std::uint64_t saturated = 0;           // of rejected: force at or beyond force_saturation_n
   std::uint64_t nis_alarms = 0;          // times the NIS monitor raised its alarm (kNisHigh begins)
   std::uint64_t correlation_alarms = 0;  // times the whiteness monitor did (kCorrelated begins)
-  std::uint64_t repaired = 0;            // covariance repairs
-  std::uint64_t reopened = 0;            // detected changes (covariance reopened)
 };
 
 // Tuning shared by all algorithms; each uses the part that applies to it.
