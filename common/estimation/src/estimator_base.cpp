@@ -54,6 +54,7 @@ Estimate EstimatorBase::update(const ContactMeasurement& m) {
     // as it is, the tool is (most likely) still in contact.
     ++counters_.rejected;
     ++counters_.saturated;
+    whiteness_.restart();  // the next innovation does not follow the last one
     Estimate e = current();
     e.predicted_force_n = predicted_force(m);
     e.flags = kSaturated;

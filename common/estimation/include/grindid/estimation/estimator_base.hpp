@@ -19,8 +19,8 @@ class EstimatorBase : public Estimator {
  public:
   EstimatorBase(EstimatorConfig config, WarningSink warn);
 
-  // Screens the measurement, then calls fuse(). Non-finite input and samples outside contact
-  // leave the state untouched.
+  // Screens the measurement, then calls fuse(). Non-finite input, a force at the rail
+  // (force_saturation_n) and samples outside contact leave the state untouched.
   Estimate update(const ContactMeasurement& measurement) final;
 
   const EstimatorCounters& counters() const final { return counters_; }
