@@ -154,6 +154,10 @@ TEST(EstimatorEntry, KeysAreTheConfigFieldNames) {
                           "min_penetration_m",
                           "min_force_n",
                           "nis_gate",
+                          "force_saturation_n",
+                          "nis_alarm_mean",
+                          "correlation_alarm",
+                          "innovation_monitor_samples",
                           "estimate_force_offset",
                           "initial_force_offset_sd",
                           "force_offset_process_sd"}) {

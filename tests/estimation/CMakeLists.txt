@@ -4,10 +4,13 @@ add_executable(grindid_estimation_tests
   convergence_test.cpp
   damping_shift_test.cpp
   hunt_crossley_test.cpp
+  innovation_monitor_test.cpp
+  model_mismatch_test.cpp
   rls_filter_test.cpp
   robustness_test.cpp
   ukf_linear_kf_test.cpp)
-target_link_libraries(grindid_estimation_tests PRIVATE grindid_estimation GTest::gtest_main)
+target_link_libraries(grindid_estimation_tests PRIVATE grindid_estimation grindid_analysis
+                      GTest::gtest_main)
 gtest_discover_tests(grindid_estimation_tests PROPERTIES LABELS estimation)
 
 # Replaces the global allocation functions, so it is a program of its own.
@@ -20,7 +23,8 @@ gtest_discover_tests(grindid_estimation_allocation_tests PROPERTIES LABELS estim
 if(TARGET grindid_sim)
   add_executable(grindid_estimation_sim_tests simulator_bar_test.cpp exponent_bias_test.cpp
                                              settling_test.cpp information_limit_test.cpp
-                                             force_offset_test.cpp)
+                                             force_offset_test.cpp
+                                             innovation_monitor_sim_test.cpp)
   target_link_libraries(grindid_estimation_sim_tests PRIVATE grindid_estimation grindid_sim
                         grindid_analysis GTest::gtest_main)
   gtest_discover_tests(grindid_estimation_sim_tests PROPERTIES LABELS estimation)

@@ -65,6 +65,10 @@ void validate_shared_config(const EstimatorConfig& c, const Algorithm& algorithm
   non_negative("min_penetration_m", c.min_penetration_m);
   non_negative("min_force_n", c.min_force_n);
   finite("nis_gate", c.nis_gate);
+  non_negative("force_saturation_n", c.force_saturation_n);
+  finite("nis_alarm_mean", c.nis_alarm_mean);
+  finite("correlation_alarm", c.correlation_alarm);
+  if (c.innovation_monitor_samples < 0) invalid("innovation_monitor_samples", "must be >= 0");
   finite("huber_threshold", c.huber_threshold);
   non_negative("contact_reopen_rel", c.contact_reopen_rel);
   if (c.change_detection_samples < 0) invalid("change_detection_samples", "must be >= 0");

@@ -28,7 +28,9 @@ EstimatorBase::EstimatorBase(EstimatorConfig config, WarningSink warn)
       warn_(std::move(warn)),
       robust_{config_.nis_gate, config_.huber_threshold},
       detector_(config_.change_detection_samples),
-      damping_detector_(config_.change_detection_samples > 0) {}
+      damping_detector_(config_.change_detection_samples > 0),
+      nis_monitor_(config_.nis_alarm_mean, config_.innovation_monitor_samples),
+      whiteness_(config_.correlation_alarm, config_.innovation_monitor_samples) {}
 
 void EstimatorBase::warn(const std::string& message) const {
   if (warn_) warn_(message);
@@ -43,6 +45,9 @@ double EstimatorBase::predicted_force(const ContactMeasurement& m) const {
 
 Estimate EstimatorBase::update(const ContactMeasurement& m) {
   if (!all_finite(m)) return rejected_non_finite();
+  if (config_.force_saturation_n > 0.0 && std::abs(m.force_n) >= config_.force_saturation_n) {
+    return saturated(m);
+  }
   if (!(m.penetration_m > config_.min_penetration_m && m.force_n > config_.min_force_n &&
         m.penetration_m > 0.0 && m.force_n > 0.0)) {
     return skipped(m);
@@ -57,10 +62,23 @@ Estimate EstimatorBase::rejected_non_finite() {
   return e;
 }
 
+// A clipped force says only "at least the rail": never fused. Contact bookkeeping is left as it
+// is, the tool is (most likely) still in contact.
+Estimate EstimatorBase::saturated(const ContactMeasurement& m) {
+  ++counters_.rejected;
+  ++counters_.saturated;
+  whiteness_.restart();  // the next innovation does not follow the last one
+  Estimate e = current();
+  e.predicted_force_n = predicted_force(m);
+  e.flags = kSaturated;
+  return e;
+}
+
 Estimate EstimatorBase::skipped(const ContactMeasurement& m) {
   ++counters_.skipped;
   detector_.reset();  // a new contact starts afresh
   damping_detector_.restart();
+  whiteness_.restart();
   ++samples_out_of_contact_;
   Estimate e = current();
   e.predicted_force_n = predicted_force(m);
@@ -97,6 +115,14 @@ Estimate EstimatorBase::fused(const ContactMeasurement& m) {
     ++counters_.rejected;
   }
   if (result.downweighted) e.flags |= kDownweighted;
+  if (result.fused || result.gated) {
+    if (nis_monitor_.observe(e.nis)) ++counters_.nis_alarms;
+    if (whiteness_.observe(std::copysign(std::sqrt(e.nis), e.innovation_n))) {
+      ++counters_.correlation_alarms;
+    }
+  }
+  if (nis_monitor_.on()) e.flags |= kNisHigh;
+  if (whiteness_.on()) e.flags |= kCorrelated;
   if (result.reopened || onset || damping_shift) {
     e.flags |= kReopened;
     ++counters_.reopened;

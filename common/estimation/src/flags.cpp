@@ -16,6 +16,9 @@ std::string describe_flags(std::uint32_t flags) {
       {kCovarianceRepaired, "covariance_repaired"},
       {kReopened, "reopened"},
       {kDownweighted, "downweighted"},
+      {kSaturated, "saturated"},
+      {kNisHigh, "nis_high"},
+      {kCorrelated, "correlated"},
   };
   std::string text;
   std::uint32_t known = 0;

@@ -29,6 +29,9 @@ enum EstimateFlag : std::uint32_t {
   kCovarianceRepaired = 1u << 4,  // Cholesky failed or P lost symmetry/PD and was repaired
   kReopened = 1u << 5,            // change detected: covariance reopened by the shift, fused
   kDownweighted = 1u << 6,        // fused with a Huber weight (innovation beyond huber_threshold)
+  kSaturated = 1u << 7,           // |F| at or beyond force_saturation_n: not fused, state untouched
+  kNisHigh = 1u << 8,             // running mean NIS above nis_alarm_mean: the sd are too small
+  kCorrelated = 1u << 9,          // innovations not white (lag-1 r > correlation_alarm): ditto
 };
 
 // Names of the flags, for logs and CSV headers ("updated|covariance_repaired").
@@ -55,9 +58,13 @@ struct Estimate {
 struct EstimatorCounters {
   std::uint64_t updates = 0;
   std::uint64_t skipped = 0;   // no contact
-  std::uint64_t rejected = 0;  // gate or non-finite
+  std::uint64_t rejected = 0;  // gate, non-finite or saturated
   std::uint64_t repaired = 0;  // covariance repairs
   std::uint64_t reopened = 0;  // detected changes (covariance reopened)
+  // Appended, so that positional initialisation of the fields above keeps its meaning.
+  std::uint64_t saturated = 0;           // of rejected: force at or beyond force_saturation_n
+  std::uint64_t nis_alarms = 0;          // times the NIS monitor raised its alarm (kNisHigh begins)
+  std::uint64_t correlation_alarms = 0;  // times the whiteness monitor did (kCorrelated begins)
 };
 
 // Tuning shared by all algorithms; each uses the part that applies to it.
@@ -139,6 +146,26 @@ struct EstimatorConfig {
   double min_penetration_m = 1.0e-6;  // update only while x > x_min
   double min_force_n = 0.5;           // ... and F > F_min
   double nis_gate = 25.0;             // reject when NIS exceeds this; <= 0 disables
+  // The force channel's rail, N (as the estimator sees F: after scale and tare). A sample with
+  // |F| >= force_saturation_n is clipped, not measured: it is flagged kSaturated, counted and
+  // never fused. A clipped peak read as a force biases h low and distorts b (the clipped part
+  // of the vibration looks like missing stiffness). Set it a little inside the true rail.
+  // 0 = off (no force is treated as clipped).
+  double force_saturation_n = 0.0;
+  // Innovation monitors: they only flag, what is fused does not change. Both average over
+  // ~innovation_monitor_samples in-contact samples (512 = 1 s at 512 Hz; 0 disables both).
+  // NIS monitor (nis_monitor.hpp): while the running mean NIS exceeds nis_alarm_mean, estimates
+  // carry kNisHigh: the innovations are larger than force_noise_sd and the parameter sd
+  // explain, so the reported sd are too small (force noise above force_noise_sd, e.g. a coarse
+  // converter step, or a model mismatch such as a force/motion skew or a clipped channel). 2 is
+  // far above the 0.6-1.1 of a right model (the mean of 512 chi-square(1) values has sd ~0.06).
+  // Whiteness monitor (whiteness_monitor.hpp): while the lag-1 correlation of the normalised
+  // innovations exceeds correlation_alarm, estimates carry kCorrelated: the force noise is
+  // coloured and the sd, which assume white noise, are too small. White innovations give
+  // |r| < ~0.1. <= 0 disables either.
+  double nis_alarm_mean = 2.0;
+  double correlation_alarm = 0.5;
+  int innovation_monitor_samples = 512;
   // Innovations beyond huber_threshold sd are fused with a bounded weight (robust_update.hpp);
   // <= 0 disables the weighting.
   double huber_threshold = 3.0;

@@ -1,6 +1,6 @@
-// What every estimator shares: input screening (non-finite, no contact), the bookkeeping of
-// flags and counters, the robust-update settings and the change detector, and warnings about
-// covariance repairs.
+// What every estimator shares: input screening (non-finite, saturated, no contact), the
+// bookkeeping of flags and counters, the robust-update settings, the change detector, the
+// innovation monitors (NIS, whiteness), and warnings about covariance repairs.
 // Algorithms implement fuse() and the state accessors.
 #pragma once
 
@@ -10,7 +10,9 @@
 #include "grindid/estimation/change_detector.hpp"
 #include "grindid/estimation/damping_shift_detector.hpp"
 #include "grindid/estimation/estimator.hpp"
+#include "grindid/estimation/nis_monitor.hpp"
 #include "grindid/estimation/robust_update.hpp"
+#include "grindid/estimation/whiteness_monitor.hpp"
 
 namespace grindid::estimation {
 
@@ -18,8 +20,8 @@ class EstimatorBase : public Estimator {
  public:
   EstimatorBase(EstimatorConfig config, WarningSink warn);
 
-  // Screens the measurement, then calls fuse(). Non-finite input and samples outside contact
-  // leave the state untouched.
+  // Screens the measurement, then calls fuse(). Non-finite input, a force at the rail
+  // (force_saturation_n) and samples outside contact leave the state untouched.
   Estimate update(const ContactMeasurement& measurement) final;
 
   const EstimatorCounters& counters() const final { return counters_; }
@@ -73,6 +75,7 @@ class EstimatorBase : public Estimator {
  private:
   // The three outcomes of update(), each building its estimate in place (copy elision).
   Estimate rejected_non_finite();
+  Estimate saturated(const ContactMeasurement& measurement);
   Estimate skipped(const ContactMeasurement& measurement);
   Estimate fused(const ContactMeasurement& measurement);
 
@@ -82,6 +85,8 @@ class EstimatorBase : public Estimator {
   RobustUpdate robust_;
   ChangeDetector detector_;
   DampingShiftDetector damping_detector_;
+  NisMonitor nis_monitor_;
+  WhitenessMonitor whiteness_;
   // Samples out of contact since the last in-contact one; a gap shorter than the change
   // detector's window (a force dip at the end of a ramp, a dropout) is not a new contact.
   std::uint64_t samples_out_of_contact_ = 0;
