@@ -2,6 +2,8 @@
 
 #include <spdlog/spdlog.h>
 
+#include <thread>
+
 #include "grindid/app/stop_signal.hpp"
 #include "row_conversion.hpp"
 
@@ -28,7 +30,8 @@ LoggerApp::LoggerApp(const LoggerConfig& config, int domain_id)
     : config_(config),
       writer_(std::make_unique<store::RecordWriter>(
           config.db_path, store::RunStart{domain_id, "", describe(config)}, config.writer,
-          [this](const store::Duplicate& d) { on_duplicate(d); })),
+          [this](const store::Duplicate& d) { on_duplicate(d); },
+          [this](const store::StorageFault& f) { on_storage_fault(f); })),
       participant_(participant_options(config, domain_id)),
       progress_(config.progress_interval) {
   samples_ = std::make_unique<dds::TypedReader<dds::msg::ContactSampleV2_>>(
@@ -57,10 +60,11 @@ int LoggerApp::run(const app::StopSignal* signal) {
     waiter_.wait(std::chrono::milliseconds(100));
     take_all();
     writer_->flush_if_due();
-    progress_.maybe_log(writer_->counters(), lost());
+    progress_.maybe_log(writer_->counters(), lost(), writer_->pending_rows());
   }
   spdlog::info("stopping: draining the readers");
   drain();
+  commit_before_close();
   writer_->close();
   progress_.log_final(writer_->counters(), lost());
   if (lost() > 0) spdlog::warn("the middleware reported {} lost samples", lost());
@@ -109,6 +113,51 @@ void LoggerApp::on_duplicate(const store::Duplicate& duplicate) {
   if (duplicate.total <= kDuplicatesLoggedOneByOne || duplicate.total % kDuplicateLogEvery == 0) {
     spdlog::warn("duplicate ignored in {}: {} ({} so far)", duplicate.table, duplicate.key,
                  duplicate.total);
+  }
+}
+
+void LoggerApp::on_storage_fault(const store::StorageFault& fault) {
+  using Kind = store::StorageFault::Kind;
+  switch (fault.kind) {
+    case Kind::kWriteFailed:
+      storage_alarms_.log(spdlog::level::err, "store-failed",
+                          fmt::format("STORAGE FAULT: {}; {} rows kept in memory, retry in {} ms "
+                                      "({} failed writes, {} rows dropped so far)",
+                                      fault.error, fault.backlog_rows, fault.retry_in.count(),
+                                      fault.failed_writes, fault.dropped_total));
+      break;
+    case Kind::kRowDropped:
+      storage_alarms_.log(
+          spdlog::level::err, "store-dropped",
+          fault.error.empty()
+              ? fmt::format("STORAGE FAULT: backlog full ({} rows), {} row dropped; {} rows "
+                            "dropped so far",
+                            fault.backlog_rows, fault.table, fault.dropped_total)
+              : fmt::format("STORAGE FAULT: rows {}; {} rows dropped in all", fault.error,
+                            fault.dropped_total));
+      break;
+    case Kind::kRecovered:
+      // Always logged: it ends the alarm.
+      spdlog::warn(
+          "storage recovered after {:.1f} s: backlog committed ({} failed writes, {} rows "
+          "dropped in all)",
+          static_cast<double>(fault.outage.count()) / 1000.0, fault.failed_writes,
+          fault.dropped_total);
+      break;
+  }
+}
+
+void LoggerApp::commit_before_close() {
+  // A full disk may be freed while we stop: keep retrying (with the writer's back-off) a while
+  // before close() gives up on what is still retained.
+  using Clock = std::chrono::steady_clock;
+  if (!writer_->failing()) return;
+  const auto deadline = Clock::now() + config_.final_commit_timeout;
+  spdlog::warn("storage failing at stop: retrying the {} retained rows for up to {} ms",
+               writer_->pending_rows(), config_.final_commit_timeout.count());
+  while (writer_->failing() && Clock::now() < deadline) {
+    writer_->flush_if_due();
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
 }
 

@@ -22,6 +22,13 @@ LoggerConfig parse_logger_config(const config::YamlDocument& document) {
     config.writer.batch_rows = static_cast<std::size_t>(batch_rows);
     config.writer.batch_interval =
         config::optional_duration(logger, "batch_interval_ms", config.writer.batch_interval);
+    const auto max_backlog_rows = logger.optional_positive<long long>(
+        "max_backlog_rows", static_cast<long long>(config.writer.max_backlog_rows));
+    config.writer.max_backlog_rows = static_cast<std::size_t>(max_backlog_rows);
+    config.writer.retry_max =
+        config::optional_duration(logger, "retry_max_ms", config.writer.retry_max);
+    config.final_commit_timeout =
+        config::optional_duration(logger, "final_commit_timeout_ms", config.final_commit_timeout);
     config.progress_interval =
         config::optional_duration(logger, "progress_interval_s", config.progress_interval);
     config.drain_quiet = config::optional_duration(logger, "drain_quiet_ms", config.drain_quiet);
@@ -42,6 +49,7 @@ std::string describe(const LoggerConfig& config) {
   std::ostringstream text;
   text << config.origin << ": db=" << config.db_path << " batch_rows=" << config.writer.batch_rows
        << " batch_interval_ms=" << config.writer.batch_interval.count()
+       << " max_backlog_rows=" << config.writer.max_backlog_rows
        << " qos_file=" << (config.dds.qos_file.empty() ? "(default)" : config.dds.qos_file);
   return text.str();
 }

@@ -23,6 +23,9 @@ struct LoggerConfig {
   std::chrono::milliseconds drain_quiet{200};
   // ... but never longer than this (a source that is still streaming).
   std::chrono::milliseconds drain_timeout{1000};
+  // At stop with the store failing (disk full): keep retrying the retained rows this long before
+  // counting them as dropped.
+  std::chrono::milliseconds final_commit_timeout{5000};
   std::string origin = "(defaults)";  // the config file, recorded in the run row
 };
 

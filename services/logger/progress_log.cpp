@@ -2,21 +2,39 @@
 
 #include <spdlog/spdlog.h>
 
+#include <string>
+
 namespace grindid::logger {
 
 ProgressLog::ProgressLog(std::chrono::milliseconds interval) : interval_(interval) {}
 
-void ProgressLog::maybe_log(const store::WriterCounters& counters, std::uint64_t lost) {
+namespace {
+
+// Empty while the store is healthy and nothing was ever dropped.
+std::string storage_state(const store::WriterCounters& counters, std::size_t backlog_rows) {
+  if (counters.failed_writes == 0 && counters.rows_dropped() == 0) return "";
+  return fmt::format(
+      ", {} failed writes, {} rows retained, {} DROPPED ({} samples, {} estimates, "
+      "{} status, {} truth)",
+      counters.failed_writes, backlog_rows, counters.rows_dropped(), counters.samples_dropped,
+      counters.estimates_dropped, counters.status_dropped, counters.truth_dropped);
+}
+
+}  // namespace
+
+void ProgressLog::maybe_log(const store::WriterCounters& counters, std::uint64_t lost,
+                            std::size_t backlog_rows) {
   const auto now = Clock::now();
   if (now - last_ < interval_) return;
   const double seconds = std::chrono::duration<double>(now - last_).count();
   const auto rows = counters.rows_stored();
   spdlog::info(
       "stored {} rows ({} samples, {} estimates, {} status, {} truth), {:.0f} rows/s, "
-      "{} duplicates ignored{}",
+      "{} duplicates ignored{}{}",
       rows, counters.samples_stored, counters.estimates_stored, counters.status_stored,
       counters.truth_stored, static_cast<double>(rows - last_rows_) / seconds,
-      counters.duplicates(), lost ? fmt::format(", {} LOST by the middleware", lost) : "");
+      counters.duplicates(), lost ? fmt::format(", {} LOST by the middleware", lost) : "",
+      storage_state(counters, backlog_rows));
   last_ = now;
   last_rows_ = rows;
 }
@@ -30,6 +48,9 @@ void ProgressLog::log_final(const store::WriterCounters& counters, std::uint64_t
       counters.status_stored, counters.truth_stored, seconds, counters.duplicates(),
       counters.sample_duplicates, counters.estimate_duplicates, counters.truth_duplicates,
       counters.transactions, lost);
+  if (const auto storage = storage_state(counters, 0); !storage.empty()) {
+    spdlog::error("final: storage faults{}", storage);
+  }
 }
 
 }  // namespace grindid::logger

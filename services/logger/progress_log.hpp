@@ -13,8 +13,10 @@ class ProgressLog {
   explicit ProgressLog(std::chrono::milliseconds interval);
 
   // Logs when the interval has passed since the last line.
-  void maybe_log(const store::WriterCounters& counters, std::uint64_t lost);
-  // Logs the totals now (at exit).
+  // Says so when writes failed or rows were dropped (backlog_rows: rows retained now).
+  void maybe_log(const store::WriterCounters& counters, std::uint64_t lost,
+                 std::size_t backlog_rows);
+  // Logs the totals now (at exit), with the storage faults if there were any.
   void log_final(const store::WriterCounters& counters, std::uint64_t lost);
 
  private:

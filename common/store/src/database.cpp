@@ -8,6 +8,19 @@
 
 namespace grindid::store {
 
+bool StoreError::transient() const {
+  switch (sqlite_code_ & 0xff) {  // the primary code of an extended one
+    case SQLITE_FULL:
+    case SQLITE_IOERR:
+    case SQLITE_BUSY:
+    case SQLITE_LOCKED:
+    case SQLITE_NOMEM:
+      return true;
+    default:
+      return false;
+  }
+}
+
 void remove_database_files(const std::string& path) {
   for (const char* suffix : {"", "-wal", "-shm", "-journal"}) {
     std::error_code error;
@@ -24,7 +37,7 @@ Database::Database(const std::string& path, Mode mode) : path_(path) {
     const std::string message = db_ ? sqlite3_errmsg(db_) : sqlite3_errstr(rc);
     sqlite3_close(db_);
     db_ = nullptr;
-    throw StoreError(path + ": cannot open database: " + message);
+    throw StoreError(path + ": cannot open database: " + message, rc);
   }
   // A reader may meet the recorder mid-commit; wait rather than fail with SQLITE_BUSY.
   sqlite3_busy_timeout(db_, 5000);
@@ -51,12 +64,17 @@ void Database::exec(const std::string& sql) {
   if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &error) != SQLITE_OK) {
     const std::string message = error ? error : "unknown error";
     sqlite3_free(error);
-    throw StoreError(path_ + ": " + message + " (in: " + sql.substr(0, 60) + ")");
+    throw StoreError(path_ + ": " + message + " (in: " + sql.substr(0, 60) + ")",
+                     sqlite3_extended_errcode(db_));
   }
 }
 
 Statement Database::prepare(const std::string& sql) {
   return Statement(*this, sql);
+}
+
+bool Database::in_transaction() const {
+  return sqlite3_get_autocommit(db_) == 0;
 }
 
 int Database::changes() const {
@@ -68,7 +86,7 @@ std::int64_t Database::last_insert_rowid() const {
 }
 
 void Database::fail(const std::string& what) const {
-  throw StoreError(path_ + ": " + what + ": " + sqlite3_errmsg(db_));
+  throw StoreError(path_ + ": " + what + ": " + sqlite3_errmsg(db_), sqlite3_extended_errcode(db_));
 }
 
 Statement::Statement(const Database& db, const std::string& sql) : db_(&db) {

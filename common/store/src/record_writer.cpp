@@ -1,6 +1,9 @@
 #include "grindid/store/record_writer.hpp"
 
+#include <algorithm>
 #include <exception>
+#include <type_traits>
+#include <vector>
 
 #include "grindid/store/schema.hpp"
 #include "grindid/store/utc_clock.hpp"
@@ -51,17 +54,29 @@ std::int64_t open_run(Database& db, const RunStart& run) {
 
 }  // namespace
 
+// What one batch did, applied to the counters only once its transaction has committed (a rolled
+// back batch is written again later and must not be counted twice).
+struct RecordWriter::BatchTally {
+  WriterCounters counted;
+  std::vector<std::pair<const char*, std::string>> duplicates;  // table, key
+};
+
 RecordWriter::RecordWriter(const std::string& path, const RunStart& run, WriterOptions options,
-                           DuplicateSink on_duplicate)
+                           DuplicateSink on_duplicate, StorageFaultSink on_fault)
     : db_(open_with_schema(path)),
       options_(options),
       on_duplicate_(std::move(on_duplicate)),
+      on_fault_(std::move(on_fault)),
       insert_sample_(db_, kInsertSample),
       insert_estimate_(db_, kInsertEstimate),
       insert_status_(db_, kInsertStatus),
       insert_truth_(db_, kInsertTruth),
       run_id_(open_run(db_, run)) {
   if (options_.batch_rows == 0) options_.batch_rows = 1;
+  if (options_.max_backlog_rows < options_.batch_rows)
+    options_.max_backlog_rows = options_.batch_rows;
+  if (options_.retry_initial.count() <= 0) options_.retry_initial = std::chrono::milliseconds(1);
+  options_.retry_max = std::max(options_.retry_max, options_.retry_initial);
 }
 
 RecordWriter::~RecordWriter() {
@@ -73,7 +88,105 @@ RecordWriter::~RecordWriter() {
 }
 
 void RecordWriter::add(const SampleRow& row) {
-  before_insert();
+  enqueue(row, "samples", counters_.samples_dropped);
+}
+
+void RecordWriter::add(const EstimateRow& row) {
+  enqueue(row, "estimates", counters_.estimates_dropped);
+}
+
+void RecordWriter::add(const StatusRow& row) {
+  StatusRow stamped = row;
+  // Stamped on arrival, not when a retry finally commits it.
+  if (stamped.received_utc.empty()) stamped.received_utc = utc_now_iso8601();
+  enqueue(std::move(stamped), "status", counters_.status_dropped);
+}
+
+void RecordWriter::add(const TruthRow& row) {
+  enqueue(row, "truth", counters_.truth_dropped);
+}
+
+void RecordWriter::enqueue(Row row, const char* table, std::uint64_t& dropped) {
+  if (closed_) throw StoreError(db_.path() + ": write after the run was closed");
+  if (pending_.size() >= options_.max_backlog_rows) {
+    ++dropped;
+    StorageFault fault;
+    fault.kind = StorageFault::Kind::kRowDropped;
+    fault.table = table;
+    report(fault);
+  } else {
+    if (pending_.empty()) batch_started_ = std::chrono::steady_clock::now();
+    pending_.push_back(std::move(row));
+  }
+  flush_if_due();
+}
+
+bool RecordWriter::flush_if_due() {
+  if (pending_.empty()) return false;
+  const auto now = std::chrono::steady_clock::now();
+  if (failing_) {
+    if (now < next_retry_) return false;
+  } else {
+    const bool full = pending_.size() >= options_.batch_rows;
+    const bool old = now - batch_started_ >= options_.batch_interval;
+    if (!full && !old) return false;
+  }
+  return write_pending();
+}
+
+bool RecordWriter::flush() {
+  if (pending_.empty()) return true;
+  return write_pending();
+}
+
+bool RecordWriter::write_pending() {
+  // One transaction per batch_rows rows, so a backlog is committed in pieces a nearly full disk
+  // can still take, and each piece leaves memory as soon as it is on disk.
+  try {
+    while (!pending_.empty()) write_batch(std::min(pending_.size(), options_.batch_rows));
+  } catch (const StoreError& error) {
+    abandon_transaction();
+    if (!error.transient()) throw;
+    on_write_failed(error);
+    return false;
+  }
+  if (failing_) {
+    failing_ = false;
+    StorageFault fault;
+    fault.kind = StorageFault::Kind::kRecovered;
+    fault.outage = std::chrono::duration_cast<std::chrono::milliseconds>(
+        std::chrono::steady_clock::now() - failing_since_);
+    report(fault);
+  }
+  return true;
+}
+
+void RecordWriter::write_batch(std::size_t rows) {
+  BatchTally tally;
+  db_.exec("BEGIN");
+  for (std::size_t i = 0; i < rows; ++i) {
+    std::visit([&](const auto& row) { insert(row, tally); }, pending_[i]);
+  }
+  db_.exec("COMMIT");
+  pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(rows));
+  if (!pending_.empty()) batch_started_ = std::chrono::steady_clock::now();
+  ++counters_.transactions;
+  const auto& c = tally.counted;
+  counters_.samples_stored += c.samples_stored;
+  counters_.estimates_stored += c.estimates_stored;
+  counters_.status_stored += c.status_stored;
+  counters_.truth_stored += c.truth_stored;
+  counters_.sample_duplicates += c.sample_duplicates;
+  counters_.estimate_duplicates += c.estimate_duplicates;
+  counters_.truth_duplicates += c.truth_duplicates;
+  if (on_duplicate_) {
+    // Totals as they were when each duplicate was met, in order.
+    std::uint64_t total = counters_.duplicates() - tally.duplicates.size();
+    for (const auto& [table, key] : tally.duplicates) on_duplicate_(Duplicate{table, key, ++total});
+  }
+}
+
+bool RecordWriter::insert(const SampleRow& row, BatchTally& tally) {
   auto& s = insert_sample_;
   s.bind(1, run_id_).bind(2, row.source_id).bind(3, as_int(row.seq)).bind(4, row.stamp_s);
   s.bind(5, row.penetration_m).bind(6, row.velocity_mps).bind(7, row.force_n);
@@ -81,13 +194,17 @@ void RecordWriter::add(const SampleRow& row) {
   s.bind(10, row.utc_s);
   s.step();
   s.reset();
-  after_insert(db_.changes() > 0, "samples",
-               "source_id=" + row.source_id + " seq=" + std::to_string(row.seq),
-               counters_.samples_stored, counters_.sample_duplicates);
+  if (db_.changes() > 0) {
+    ++tally.counted.samples_stored;
+    return true;
+  }
+  ++tally.counted.sample_duplicates;
+  tally.duplicates.emplace_back("samples",
+                                "source_id=" + row.source_id + " seq=" + std::to_string(row.seq));
+  return false;
 }
 
-void RecordWriter::add(const EstimateRow& row) {
-  before_insert();
+bool RecordWriter::insert(const EstimateRow& row, BatchTally& tally) {
   auto& s = insert_estimate_;
   s.bind(1, run_id_).bind(2, row.estimator_id).bind(3, row.algorithm).bind(4, row.source_id);
   s.bind(5, as_int(row.seq)).bind(6, row.stamp_s).bind(7, row.stiffness).bind(8, row.damping);
@@ -96,94 +213,133 @@ void RecordWriter::add(const EstimateRow& row) {
   s.bind(15, row.nis).bind(16, std::int64_t{row.flags}).bind(17, std::int64_t{row.update_ns});
   s.step();
   s.reset();
-  after_insert(db_.changes() > 0, "estimates",
-               "estimator_id=" + row.estimator_id + " source_id=" + row.source_id +
-                   " seq=" + std::to_string(row.seq),
-               counters_.estimates_stored, counters_.estimate_duplicates);
+  if (db_.changes() > 0) {
+    ++tally.counted.estimates_stored;
+    return true;
+  }
+  ++tally.counted.estimate_duplicates;
+  tally.duplicates.emplace_back("estimates", "estimator_id=" + row.estimator_id + " source_id=" +
+                                                 row.source_id + " seq=" + std::to_string(row.seq));
+  return false;
 }
 
-void RecordWriter::add(const StatusRow& row) {
-  before_insert();
+bool RecordWriter::insert(const StatusRow& row, BatchTally& tally) {
   auto& s = insert_status_;
-  s.bind(1, run_id_).bind(2, row.received_utc.empty() ? utc_now_iso8601() : row.received_utc);
+  s.bind(1, run_id_).bind(2, row.received_utc);
   s.bind(3, row.estimator_id).bind(4, row.algorithm).bind(5, as_int(row.updates));
   s.bind(6, as_int(row.skipped)).bind(7, as_int(row.rejected)).bind(8, as_int(row.repaired));
   s.bind(9, as_int(row.samples_received)).bind(10, row.config_summary);
   s.bind(11, std::int64_t{row.finished ? 1 : 0});
   s.step();
   s.reset();
-  ++counters_.status_stored;
-  ++pending_;
-  flush_if_due();
+  ++tally.counted.status_stored;
+  return true;
 }
 
-void RecordWriter::add(const TruthRow& row) {
-  before_insert();
+bool RecordWriter::insert(const TruthRow& row, BatchTally& tally) {
   auto& s = insert_truth_;
   s.bind(1, run_id_).bind(2, row.source_id).bind(3, as_int(row.seq_begin)).bind(4, row.stamp_s);
   s.bind(5, row.power_setpoint_w).bind(6, row.stiffness).bind(7, row.damping);
   s.bind(8, row.exponent);
   s.step();
   s.reset();
-  after_insert(db_.changes() > 0, "truth",
-               "source_id=" + row.source_id + " seq_begin=" + std::to_string(row.seq_begin),
-               counters_.truth_stored, counters_.truth_duplicates);
+  if (db_.changes() > 0) {
+    ++tally.counted.truth_stored;
+    return true;
+  }
+  ++tally.counted.truth_duplicates;
+  tally.duplicates.emplace_back(
+      "truth", "source_id=" + row.source_id + " seq_begin=" + std::to_string(row.seq_begin));
+  return false;
 }
 
-void RecordWriter::before_insert() {
-  if (closed_) throw StoreError(db_.path() + ": write after the run was closed");
-  if (!in_transaction_) {
-    db_.exec("BEGIN");
-    in_transaction_ = true;
-    batch_started_ = std::chrono::steady_clock::now();
+void RecordWriter::abandon_transaction() {
+  // A statement that failed mid-step keeps its error until reset.
+  insert_sample_.reset();
+  insert_estimate_.reset();
+  insert_status_.reset();
+  insert_truth_.reset();
+  // SQLite rolls some failed transactions back by itself (a full disk may); roll back the rest.
+  if (db_.in_transaction()) {
+    try {
+      db_.exec("ROLLBACK");
+    } catch (const StoreError&) {
+      // Nothing more to undo: the next BEGIN starts afresh either way.
+    }
   }
 }
 
-void RecordWriter::after_insert(bool inserted, const char* table, const std::string& key,
-                                std::uint64_t& stored, std::uint64_t& duplicates) {
-  ++pending_;
-  if (inserted) {
-    ++stored;
+void RecordWriter::on_write_failed(const StoreError& error) {
+  const auto now = std::chrono::steady_clock::now();
+  if (!failing_) {
+    failing_ = true;
+    failing_since_ = now;
+    retry_delay_ = options_.retry_initial;
   } else {
-    ++duplicates;
-    if (on_duplicate_) on_duplicate_(Duplicate{table, key, counters_.duplicates()});
+    retry_delay_ = std::min(retry_delay_ * 2, options_.retry_max);
   }
-  flush_if_due();
+  next_retry_ = now + retry_delay_;
+  ++counters_.failed_writes;
+  StorageFault fault;
+  fault.kind = StorageFault::Kind::kWriteFailed;
+  fault.error = error.what();
+  fault.retry_in = retry_delay_;
+  report(fault);
 }
 
-bool RecordWriter::flush_if_due() {
-  if (!in_transaction_) return false;
-  const bool full = pending_ >= options_.batch_rows;
-  const bool old = std::chrono::steady_clock::now() - batch_started_ >= options_.batch_interval;
-  if (!full && !old) return false;
-  commit();
-  return true;
-}
-
-void RecordWriter::flush() {
-  if (in_transaction_) commit();
-}
-
-void RecordWriter::commit() {
-  db_.exec("COMMIT");
-  in_transaction_ = false;
-  pending_ = 0;
-  ++counters_.transactions;
+void RecordWriter::report(StorageFault fault) const {
+  if (!on_fault_) return;
+  fault.backlog_rows = pending_.size();
+  fault.failed_writes = counters_.failed_writes;
+  fault.dropped_total = counters_.rows_dropped();
+  on_fault_(fault);
 }
 
 void RecordWriter::close() {
   if (closed_) return;
-  flush();
-  auto update = db_.prepare(
-      "UPDATE runs SET ended_utc = ?1, samples_stored = ?2, estimates_stored = ?3, "
-      "duplicates_ignored = ?4 WHERE run_id = ?5");
-  update.bind(1, utc_now_iso8601()).bind(2, as_int(counters_.samples_stored));
-  update.bind(3, as_int(counters_.estimates_stored)).bind(4, as_int(counters_.duplicates()));
-  update.bind(5, run_id_);
-  update.step();
   closed_ = true;
-  // Fold the WAL back into the main file so a closed database is a single self-contained file.
-  db_.exec("PRAGMA wal_checkpoint(TRUNCATE)");
+  if (!flush()) {
+    // The disk is still full: what is left is lost, but counted and said so.
+    for (const auto& row : pending_) {
+      std::visit(
+          [&](const auto& r) {
+            using T = std::decay_t<decltype(r)>;
+            if constexpr (std::is_same_v<T, SampleRow>) {
+              ++counters_.samples_dropped;
+            } else if constexpr (std::is_same_v<T, EstimateRow>) {
+              ++counters_.estimates_dropped;
+            } else if constexpr (std::is_same_v<T, StatusRow>) {
+              ++counters_.status_dropped;
+            } else {
+              ++counters_.truth_dropped;
+            }
+          },
+          row);
+    }
+    pending_.clear();
+    StorageFault fault;
+    fault.kind = StorageFault::Kind::kRowDropped;
+    fault.error = "uncommitted at close";
+    report(fault);
+  }
+  try {
+    auto update = db_.prepare(
+        "UPDATE runs SET ended_utc = ?1, samples_stored = ?2, estimates_stored = ?3, "
+        "duplicates_ignored = ?4 WHERE run_id = ?5");
+    update.bind(1, utc_now_iso8601()).bind(2, as_int(counters_.samples_stored));
+    update.bind(3, as_int(counters_.estimates_stored)).bind(4, as_int(counters_.duplicates()));
+    update.bind(5, run_id_);
+    update.step();
+    // Fold the WAL back into the main file so a closed database is a single self-contained file.
+    db_.exec("PRAGMA wal_checkpoint(TRUNCATE)");
+  } catch (const StoreError& error) {
+    if (!error.transient()) throw;
+    // The run stays open in the file, as after a killed recorder; the rows committed are sound.
+    StorageFault fault;
+    fault.kind = StorageFault::Kind::kWriteFailed;
+    fault.error = std::string("cannot close the run row: ") + error.what();
+    report(fault);
+  }
 }
 
 }  // namespace grindid::store

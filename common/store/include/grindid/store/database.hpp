@@ -13,7 +13,18 @@ namespace grindid::store {
 // Every SQLite failure, with the database path and SQLite's own message.
 class StoreError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit StoreError(const std::string& what, int sqlite_code = 0)
+      : std::runtime_error(what), sqlite_code_(sqlite_code) {}
+
+  // SQLite's extended result code (e.g. SQLITE_FULL, SQLITE_IOERR_WRITE); 0 when the error
+  // did not come from SQLite.
+  int sqlite_code() const { return sqlite_code_; }
+  // A full disk, an I/O error, a locked or busy file, no memory: the same write may succeed
+  // later, so a recorder keeps its rows and retries instead of giving up.
+  bool transient() const;
+
+ private:
+  int sqlite_code_ = 0;
 };
 
 class Statement;
@@ -38,6 +49,8 @@ class Database {
 
   void exec(const std::string& sql);
   Statement prepare(const std::string& sql);
+  // Whether a transaction is open (SQLite may have rolled one back by itself after an error).
+  bool in_transaction() const;
   // Rows changed by the last INSERT/UPDATE; 0 after an ignored INSERT OR IGNORE.
   int changes() const;
   std::int64_t last_insert_rowid() const;
