@@ -1,6 +1,7 @@
 #include "db_summary.hpp"
 
 #include <sstream>
+#include <unordered_map>
 
 #include "grindid/analysis/settled.hpp"
 #include "grindid/store/queries.hpp"
@@ -25,6 +26,32 @@ analysis::SeriesPoint to_point(const store::EstimateWithSample& row) {
   e.nis = row.estimate.nis;
   e.flags = row.estimate.flags;
   return point;
+}
+
+// One point per recorded sample (so the segments and their settled windows are the samples'),
+// carrying the estimator's answer where it gave one: an estimator that stopped early leaves its
+// segment incomplete instead of shortening it. Without recorded samples, the estimates alone.
+std::vector<analysis::SeriesPoint> series_over_samples(
+    const std::vector<store::SampleRow>& samples,
+    const std::vector<store::EstimateWithSample>& estimates) {
+  std::vector<analysis::SeriesPoint> series;
+  if (samples.empty()) {
+    for (const auto& row : estimates) series.push_back(to_point(row));
+    return series;
+  }
+  std::unordered_map<std::uint64_t, const store::EstimateWithSample*> by_seq;
+  for (const auto& row : estimates) by_seq.emplace(row.estimate.seq, &row);
+  for (const auto& sample : samples) {
+    const auto it = by_seq.find(sample.seq);
+    analysis::SeriesPoint point;
+    if (it != by_seq.end()) point = to_point(*it->second);
+    point.time_s = sample.stamp_s;
+    point.power_w = sample.power_setpoint_w;
+    point.in_contact = sample.in_contact;
+    point.has_estimate = it != by_seq.end();
+    series.push_back(point);
+  }
+  return series;
 }
 
 // The truth of a segment is the last truth row published before the segment ended
@@ -56,14 +83,12 @@ std::vector<SourceSummary> summarize(store::Database& db, const SummaryOptions& 
     summary.samples = store::count_samples(db, source_filter);
     summary.in_contact_samples = store::count_in_contact_samples(db, source_filter);
     summary.table.settled_fraction = options.settled_fraction;
+    const auto samples = store::read_samples(db, source_filter);
     for (const auto& estimator : store::list_estimators(db, source_filter)) {
       summary.estimators.emplace_back(estimator.estimator_id + " (" + estimator.algorithm + ")",
                                       estimator.estimates);
-      std::vector<analysis::SeriesPoint> series;
-      for (const auto& row :
-           store::read_estimate_series(db, estimator.estimator_id, source, options.run_id)) {
-        series.push_back(to_point(row));
-      }
+      const auto series = series_over_samples(
+          samples, store::read_estimate_series(db, estimator.estimator_id, source, options.run_id));
       summary.table.estimators.push_back(
           {estimator.estimator_id, analysis::settled_by_segment(series, options.settled_fraction)});
     }
@@ -93,6 +118,17 @@ std::string format_summary(const std::vector<SourceSummary>& summaries) {
     text << "\n";
   }
   return text.str();
+}
+
+std::vector<std::string> segments_without_settled_value(
+    const std::vector<SourceSummary>& summaries) {
+  std::vector<std::string> out;
+  for (const auto& summary : summaries) {
+    for (auto& line : analysis::segments_without_settled_value(summary.table)) {
+      out.push_back("source " + summary.source_id + ", " + line);
+    }
+  }
+  return out;
 }
 
 }  // namespace grindid::summary

@@ -30,4 +30,8 @@ std::vector<SourceSummary> summarize(store::Database& db, const SummaryOptions& 
 // The printed form: a header per source, then the table.
 std::string format_summary(const std::vector<SourceSummary>& summaries);
 
+// "source S, estimator segment N: incomplete (...)" for every segment without a settled value.
+std::vector<std::string> segments_without_settled_value(
+    const std::vector<SourceSummary>& summaries);
+
 }  // namespace grindid::summary

@@ -10,6 +10,9 @@
 #include "grindid/app/main_guard.hpp"
 #include "summary_config.hpp"
 
+// Distinct from 1 (an error): the database was read, but a settled value is missing.
+constexpr int kExitIncomplete = 3;
+
 int main(int argc, char** argv) {
   CLI::App cli{
       "Prints, per source and contact segment (power level), every estimator's settled "
@@ -27,6 +30,10 @@ int main(int argc, char** argv) {
   cli.add_option("--settled-fraction", settled_fraction,
                  "tail of each contact segment that is averaged (default 0.2)")
       ->check(CLI::Range(0.0, 1.0));
+  bool allow_incomplete = false;
+  cli.add_flag("--allow-incomplete", allow_incomplete,
+               "exit 0 even when a segment has no settled value (an estimator that did not "
+               "answer the end of a segment, or never updated in it); by default that exits 3");
   CLI11_PARSE(cli, argc, argv);
 
   return grindid::app::guarded_main("grindid-summary", [&] {
@@ -38,6 +45,11 @@ int main(int argc, char** argv) {
     grindid::store::Database db(db_path, grindid::store::Database::Mode::kReadOnly);
     const auto summaries = grindid::summary::summarize(db, options);
     std::cout << grindid::summary::format_summary(summaries) << std::flush;
-    return 0;
+    const auto missing = grindid::summary::segments_without_settled_value(summaries);
+    for (const auto& line : missing) spdlog::warn("no settled value: {}", line);
+    if (missing.empty() || allow_incomplete) return 0;
+    spdlog::error("{} segment(s) without a settled value (--allow-incomplete accepts that)",
+                  missing.size());
+    return kExitIncomplete;
   });
 }

@@ -51,6 +51,29 @@ TEST(SettledTable, WithoutTruthThereIsNoTruthColumn) {
   EXPECT_NE(text.find("310.20 ± 0.50"), std::string::npos) << text;
 }
 
+TEST(SettledTable, ASegmentWithoutSettledValueSaysWhyInsteadOfANumber) {
+  SettledTable table;
+  auto partial = summary(0, 500, 16400, 222.2, 1.0);
+  partial.status = SettledStatus::kIncomplete;
+  partial.settled_samples = 20;
+  partial.settled_estimates = 7;
+  partial.updates = 40;
+  auto idle = summary(1, 1500, 17900, 250.0, 1.0);
+  idle.status = SettledStatus::kNoUpdates;
+  table.estimators.push_back({"ukf", {partial, idle, summary(2, 2000, 18300, 310.2, 1.0)}});
+  const std::string text = format_settled_table(table);
+  EXPECT_EQ(text.find("222.20"), std::string::npos) << text;
+  EXPECT_EQ(text.find("250.00"), std::string::npos) << text;
+  EXPECT_NE(text.find("incomplete"), std::string::npos) << text;
+  EXPECT_NE(text.find("no updates"), std::string::npos) << text;
+  EXPECT_NE(text.find("310.20 ± 0.50"), std::string::npos) << text;
+  const auto missing = segments_without_settled_value(table);
+  ASSERT_EQ(missing.size(), 2u);
+  EXPECT_EQ(missing[0],
+            "ukf segment 0: incomplete (7 of 20 settled-window samples answered, 40 updates)");
+  EXPECT_NE(missing[1].find("ukf segment 1: no updates"), std::string::npos);
+}
+
 TEST(SettledTable, NoSegments) {
   SettledTable table;
   table.estimators.push_back({"rls", {}});

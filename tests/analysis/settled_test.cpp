@@ -16,6 +16,7 @@ SeriesPoint point(double t, bool contact, double h, double b = 0.0, double n = 1
   p.estimate.stiffness = h;
   p.estimate.damping = b;
   p.estimate.exponent = n;
+  p.estimate.flags = estimation::kUpdated;
   return p;
 }
 
@@ -100,6 +101,59 @@ TEST(Settled, StreamingTrackerMatchesBatch) {
     EXPECT_DOUBLE_EQ(tracker.segments()[i].stiffness_mean, batch[i].stiffness_mean);
     EXPECT_EQ(tracker.segments()[i].samples, 50u);
   }
+}
+
+TEST(SettledStatus, TheRule) {
+  EXPECT_EQ(settled_status(20, 20, 100), SettledStatus::kComplete);
+  EXPECT_EQ(settled_status(20, 19, 100), SettledStatus::kIncomplete);
+  EXPECT_EQ(settled_status(20, 0, 100), SettledStatus::kIncomplete);
+  EXPECT_EQ(settled_status(20, 20, 0), SettledStatus::kNoUpdates);
+  EXPECT_STREQ(to_string(SettledStatus::kIncomplete), "incomplete");
+}
+
+TEST(Settled, AnEstimatorThatAnsweredHalfTheSegmentHasNoSettledValue) {
+  std::vector<SeriesPoint> series;
+  for (int i = 0; i < 100; ++i) {
+    SeriesPoint p = point(i, true, 1000.0 + i);
+    p.has_estimate = i < 50;  // stopped answering half-way through the segment
+    series.push_back(p);
+  }
+  const auto segments = settled_by_segment(series, 0.2);
+  ASSERT_EQ(segments.size(), 1u);
+  EXPECT_EQ(segments[0].samples, 100u);  // the segment is the samples', not the estimator's
+  EXPECT_EQ(segments[0].settled_samples, 20u);
+  EXPECT_EQ(segments[0].settled_estimates, 0u);
+  EXPECT_EQ(segments[0].status, SettledStatus::kIncomplete);
+  EXPECT_FALSE(segments[0].complete());
+  EXPECT_TRUE(std::isnan(segments[0].stiffness_mean));
+  EXPECT_TRUE(std::isnan(segments[0].damping_mean));
+
+  // One estimate missing at the very end is enough.
+  for (auto& p : series) p.has_estimate = true;
+  series.back().has_estimate = false;
+  EXPECT_EQ(settled_by_segment(series, 0.2)[0].status, SettledStatus::kIncomplete);
+  series.back().has_estimate = true;
+  const auto whole = settled_by_segment(series, 0.2);
+  EXPECT_EQ(whole[0].status, SettledStatus::kComplete);
+  EXPECT_DOUBLE_EQ(whole[0].stiffness_mean, 1089.5);  // 1080..1099
+}
+
+TEST(Settled, ASegmentWithoutUpdatesHasNoSettledValue) {
+  std::vector<SeriesPoint> series;
+  for (int i = 0; i < 30; ++i) {
+    SeriesPoint p = point(i, true, 500.0);
+    p.estimate.flags = estimation::kRejectedGate;  // answered, but never fused a measurement
+    series.push_back(p);
+  }
+  auto segments = settled_by_segment(series, 0.2);
+  ASSERT_EQ(segments.size(), 1u);
+  EXPECT_EQ(segments[0].updates, 0u);
+  EXPECT_EQ(segments[0].status, SettledStatus::kNoUpdates);
+  EXPECT_TRUE(std::isnan(segments[0].stiffness_mean));
+  series[3].estimate.flags = estimation::kUpdated;
+  segments = settled_by_segment(series, 0.2);
+  EXPECT_EQ(segments[0].status, SettledStatus::kComplete);
+  EXPECT_DOUBLE_EQ(segments[0].stiffness_mean, 500.0);
 }
 
 }  // namespace

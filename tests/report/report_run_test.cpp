@@ -175,6 +175,7 @@ TEST_F(ReportRun, SettledValuesAgreeWithTheAnalysisLibrary) {
       p.estimate.stiffness = row.estimate.stiffness;
       p.estimate.damping = row.estimate.damping;
       p.estimate.exponent = row.estimate.exponent;
+      p.estimate.flags = row.estimate.flags;
       series.push_back(p);
     }
     const auto expected = analysis::settled_by_segment(series, 0.2);

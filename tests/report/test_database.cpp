@@ -266,4 +266,18 @@ void fill_synthetic_run(TestDatabase& db, std::int64_t run_id, const SyntheticRu
   db.exec("COMMIT");
 }
 
+void fill_run_with_unsettled_segments(TestDatabase& db, std::int64_t run_id) {
+  fill_synthetic_run(db, run_id, {});
+  const std::string run = std::to_string(run_id);
+  const auto level = [&](const char* power) {
+    return "(SELECT seq FROM samples WHERE run_id = " + run +
+           " AND in_contact = 1 AND power_setpoint_w = " + power + ")";
+  };
+  db.exec("DELETE FROM estimates WHERE run_id = " + run +
+          " AND estimator_id = 'rls-b' AND seq IN " + level("1500") +
+          " AND seq > (SELECT (MIN(seq) + MAX(seq)) / 2 FROM " + level("1500") + ")");
+  db.exec("UPDATE estimates SET flags = 4 WHERE run_id = " + run +
+          " AND estimator_id = 'ukf-a' AND seq IN " + level("3000"));
+}
+
 }  // namespace grindid::report::testing

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace grindid::analysis {
@@ -55,7 +56,9 @@ void SettledTracker::add(const SeriesPoint& point) {
     values_.clear();
   }
   current_.t_end = point.time_s;
-  values_.push_back({point.estimate.stiffness, point.estimate.damping, point.estimate.exponent});
+  values_.push_back({point.estimate.stiffness, point.estimate.damping, point.estimate.exponent,
+                     point.has_estimate});
+  if (point.has_estimate && (point.estimate.flags & estimation::kUpdated) != 0) ++current_.updates;
 }
 
 void SettledTracker::finish() {
@@ -68,9 +71,22 @@ void SettledTracker::close_segment() {
   const std::size_t begin = n - settled_window(n, fraction_);
   current_.samples = n;
   current_.settled_samples = n - begin;
-  const auto h = mean_sd([&](std::size_t i) { return values_[i].stiffness; }, begin, n);
-  const auto b = mean_sd([&](std::size_t i) { return values_[i].damping; }, begin, n);
-  const auto e = mean_sd([&](std::size_t i) { return values_[i].exponent; }, begin, n);
+  // The window's answered points, in order (all of them when the segment is complete).
+  std::vector<Values> answered;
+  for (std::size_t i = begin; i < n; ++i) {
+    if (values_[i].has_estimate) answered.push_back(values_[i]);
+  }
+  current_.settled_estimates = answered.size();
+  current_.status =
+      settled_status(current_.settled_samples, current_.settled_estimates, current_.updates);
+  constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+  MeanSd h{kNone, kNone}, b{kNone, kNone}, e{kNone, kNone};
+  if (current_.complete()) {
+    const std::size_t m = answered.size();
+    h = mean_sd([&](std::size_t i) { return answered[i].stiffness; }, 0, m);
+    b = mean_sd([&](std::size_t i) { return answered[i].damping; }, 0, m);
+    e = mean_sd([&](std::size_t i) { return answered[i].exponent; }, 0, m);
+  }
   current_.stiffness_mean = h.mean;
   current_.stiffness_sd = h.sd;
   current_.damping_mean = b.mean;

@@ -36,6 +36,8 @@ std::string pad_left(const std::string& text, std::size_t width) {
 }
 
 std::string cell(const Quantity& q, const SegmentSummary& s, const SegmentTruth* truth) {
+  // Said in the cell, where the value would be: a partial value must not pass for a result.
+  if (!s.complete()) return to_string(s.status);
   std::string text = printf_string(q.format, q.mean(s)) + " ± " + printf_string(q.format, q.sd(s));
   if (truth != nullptr && std::isfinite(q.truth(*truth)) && q.truth(*truth) != 0.0) {
     const double error = (q.mean(s) - q.truth(*truth)) / q.truth(*truth);
@@ -126,6 +128,20 @@ std::string format_settled_table(const SettledTable& table) {
   out += table.truth.empty() ? "\n" : " (relative error vs truth in brackets)\n";
   if (segment_rows(table) == 0) return out + "no contact segments found\n";
   for (const auto& q : quantities) out += "\n" + format_block(table, q);
+  return out;
+}
+
+std::vector<std::string> segments_without_settled_value(const SettledTable& table) {
+  std::vector<std::string> out;
+  for (const auto& e : table.estimators) {
+    for (const auto& s : e.segments) {
+      if (s.complete()) continue;
+      out.push_back(e.estimator_id + " segment " + std::to_string(s.segment) + ": " +
+                    to_string(s.status) + " (" + std::to_string(s.settled_estimates) + " of " +
+                    std::to_string(s.settled_samples) + " settled-window samples answered, " +
+                    std::to_string(s.updates) + " updates)");
+    }
+  }
   return out;
 }
 

@@ -93,7 +93,10 @@ Table table2_table(const SourceAnalysis& a) {
   Table t;
   t.name = "table2";
   t.title = "Settled contact parameters per power level, source " + a.source->source_id;
-  t.note = "Mean of each estimate over the settled window. b in N s/m^(n+1), h in N/m^n.";
+  t.note =
+      "Mean of each estimate over the settled window. b in N s/m^(n+1), h in N/m^n. "
+      "\"incomplete\": the estimator did not answer every sample of the settled window; "
+      "\"no updates\": it never updated in the segment. Neither has a settled value.";
   t.columns = segment_columns();
   const auto ids = estimator_ids(a);
   const bool truth = a.has_truth();
@@ -110,7 +113,11 @@ Table table2_table(const SourceAnalysis& a) {
     for (const auto* p : shown) {
       for (const auto& id : ids) {
         const auto* m = find_metrics(a, segment.index, id);
-        row.push_back(m ? number((m->*(p->member)).settled.mean) : Cell{});
+        if (m && !m->has_settled_value()) {
+          row.push_back(text(analysis::to_string(m->settled_status)));  // why there is no value
+        } else {
+          row.push_back(m ? number((m->*(p->member)).settled.mean) : Cell{});
+        }
       }
       if (truth) row.push_back(number(truth_of(segment, *p)));
     }
@@ -134,6 +141,7 @@ Table settled_table(const SourceAnalysis& a, double confidence) {
   t.columns.push_back({"estimator_id", "estimator"});
   t.columns.push_back({"algorithm", "algorithm"});
   t.columns.push_back({"window_estimates", "n win"});
+  t.columns.push_back({"settled_status", "settled"});
   const auto shown = shown_parameters(a);
   for (const auto* pp : shown) {
     const Parameter& p = *pp;
@@ -152,6 +160,7 @@ Table settled_table(const SourceAnalysis& a, double confidence) {
     row.push_back(text(m.estimator_id));
     row.push_back(text(m.algorithm));
     row.push_back(integer(m.settled_estimates));
+    row.push_back(text(analysis::to_string(m.settled_status)));
     for (const auto* pp : shown) {
       const ParameterMetrics& pm = m.*(pp->member);
       add_interval_cells(row, pm.settled);

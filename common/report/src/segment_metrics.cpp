@@ -127,6 +127,15 @@ SegmentMetrics compute_metrics(const EstimatorSeries& series, const ContactSegme
   m.settled_force_rmse_n = std::sqrt(finite_mean(std::vector<double>(
       trace.squared_force_error.begin() + static_cast<std::ptrdiff_t>(trace.settled_begin),
       trace.squared_force_error.end())));
+  m.settled_status =
+      analysis::settled_status(segment.settled_samples, m.settled_estimates, m.updates);
+  if (!m.has_settled_value()) {
+    for (ParameterMetrics* p : {&m.stiffness, &m.damping, &m.exponent}) {
+      const double truth = p->truth;
+      *p = ParameterMetrics{};
+      p->truth = truth;
+    }
+  }
   return m;
 }
 

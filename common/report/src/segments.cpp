@@ -52,6 +52,9 @@ std::vector<ContactSegment> find_contact_segments(const SourceData& source,
     const auto window = static_cast<std::uint64_t>(
         analysis::settled_window(static_cast<std::size_t>(span), options.settled_fraction));
     segment.settled_seq_first = segment.seq_last + 1 - window;
+    for (std::size_t k = i; k <= j; ++k) {
+      if (samples[k].seq >= segment.settled_seq_first) ++segment.settled_samples;
+    }
     if (segment.t_end - segment.t_begin >= options.min_segment_s) {
       segment.index = static_cast<int>(segments.size());
       segments.push_back(segment);

@@ -80,6 +80,7 @@ RunResult run_offline(const OfflineConfig& config, const RunRequest& request,
       t.stiffness = record->true_stiffness;
       t.damping = record->true_damping;
       t.exponent = record->true_exponent;
+      t.flags = estimation::kUpdated;  // known at every point, so the segment has a value
       truth->add({record->time_s, record->power_w, record->in_contact, t});
     }
     if ((record->seq & 1023u) == 0) {

@@ -1,12 +1,15 @@
 // Settled estimates: what an estimator converged to in each contact segment.
 // A segment is a maximal run of consecutive in-contact points; its settled estimate is the mean
 // (and sample standard deviation) of the estimates over the last `settled_fraction` of its
-// points, the paper's way of reading a converged value off an estimate trace.
+// points, the paper's way of reading a converged value off an estimate trace. A segment whose
+// estimates do not cover its settled window, or that has no updated estimate, gets no settled
+// value (NaN means, see settled_status.hpp).
 #pragma once
 
 #include <cstddef>
 #include <vector>
 
+#include "grindid/analysis/settled_status.hpp"
 #include "grindid/estimation/estimator.hpp"
 
 namespace grindid::analysis {
@@ -21,6 +24,9 @@ struct SeriesPoint {
   double power_w = 0.0;
   bool in_contact = false;
   estimation::Estimate estimate;
+  // False for a sample the estimator did not answer (estimate ignored): the point still counts
+  // towards the segment and its settled window, so a missing tail is seen as incomplete.
+  bool has_estimate = true;
 };
 
 struct SegmentSummary {
@@ -28,8 +34,12 @@ struct SegmentSummary {
   double power_w = 0.0;  // power at the segment's first point
   double t_begin = 0.0;  // first and last in-contact point of the segment
   double t_end = 0.0;
-  std::size_t samples = 0;          // points in the segment
-  std::size_t settled_samples = 0;  // points averaged (the tail)
+  std::size_t samples = 0;            // points in the segment
+  std::size_t settled_samples = 0;    // points in the settled window (the tail)
+  std::size_t settled_estimates = 0;  // of them, with an estimate (the ones averaged)
+  std::size_t updates = 0;            // estimates of the segment with the updated flag
+  SettledStatus status = SettledStatus::kComplete;  // the means are NaN unless kComplete
+  bool complete() const { return status == SettledStatus::kComplete; }
   double stiffness_mean = 0.0, stiffness_sd = 0.0;
   double damping_mean = 0.0, damping_sd = 0.0;
   double exponent_mean = 0.0, exponent_sd = 0.0;
@@ -50,6 +60,7 @@ class SettledTracker {
  private:
   struct Values {
     double stiffness, damping, exponent;
+    bool has_estimate;
   };
   void close_segment();
 

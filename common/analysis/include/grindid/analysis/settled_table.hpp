@@ -30,7 +30,11 @@ struct SettledTable {
 // (settled_fraction 1: the mean over the whole segment).
 std::vector<SegmentTruth> truth_from_segments(const std::vector<SegmentSummary>& segments);
 
-// Multi-line text; "mean ± sd" per cell, plus the relative error when the truth is known.
+// Multi-line text; "mean ± sd" per cell, plus the relative error when the truth is known;
+// "incomplete" or "no updates" for a segment without a settled value.
 std::string format_settled_table(const SettledTable& table);
+
+// Segments of the table without a settled value, one "estimator segment N: status" per entry.
+std::vector<std::string> segments_without_settled_value(const SettledTable& table);
 
 }  // namespace grindid::analysis

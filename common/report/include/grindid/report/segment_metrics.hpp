@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <string>
 
+#include "grindid/analysis/settled_status.hpp"
 #include "grindid/report/segment_trace.hpp"
 #include "grindid/report/statistics.hpp"
 
@@ -32,6 +33,10 @@ struct SegmentMetrics {
   ParameterMetrics stiffness, damping, exponent;
   std::size_t estimates = 0;  // rows in the segment
   std::size_t settled_estimates = 0;
+  // analysis::settled_status of the segment: unless kComplete the settled intervals (and what is
+  // measured against them) are empty, and the tables say why.
+  analysis::SettledStatus settled_status = analysis::SettledStatus::kComplete;
+  bool has_settled_value() const { return settled_status == analysis::SettledStatus::kComplete; }
   std::size_t updates = 0, skipped = 0, rejected = 0, repaired = 0;  // from flags
   double force_rmse_n = kNaN;                                        // over the segment
   double settled_force_rmse_n = kNaN;                                // over the settled window

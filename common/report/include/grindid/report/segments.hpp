@@ -19,6 +19,7 @@ struct ContactSegment {
   double t_end = 0.0;
   double power_w = 0.0;  // median power set point over the segment
   std::size_t samples = 0;
+  std::size_t settled_samples = 0;  // samples recorded in the settled window
   std::optional<store::TruthRow> truth;
 
   bool contains(std::uint64_t seq) const { return seq >= seq_first && seq <= seq_last; }
