@@ -23,6 +23,12 @@ processes:
     args: [--config, "${CONFIG_DIR}/estimator.yaml", --id, ukf, --algorithm, ukf,
            --exit-when-finished]
     role: worker            # exits by itself once every sample is answered
+    # When it fails (non-zero exit or a signal): no (the default: report it, the cell runs on
+    # without this worker and grindid-launch exits 1) or on-failure (start it again).
+    restart: no
+    # restart: on-failure
+    # restart_backoff_s: 1    # wait before the first restart; doubled each time (at most 60 s)
+    # restart_limit: 3        # restarts before it counts as failed for good
   - name: rls
     executable: grindid-estimator
     args: [--config, "${CONFIG_DIR}/estimator.yaml", --id, rls, --algorithm, rls,

@@ -37,6 +37,27 @@ Role parse_role(const MappingReader& entry) {
   entry.fail("role", "unknown role '" + text + "' (expected source, worker or recorder)");
 }
 
+RestartSpec parse_restart(const MappingReader& entry) {
+  RestartSpec restart;
+  if (entry.has("restart")) {
+    // yaml-cpp reads an unquoted `no` as the string "no", which is what we want here.
+    const auto text = entry.required<std::string>("restart");
+    if (text == "no") {
+      restart.policy = RestartPolicy::kNo;
+    } else if (text == "on-failure") {
+      restart.policy = RestartPolicy::kOnFailure;
+    } else {
+      entry.fail("restart", "unknown policy '" + text + "' (expected no or on-failure)");
+    }
+  }
+  restart.backoff = config::optional_duration(entry, "restart_backoff_s", restart.backoff);
+  if (entry.has("restart_limit")) {
+    restart.limit = entry.required<int>("restart_limit");
+    if (restart.limit < 0) entry.fail("restart_limit", "must be 0 or more");
+  }
+  return restart;
+}
+
 ProcessSpec parse_process(const MappingReader& entry,
                           const std::map<std::string, std::string>& vars, bool with_role) {
   ProcessSpec process;
@@ -56,7 +77,10 @@ ProcessSpec parse_process(const MappingReader& entry,
           expand_or_fail(entry, "args", config::line_of(args[i]), path, args[i].Scalar(), vars));
     }
   }
-  if (with_role) process.role = parse_role(entry);
+  if (with_role) {
+    process.role = parse_role(entry);
+    process.restart = parse_restart(entry);
+  }
   process.start_delay = config::optional_duration(entry, "start_delay_s", process.start_delay,
                                                   config::DurationBound::non_negative);
   process.pass_domain = entry.optional<bool>("pass_domain", process.pass_domain);

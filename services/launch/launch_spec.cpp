@@ -1,5 +1,7 @@
 #include "launch_spec.hpp"
 
+#include <algorithm>
+
 namespace grindid::launch {
 
 const char* role_name(Role role) {
@@ -12,6 +14,13 @@ const char* role_name(Role role) {
       return "recorder";
   }
   return "?";
+}
+
+std::chrono::milliseconds restart_delay(const RestartSpec& spec, int restart) {
+  constexpr std::chrono::milliseconds kLongest{60000};
+  auto delay = spec.backoff;
+  for (int i = 1; i < restart && delay < kLongest; ++i) delay *= 2;
+  return std::min(delay, kLongest);
 }
 
 std::optional<std::string> expand_variables(const std::string& text,

@@ -18,6 +18,23 @@ enum class Role {
 
 const char* role_name(Role role);
 
+// What the launcher does when a process fails (non-zero exit, or killed by a signal it was not
+// sent by the launcher).
+enum class RestartPolicy {
+  kNo,         // report it; a failed worker leaves the others running, a source or recorder
+               // stops the cell; the launcher exits non-zero at the end
+  kOnFailure,  // start it again after a growing back-off, up to restart_limit times
+};
+
+struct RestartSpec {
+  RestartPolicy policy = RestartPolicy::kNo;
+  std::chrono::milliseconds backoff{1000};  // before the first restart; doubles each time
+  int limit = 3;                            // restarts, then it counts as failed for good
+};
+
+// Wait before restart number `restart` (1, 2, ...): backoff * 2^(restart - 1), at most 60 s.
+std::chrono::milliseconds restart_delay(const RestartSpec& spec, int restart);
+
 struct ProcessSpec {
   std::string name;
   std::string executable;  // as written, variables expanded
@@ -25,6 +42,7 @@ struct ProcessSpec {
   Role role = Role::kWorker;
   std::chrono::milliseconds start_delay{0};
   bool pass_domain = true;
+  RestartSpec restart;
 };
 
 struct LaunchSpec {

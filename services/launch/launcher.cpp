@@ -25,10 +25,13 @@ struct Launcher::Child {
   LinePrefixer err;
   std::unique_ptr<ChildProcess> process;
   bool exit_reported = false;
-  bool expected_to_stop = false;  // we sent SIGTERM as part of a normal shutdown
+  bool expected_to_stop = false;                // we sent SIGTERM as part of a normal shutdown
+  int restarts = 0;                             // done so far
+  std::optional<Clock::time_point> restart_at;  // a restart is scheduled (restart: on-failure)
 
   bool started() const { return process != nullptr; }
-  bool exited() const { return exit_reported; }
+  // A child waiting for its restart has not exited for good.
+  bool exited() const { return exit_reported && !restart_at; }
 };
 
 namespace {
@@ -67,9 +70,10 @@ Launcher::Launcher(LaunchSpec spec, LauncherOptions options)
   std::size_t colour_index = 0;
   auto make_child = [&](const ProcessSpec& process) {
     const auto prefix = make_prefix(process.name, width, options_.colour, colour_index++);
-    return std::unique_ptr<Child>(new Child{
-        process, resolve_executable(process.executable, options_.bin_dir),
-        LinePrefixer(prefix, stdout), LinePrefixer(prefix, stderr), nullptr, false, false});
+    return std::unique_ptr<Child>(
+        new Child{process, resolve_executable(process.executable, options_.bin_dir),
+                  LinePrefixer(prefix, stdout), LinePrefixer(prefix, stderr), nullptr, false, false,
+                  0, std::nullopt});
   };
   for (const auto& process : spec_.processes) children_.push_back(make_child(process));
   for (const auto& process : spec_.after) after_.push_back(make_child(process));
@@ -136,19 +140,85 @@ void Launcher::reap() {
     const bool ok = status->success();
     if (ok) {
       spdlog::info("{} ended ({})", child.spec.name, status->describe());
+    } else if (!child.expected_to_stop && schedule_restart(child, status->describe())) {
+      return;
     } else {
-      spdlog::error("{} failed ({})", child.spec.name, status->describe());
-      failed_ = true;
+      if (child.restarts > 0) {
+        spdlog::error("{} failed ({}) after {} restart(s): giving up", child.spec.name,
+                      status->describe(), child.restarts);
+      } else {
+        spdlog::error("{} failed ({})", child.spec.name, status->describe());
+      }
+      // A worker's failure is reported and fails the run, but the cell goes on without it; a
+      // source or recorder that fails leaves nothing worth running for.
+      fail(child.spec.role != Role::kWorker || child.expected_to_stop);
     }
     // A recorder that ends by itself while the run goes on records nothing any more.
     if (ok && child.spec.role == Role::kRecorder && !child.expected_to_stop &&
         phase_ != Phase::kDone && stop_signal_ == 0) {
       spdlog::error("{} (recorder) ended before the run did", child.spec.name);
-      failed_ = true;
+      fail(true);
     }
   };
   for (auto& child : children_) check(*child);
   for (auto& child : after_) check(*child);
+}
+
+void Launcher::fail(bool stop_the_cell) {
+  failed_ = true;
+  if (stop_the_cell) abort_ = true;
+}
+
+bool Launcher::schedule_restart(Child& child, const std::string& how) {
+  const auto& restart = child.spec.restart;
+  if (restart.policy != RestartPolicy::kOnFailure || child.restarts >= restart.limit) return false;
+  const bool cell_running =
+      phase_ == Phase::kStarting || phase_ == Phase::kRunning || phase_ == Phase::kFinishing;
+  if (!cell_running || abort_ || stop_signal_ != 0) return false;
+  const auto delay = restart_delay(restart, child.restarts + 1);
+  child.restart_at = Clock::now() + delay;
+  spdlog::warn("{} failed ({}): restart {} of {} in {:.1f} s", child.spec.name, how,
+               child.restarts + 1, restart.limit, static_cast<double>(delay.count()) / 1000.0);
+  return true;
+}
+
+void Launcher::restart_due() {
+  const auto now = Clock::now();
+  for (auto& child : children_) {
+    if (!child->restart_at || now < *child->restart_at) continue;
+    child->restart_at.reset();
+    drain_output(*child);
+    ++child->restarts;
+    child->exit_reported = false;
+    child->expected_to_stop = false;
+    const std::string kind = std::string(role_name(child->spec.role)) + ", restart " +
+                             std::to_string(child->restarts) + " of " +
+                             std::to_string(child->spec.restart.limit);
+    try {
+      start(*child, kind.c_str());
+    } catch (const std::exception& error) {
+      spdlog::error("{}: {}", child->spec.name, error.what());
+      child->exit_reported = true;
+      fail(child->spec.role != Role::kWorker);
+    }
+  }
+}
+
+void Launcher::cancel_restarts() {
+  for (auto& child : children_) {
+    if (!child->restart_at) continue;
+    child->restart_at.reset();
+    spdlog::warn("{}: restart cancelled, the cell is stopping", child->spec.name);
+  }
+}
+
+void Launcher::drain_output(Child& child) {
+  // The old process has exited; what is left in its pipes belongs before the new one's output.
+  const auto until = Clock::now() + std::chrono::milliseconds(200);
+  while (Clock::now() < until &&
+         (child.process->stdout_fd() >= 0 || child.process->stderr_fd() >= 0)) {
+    pump(std::chrono::milliseconds(20));
+  }
 }
 
 bool Launcher::stop_wanted(const app::StopSignal* signal) {
@@ -186,6 +256,7 @@ void Launcher::signal_all(int signal, std::optional<Role> only, bool except_reco
 
 void Launcher::begin_abort() {
   if (phase_ == Phase::kStoppingOthers || phase_ == Phase::kStoppingRecorders) return;
+  cancel_restarts();
   phase_ = Phase::kStoppingOthers;
   signal_all(SIGTERM, std::nullopt, true);
   deadline_ = Clock::now() + spec_.stop_timeout;
@@ -196,7 +267,7 @@ void Launcher::step_phase() {
   switch (phase_) {
     case Phase::kStarting:
     case Phase::kRunning:
-      if (failed_) {
+      if (abort_) {
         begin_abort();
       } else if (all_exited(Role::kSource)) {
         spdlog::info("the sources ended; waiting for the workers to finish");
@@ -205,7 +276,7 @@ void Launcher::step_phase() {
       }
       break;
     case Phase::kFinishing:
-      if (failed_) {
+      if (abort_) {
         begin_abort();
       } else if (all_exited(std::nullopt, true)) {
         spdlog::info("the workers finished; stopping the recorders");
@@ -215,7 +286,7 @@ void Launcher::step_phase() {
       } else if (now >= deadline_) {
         spdlog::error("the workers did not finish within {} ms of the sources' end",
                       spec_.finish_timeout.count());
-        failed_ = true;
+        fail(true);
         begin_abort();
       }
       break;
@@ -248,17 +319,18 @@ int Launcher::run(const app::StopSignal* signal) {
   // Start in file order; a start-up failure stops what already runs.
   for (auto& child : children_) {
     const auto start_at = Clock::now() + child->spec.start_delay;
-    while (Clock::now() < start_at && !failed_ && stop_signal_ == 0) {
+    while (Clock::now() < start_at && !abort_ && stop_signal_ == 0) {
       pump(std::chrono::milliseconds(20));
       reap();
+      restart_due();
       stop_wanted(signal);
     }
-    if (failed_ || stop_signal_ != 0) break;
+    if (abort_ || stop_signal_ != 0) break;
     try {
       start(*child, role_name(child->spec.role));
     } catch (const std::exception& error) {
       spdlog::error("{}: {}", child->spec.name, error.what());
-      failed_ = true;
+      fail(true);
       break;
     }
   }
@@ -267,16 +339,18 @@ int Launcher::run(const app::StopSignal* signal) {
   while (phase_ != Phase::kDone) {
     pump(std::chrono::milliseconds(50));
     reap();
+    restart_due();
     if (stop_wanted(signal)) begin_abort();
     step_phase();
   }
   finish_output();
 
   if (stop_signal_ != 0) return 128 + stop_signal_;
-  if (failed_) {
-    if (!after_.empty()) spdlog::error("a process failed: the after-commands are skipped");
+  if (abort_) {
+    if (!after_.empty()) spdlog::error("the cell was stopped: the after-commands are skipped");
     return 1;
   }
+  if (failed_) spdlog::error("a worker failed; the cell ran on without it");
   run_after_commands(signal);
   if (stop_signal_ != 0) return 128 + stop_signal_;
   return failed_ ? 1 : 0;
@@ -288,7 +362,7 @@ void Launcher::run_after_commands(const app::StopSignal* signal) {
       start(*child, "after");
     } catch (const std::exception& error) {
       spdlog::error("{}: {}", child->spec.name, error.what());
-      failed_ = true;
+      fail(true);
       return;
     }
     auto kill_at = Clock::time_point::max();
@@ -302,7 +376,7 @@ void Launcher::run_after_commands(const app::StopSignal* signal) {
       if (Clock::now() >= kill_at) child->process->send(SIGKILL);
     }
     finish_output();
-    if (failed_ || stop_signal_ != 0) return;
+    if (abort_ || stop_signal_ != 0) return;
   }
 }
 

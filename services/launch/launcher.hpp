@@ -1,7 +1,10 @@
 // grindid-launch's supervisor: starts the processes of a launch spec, prefixes their output,
 // and ends the run in order: sources end -> workers finish by themselves -> recorders get
-// SIGTERM. On a stop request or any failure: SIGTERM sources and workers, then recorders;
-// SIGKILL whatever outlives stop_timeout.
+// SIGTERM. A failed process with restart: on-failure is started again after its back-off (up to
+// restart_limit times). A worker that fails for good is reported and the others run on (the
+// exit code says it); a source or recorder that fails for good, a start-up failure or a stop
+// request stops the cell: SIGTERM sources and workers, then recorders; SIGKILL whatever outlives
+// stop_timeout.
 #pragma once
 
 #include <atomic>
@@ -33,8 +36,8 @@ class Launcher {
   Launcher(const Launcher&) = delete;
   Launcher& operator=(const Launcher&) = delete;
 
-  // Returns 0 when every child (and after-command) succeeded, 1 when one failed,
-  // 128 + signal when stopped by a signal (130 for Ctrl-C).
+  // Returns 0 when every child (and after-command) succeeded, 1 when one failed (also a worker
+  // that the cell ran on without), 128 + signal when stopped by a signal (130 for Ctrl-C).
   int run(const app::StopSignal* signal = nullptr);
   // Thread-safe: stops the run as Ctrl-C would.
   void stop();
@@ -46,6 +49,13 @@ class Launcher {
   void start(Child& child, const char* kind);
   void pump(std::chrono::milliseconds timeout);
   void reap();
+  // Marks the run failed; stop_the_cell: and stops every process.
+  void fail(bool stop_the_cell);
+  // Schedules a restart if the child's policy allows one now; false when it does not.
+  bool schedule_restart(Child& child, const std::string& how);
+  void restart_due();
+  void cancel_restarts();
+  void drain_output(Child& child);
   bool stop_wanted(const app::StopSignal* signal);
   void begin_abort();
   void step_phase();
@@ -62,7 +72,8 @@ class Launcher {
   std::vector<std::unique_ptr<Child>> after_;
   Phase phase_ = Phase::kStarting;
   std::chrono::steady_clock::time_point deadline_;
-  bool failed_ = false;
+  bool failed_ = false;  // the exit code will say so
+  bool abort_ = false;   // ... and the cell is being stopped because of it
   int stop_signal_ = 0;
   std::atomic<bool> stop_requested_{false};
 };

@@ -7,6 +7,7 @@ add_executable(grindid_launch_tests
   launch_file_test.cpp)
 target_link_libraries(grindid_launch_tests PRIVATE grindid_launch_core grindid_launch_file
   GTest::gtest_main)
+target_compile_definitions(grindid_launch_tests PRIVATE GRINDID_CONFIG_DIR="${GRINDID_CONFIG_DIR}")
 gtest_discover_tests(grindid_launch_tests)
 
 # The executable itself: --help and a start-up failure (a clear nonzero exit).

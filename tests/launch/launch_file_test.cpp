@@ -93,6 +93,50 @@ TEST(LaunchFile, NeedsASourceAndUniqueNames) {
             std::string::npos);
 }
 
+TEST(LaunchFile, ReadsTheRestartPolicy) {
+  const auto spec = parse(R"(processes:
+  - name: ukf
+    executable: grindid-estimator
+    restart: on-failure
+    restart_backoff_s: 0.5
+    restart_limit: 5
+  - name: rls
+    executable: grindid-estimator
+    restart: no
+  - name: sim
+    executable: grindid-acquisition
+    role: source
+)");
+  ASSERT_EQ(spec.processes.size(), 3u);
+  EXPECT_EQ(spec.processes[0].restart.policy, RestartPolicy::kOnFailure);
+  EXPECT_EQ(spec.processes[0].restart.backoff.count(), 500);
+  EXPECT_EQ(spec.processes[0].restart.limit, 5);
+  EXPECT_EQ(spec.processes[1].restart.policy, RestartPolicy::kNo);
+  EXPECT_EQ(spec.processes[2].restart.policy, RestartPolicy::kNo);  // the default
+  EXPECT_EQ(spec.processes[2].restart.limit, 3);
+}
+
+TEST(LaunchFile, RejectsABadRestartPolicyWithItsLine) {
+  const std::string head = "processes:\n  - name: sim\n    executable: x\n    role: source\n";
+  const auto bad_policy = error_of(head + "    restart: always\n");
+  EXPECT_NE(bad_policy.find("/cfg/demo.yaml:5"), std::string::npos) << bad_policy;
+  EXPECT_NE(bad_policy.find("restart"), std::string::npos) << bad_policy;
+  EXPECT_NE(bad_policy.find("on-failure"), std::string::npos) << bad_policy;
+  const auto bad_limit = error_of(head + "    restart: on-failure\n    restart_limit: -1\n");
+  EXPECT_NE(bad_limit.find("restart_limit"), std::string::npos) << bad_limit;
+  const auto bad_backoff = error_of(head + "    restart_backoff_s: 0\n");
+  EXPECT_NE(bad_backoff.find("restart_backoff_s"), std::string::npos) << bad_backoff;
+}
+
+TEST(LaunchFile, TheDemoFileParses) {
+  const auto spec = parse_launch_spec(
+      config::YamlDocument::load(std::string(GRINDID_CONFIG_DIR) + "/demo.yaml"), "/opt/bin", {});
+  ASSERT_GE(spec.processes.size(), 2u);
+  for (const auto& process : spec.processes) {
+    EXPECT_EQ(process.restart.policy, RestartPolicy::kNo) << process.name;
+  }
+}
+
 TEST(ExpandVariables, ReplacesKnownNamesOnly) {
   const std::map<std::string, std::string> vars{{"a", "1"}, {"long_name", "xyz"}};
   EXPECT_EQ(expand_variables("x${a}y${long_name}", vars), "x1yxyz");

@@ -179,5 +179,92 @@ TEST_F(LauncherTest, RefusesToStartWithAMissingExecutable) {
   EXPECT_TRUE(events().empty());  // nothing was started
 }
 
+RestartSpec on_failure(int limit, milliseconds backoff = milliseconds(50)) {
+  RestartSpec restart;
+  restart.policy = RestartPolicy::kOnFailure;
+  restart.limit = limit;
+  restart.backoff = backoff;
+  return restart;
+}
+
+std::size_t count(const std::vector<std::string>& lines, const std::string& word) {
+  return static_cast<std::size_t>(std::count(lines.begin(), lines.end(), word));
+}
+
+TEST(RestartDelay, DoublesFromTheBackoffUpToAMinute) {
+  const auto spec = on_failure(10, milliseconds(500));
+  EXPECT_EQ(restart_delay(spec, 1), milliseconds(500));
+  EXPECT_EQ(restart_delay(spec, 2), milliseconds(1000));
+  EXPECT_EQ(restart_delay(spec, 3), milliseconds(2000));
+  EXPECT_EQ(restart_delay(spec, 20), milliseconds(60000));
+}
+
+TEST_F(LauncherTest, AFailingWorkerIsRestartedUpToItsLimitWhileTheCellRunsOn) {
+  LaunchSpec spec;
+  spec.processes.push_back(recorder());
+  auto worker = shell("worker", Role::kWorker, note("worker-run") + "; exit 3");
+  worker.restart = on_failure(2);
+  spec.processes.push_back(worker);
+  spec.processes.push_back(shell("source", Role::kSource, "sleep 0.8; " + note("source-done")));
+  spec.after.push_back(shell("summary", Role::kWorker, note("after")));
+  ::testing::internal::CaptureStdout();
+  const auto started = std::chrono::steady_clock::now();
+  const int code = run(spec);
+  const auto took = std::chrono::steady_clock::now() - started;
+  const auto log = ::testing::internal::GetCapturedStdout();
+  EXPECT_EQ(code, 1);  // it gave up on the worker: the exit code says so
+  const auto seen = events();
+  EXPECT_EQ(count(seen, "worker-run"), 3u) << log;  // the first run and two restarts
+  EXPECT_EQ(count(seen, "source-done"), 1u);        // the cell was not stopped
+  EXPECT_EQ(seen.back(), "after");                  // and ended in order
+  EXPECT_GE(took, milliseconds(50 + 100));          // the back-offs were waited for
+  EXPECT_NE(log.find("worker failed (exit 3): restart 1 of 2 in 0.1 s"), std::string::npos) << log;
+  EXPECT_NE(log.find("restart 2 of 2"), std::string::npos) << log;
+  EXPECT_NE(log.find("giving up"), std::string::npos) << log;
+}
+
+TEST_F(LauncherTest, AWorkerThatRecoversAfterARestartLeavesASuccessfulRun) {
+  LaunchSpec spec;
+  spec.processes.push_back(recorder());
+  const std::string marker = (dir_ / "crashed-once").string();
+  auto worker = shell("worker", Role::kWorker,
+                      "if [ -f " + marker + " ]; then sleep 0.3; " + note("worker-done") +
+                          "; else touch " + marker + "; exit 4; fi");
+  worker.restart = on_failure(3);
+  spec.processes.push_back(worker);
+  spec.processes.push_back(shell("source", Role::kSource, "sleep 0.1; " + note("source-done")));
+  EXPECT_EQ(run(spec), 0);
+  const auto seen = events();
+  EXPECT_EQ(count(seen, "worker-done"), 1u);
+  EXPECT_EQ(seen.back(), "recorder-stopped");
+}
+
+TEST_F(LauncherTest, WithRestartNoAFailedWorkerIsReportedAndTheOthersRunOn) {
+  LaunchSpec spec;
+  spec.processes.push_back(recorder());
+  spec.processes.push_back(shell("crasher", Role::kWorker, "exit 3"));  // restart: no (default)
+  spec.processes.push_back(shell("steady", Role::kWorker, "sleep 0.5; " + note("steady-done")));
+  spec.processes.push_back(shell("source", Role::kSource, "sleep 0.3; " + note("source-done")));
+  EXPECT_EQ(run(spec), 1);
+  auto seen = events();
+  EXPECT_EQ(seen, (std::vector<std::string>{"recorder-up", "source-done", "steady-done",
+                                            "recorder-stopped"}));
+}
+
+TEST_F(LauncherTest, ASourceThatFailsForGoodStillStopsTheCell) {
+  LaunchSpec spec;
+  spec.processes.push_back(recorder());
+  spec.processes.push_back(shell("worker", Role::kWorker, "sleep 30"));
+  auto source = shell("source", Role::kSource, note("source-run") + "; exit 2");
+  source.restart = on_failure(1, milliseconds(20));
+  spec.processes.push_back(source);
+  const auto started = std::chrono::steady_clock::now();
+  EXPECT_EQ(run(spec), 1);
+  EXPECT_LT(std::chrono::steady_clock::now() - started, std::chrono::seconds(5));
+  const auto seen = events();
+  EXPECT_EQ(count(seen, "source-run"), 2u);
+  EXPECT_EQ(seen.back(), "recorder-stopped");
+}
+
 }  // namespace
 }  // namespace grindid::launch
