@@ -20,4 +20,4 @@ add_library(grindid_report
 # Only the flag bits of the estimation core are used, so its headers suffice.
 target_include_directories(grindid_report PUBLIC include
   ${PROJECT_SOURCE_DIR}/common/estimation/include)
-target_link_libraries(grindid_report PUBLIC grindid_store grindid_analysis PRIVATE grindid_config)
+target_link_libraries(grindid_report PUBLIC grindid_store grindid_analysis PRIVATE grindid_config grindid_process)

@@ -9,9 +9,9 @@
 #include <csignal>
 #include <thread>
 
-#include "child_process.hpp"
 #include "executable_path.hpp"
 #include "grindid/app/stop_signal.hpp"
+#include "grindid/process/process.hpp"
 #include "line_prefixer.hpp"
 
 namespace grindid::launch {
@@ -23,7 +23,7 @@ struct Launcher::Child {
   std::string path;  // resolved executable
   LinePrefixer out;
   LinePrefixer err;
-  std::unique_ptr<ChildProcess> process;
+  std::unique_ptr<process::Process> process;
   bool exit_reported = false;
   bool expected_to_stop = false;                // we sent SIGTERM as part of a normal shutdown
   int restarts = 0;                             // done so far
@@ -44,7 +44,7 @@ std::size_t name_width(const LaunchSpec& spec) {
 }
 
 // Reads what is there (the fds are drained until EOF, also after the child exited).
-void read_into(ChildProcess& process, bool from_stdout, LinePrefixer& prefixer) {
+void read_into(process::Process& process, bool from_stdout, LinePrefixer& prefixer) {
   const int fd = from_stdout ? process.stdout_fd() : process.stderr_fd();
   char buffer[65536];
   const ssize_t got = ::read(fd, buffer, sizeof buffer);
@@ -79,7 +79,7 @@ Launcher::Launcher(LaunchSpec spec, LauncherOptions options)
   for (const auto& process : spec_.after) after_.push_back(make_child(process));
 }
 
-Launcher::~Launcher() = default;  // ChildProcess kills and reaps anything still running
+Launcher::~Launcher() = default;  // process::Process kills and reaps anything still running
 
 std::vector<std::string> Launcher::command_line(const ProcessSpec& spec) const {
   std::vector<std::string> argv{spec.executable};
@@ -94,7 +94,13 @@ std::vector<std::string> Launcher::command_line(const ProcessSpec& spec) const {
 void Launcher::start(Child& child, const char* kind) {
   auto argv = command_line(child.spec);
   argv[0] = child.path;
-  child.process = std::make_unique<ChildProcess>(argv);
+  // Own process group: a terminal's Ctrl-C reaches only the launcher, which stops the children
+  // in order; and SIGTERM to each child should the launcher die.
+  process::SpawnOptions options;
+  options.output = process::Output::kPipes;
+  options.own_process_group = true;
+  options.terminate_with_parent = true;
+  child.process = std::make_unique<process::Process>(argv, options);
   std::string shown;
   for (const auto& arg : argv) shown += (shown.empty() ? "" : " ") + arg;
   spdlog::info("started {} ({}, pid {}): {}", child.spec.name, kind, child.process->pid(), shown);

@@ -31,7 +31,8 @@ add_executable(grindid_dds_blackbox_tests
   support/stream_collector.cpp
   test_pipeline_blackbox.cpp)
 target_include_directories(grindid_dds_blackbox_tests PRIVATE support .)
-target_link_libraries(grindid_dds_blackbox_tests PRIVATE grindid_dds grindid_sim GTest::gtest_main)
+target_link_libraries(grindid_dds_blackbox_tests PRIVATE grindid_dds grindid_process grindid_sim
+  GTest::gtest_main)
 target_compile_definitions(grindid_dds_blackbox_tests PRIVATE
   GRINDID_ACQUISITION_EXE="$<TARGET_FILE:grindid-acquisition>"
   GRINDID_ESTIMATOR_EXE="$<TARGET_FILE:grindid-estimator>"

@@ -1,7 +1,7 @@
 # grindid-launch's supervision, with /bin/sh children standing in for the services.
 grindid_require_targets(tests/launch grindid_launch_file)
 add_executable(grindid_launch_tests
-  child_process_test.cpp
+  executable_path_test.cpp
   line_prefixer_test.cpp
   launcher_test.cpp
   launch_file_test.cpp)

@@ -24,7 +24,7 @@ add_executable(grindid_pipeline_tests
   logger_stop_test.cpp
   launch_test.cpp
   startup_failure_test.cpp)
-target_link_libraries(grindid_pipeline_tests PRIVATE grindid_store grindid_config grindid_sim
+target_link_libraries(grindid_pipeline_tests PRIVATE grindid_process grindid_store grindid_config grindid_sim
   grindid_io grindid_estimation GTest::gtest_main)
 target_compile_definitions(grindid_pipeline_tests PRIVATE
   GRINDID_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"

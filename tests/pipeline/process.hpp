@@ -2,20 +2,21 @@
 // timeout so a hanging service fails the test instead of blocking it.
 #pragma once
 
-#include <sys/types.h>
-
 #include <chrono>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "grindid/process/process.hpp"
+
 namespace grindid::pipeline_test {
 
 class Process {
  public:
-  // Starts argv (argv[0] a path) with stdout and stderr appended to log_path.
+  // Starts argv (argv[0] a path) with stdout and stderr appended to log_path. Throws
+  // process::SpawnError when it cannot be started. The destructor SIGKILLs and reaps a process
+  // still running.
   Process(std::string name, std::vector<std::string> argv, std::string log_path);
-  ~Process();  // SIGKILLs and reaps a process still running
   Process(const Process&) = delete;
   Process& operator=(const Process&) = delete;
 
@@ -34,10 +35,8 @@ class Process {
 
  private:
   std::string name_;
-  std::vector<std::string> argv_;
   std::string log_path_;
-  pid_t pid_ = -1;
-  std::optional<int> exit_code_;
+  process::Process child_;
 };
 
 }  // namespace grindid::pipeline_test

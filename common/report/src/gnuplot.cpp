@@ -1,16 +1,10 @@
 #include "grindid/report/gnuplot.hpp"
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-
-#include <cerrno>
-#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <vector>
 
-extern char** environ;
+#include "grindid/process/process.hpp"
 
 namespace grindid::report {
 namespace {
@@ -33,32 +27,20 @@ void write_file(const std::filesystem::path& path, const std::string& text) {
 ProgramResult run_program(const std::string& program, const std::string& argument,
                           const std::filesystem::path& capture_file) {
   ProgramResult result;
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, capture_file.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-  std::vector<std::string> args = {program, argument};
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  const int spawn_error =
-      posix_spawnp(&pid, program.c_str(), &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (spawn_error != 0) {
-    result.output = "cannot start '" + program + "': " + std::strerror(spawn_error);
-    return result;
-  }
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  result.output = read_file(capture_file);
-  if (WIFEXITED(status)) {
-    result.exit_code = WEXITSTATUS(status);
-  } else if (WIFSIGNALED(status)) {
-    result.output += "\nkilled by signal " + std::to_string(WTERMSIG(status));
+  process::SpawnOptions options;
+  options.output = process::Output::kFile;
+  options.output_file = capture_file.string();
+  try {
+    process::Process child({program, argument}, options);
+    const process::ExitStatus status = child.wait();
+    result.output = read_file(capture_file);
+    if (status.signaled) {
+      result.output += "\n" + status.describe();
+    } else {
+      result.exit_code = status.code;
+    }
+  } catch (const process::SpawnError& error) {
+    result.output = error.what();
   }
   return result;
 }

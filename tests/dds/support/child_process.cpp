@@ -1,76 +1,42 @@
 #include "child_process.hpp"
 
-#include <fcntl.h>
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
+#include <csignal>
 #include <fstream>
 #include <sstream>
-#include <stdexcept>
-#include <thread>
 
 namespace grindid::test {
+namespace {
+
+process::SpawnOptions into(const std::string& log_path) {
+  process::SpawnOptions options;
+  options.output = process::Output::kFile;
+  options.output_file = log_path;
+  return options;
+}
+
+}  // namespace
 
 ChildProcess::ChildProcess(std::vector<std::string> argv, std::string log_path)
-    : log_path_(std::move(log_path)) {
-  std::vector<char*> args;
-  for (auto& arg : argv) args.push_back(arg.data());
-  args.push_back(nullptr);
-  pid_ = fork();
-  if (pid_ < 0) throw std::runtime_error("fork failed");
-  if (pid_ == 0) {
-    const int fd = open(log_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (fd >= 0) {
-      dup2(fd, STDOUT_FILENO);
-      dup2(fd, STDERR_FILENO);
-      close(fd);
-    }
-    execv(args[0], args.data());
-    _exit(127);
-  }
-}
-
-ChildProcess::~ChildProcess() {
-  if (running()) kill();
-}
-
-void ChildProcess::reap(int status) {
-  if (WIFEXITED(status)) exit_code_ = WEXITSTATUS(status);
-  if (WIFSIGNALED(status)) exit_code_ = 128 + WTERMSIG(status);
-  pid_ = -1;
-}
+    : log_path_(std::move(log_path)), child_(argv, into(log_path_)) {}
 
 bool ChildProcess::running() {
-  if (pid_ < 0) return false;
-  int status = 0;
-  if (waitpid(pid_, &status, WNOHANG) == pid_) {
-    reap(status);
-    return false;
-  }
-  return true;
+  const auto& status = child_.poll();
+  if (status) exit_code_ = status->shell_code();
+  return !status;
 }
 
 bool ChildProcess::wait_for_exit(std::chrono::milliseconds timeout) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (running()) {
-    if (std::chrono::steady_clock::now() >= deadline) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  return true;
+  const auto status = child_.wait(timeout);
+  if (status) exit_code_ = status->shell_code();
+  return status.has_value();
 }
 
 void ChildProcess::terminate() {
-  if (pid_ > 0) ::kill(pid_, SIGTERM);
+  child_.send(SIGTERM);
 }
 
 void ChildProcess::kill() {
-  if (pid_ <= 0) return;
-  ::kill(pid_, SIGKILL);
-  int status = 0;
-  waitpid(pid_, &status, 0);
-  reap(status);
-  killed_ = true;
+  exit_code_ = child_.kill().shell_code();
 }
 
 std::string ChildProcess::output() const {

@@ -1,20 +1,20 @@
 // Starts an executable for a blackbox test, with its stdout/stderr captured in a file.
 #pragma once
 
-#include <sys/types.h>
-
 #include <chrono>
 #include <string>
 #include <vector>
+
+#include "grindid/process/process.hpp"
 
 namespace grindid::test {
 
 class ChildProcess {
  public:
-  // argv[0] is the executable path. Throws std::runtime_error when fork/exec fails.
+  // argv[0] is the executable path; the log file is truncated. Throws process::SpawnError
+  // (a std::runtime_error) when it cannot be started. The destructor SIGKILLs a child that is
+  // still running.
   ChildProcess(std::vector<std::string> argv, std::string log_path);
-  // Kills (SIGKILL) a child that is still running.
-  ~ChildProcess();
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;
 
@@ -26,16 +26,13 @@ class ChildProcess {
   // Exit status (or 128 + signal) once exited, -1 before.
   int exit_code() const { return exit_code_; }
   // Whether the test had to SIGKILL the child (its shared memory then needs cleaning).
-  bool killed() const { return killed_; }
+  bool killed() const { return child_.killed(); }
   std::string output() const;
 
  private:
-  void reap(int status);
-
   std::string log_path_;
-  pid_t pid_ = -1;
+  process::Process child_;
   int exit_code_ = -1;
-  bool killed_ = false;
 };
 
 // Runs to completion (killed after timeout); returns the exit code and fills output.
