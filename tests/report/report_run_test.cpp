@@ -346,7 +346,9 @@ TEST_F(ReportRun, EmptyAndSparseRunsStillGiveAReport) {
     EXPECT_EQ(m.estimates, 0u);
     EXPECT_TRUE(std::isnan(m.stiffness.settled.mean));
   }
-  EXPECT_NE(a.verdicts[0].find("only one estimator"), std::string::npos);
+  // It answered nothing in contact: no settled value, said in the verdict.
+  EXPECT_NE(a.verdicts[0].find("no settled value: ukf-a no updates"), std::string::npos)
+      << a.verdicts[0];
   // Only the traces over time have data; figures without a point are left out, not failed.
   const WrittenFiles files = write_run_report(sparse, ReportOptions{}, out);
   EXPECT_EQ(files.png.size(), 2u);

@@ -48,6 +48,21 @@ TEST(UnsettledSegments, IncompleteAndUpdatelessSegmentsHaveNoSettledValue) {
   EXPECT_TRUE(std::isnan(idle.damping.settled.mean));
   EXPECT_TRUE(std::isfinite(idle.damping.truth));  // the truth is still shown
 
+  // Settled windows are not compared against a partial one; the verdict names the missing ones.
+  for (const auto& c : a.comparisons) {
+    if (c.segment == 0) {
+      EXPECT_TRUE(std::isfinite(c.damping.mean));
+    } else {
+      EXPECT_TRUE(std::isnan(c.damping.mean)) << "segment " << c.segment;
+    }
+  }
+  ASSERT_EQ(a.verdicts.size(), 3u);
+  EXPECT_EQ(a.verdicts[0].find("no settled value"), std::string::npos) << a.verdicts[0];
+  EXPECT_NE(a.verdicts[1].find("no settled value: rls-b incomplete"), std::string::npos)
+      << a.verdicts[1];
+  EXPECT_NE(a.verdicts[2].find("no settled value: ukf-a no updates"), std::string::npos)
+      << a.verdicts[2];
+
   std::size_t incomplete = 0, no_updates = 0;
   for (const auto& table : all_tables(a, {}, AnalysisOptions{}.confidence)) {
     for (const auto& row : table.rows) {

@@ -116,16 +116,19 @@ PairwiseComparison compare(const SegmentMetrics& ma, const SegmentTrace& a,
             [&](std::size_t j) { return get(*b.rows[j]); }),
         confidence);
   };
-  c.stiffness = settled([](const store::EstimateRow& r) { return r.stiffness; });
-  c.damping = settled([](const store::EstimateRow& r) { return r.damping; });
-  c.exponent = settled([](const store::EstimateRow& r) { return r.exponent; });
-  const std::vector<double> sa = steadiness_scores(a, ma);
-  const std::vector<double> sb = steadiness_scores(b, mb);
-  c.steadiness = mean_interval(paired_differences(
-                                   a, a.settled_begin, b, b.settled_begin,
-                                   [&](std::size_t i) { return sa[i - a.settled_begin]; },
-                                   [&](std::size_t j) { return sb[j - b.settled_begin]; }),
-                               confidence);
+  // Settled windows are compared only when both estimators have a settled value.
+  if (ma.has_settled_value() && mb.has_settled_value()) {
+    c.stiffness = settled([](const store::EstimateRow& r) { return r.stiffness; });
+    c.damping = settled([](const store::EstimateRow& r) { return r.damping; });
+    c.exponent = settled([](const store::EstimateRow& r) { return r.exponent; });
+    const std::vector<double> sa = steadiness_scores(a, ma);
+    const std::vector<double> sb = steadiness_scores(b, mb);
+    c.steadiness = mean_interval(paired_differences(
+                                     a, a.settled_begin, b, b.settled_begin,
+                                     [&](std::size_t i) { return sa[i - a.settled_begin]; },
+                                     [&](std::size_t j) { return sb[j - b.settled_begin]; }),
+                                 confidence);
+  }
   c.squared_force_error =
       mean_interval(paired_differences(
                         a, 0, b, 0, [&](std::size_t i) { return a.squared_force_error[i]; },

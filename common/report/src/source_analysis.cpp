@@ -59,7 +59,20 @@ SourceAnalysis analyse_source(const SourceData& source, const AnalysisOptions& o
     const std::vector<PairwiseComparison> of_segment(
         result.comparisons.begin() + static_cast<std::ptrdiff_t>(first_comparison),
         result.comparisons.end());
-    result.verdicts.push_back(verdict(result.metrics_of(segment.index), of_segment));
+    // Only estimators with a settled value take part in the verdict; the others are named.
+    std::vector<const SegmentMetrics*> settled;
+    std::string unsettled;
+    for (const auto* m : result.metrics_of(segment.index)) {
+      if (m->has_settled_value()) {
+        settled.push_back(m);
+      } else {
+        unsettled += (unsettled.empty() ? "" : ", ") + m->estimator_id + " " +
+                     analysis::to_string(m->settled_status);
+      }
+    }
+    std::string text = verdict(settled, of_segment);
+    if (!unsettled.empty()) text += "; no settled value: " + unsettled;
+    result.verdicts.push_back(text);
   }
   return result;
 }
