@@ -31,7 +31,7 @@ LoggerApp::LoggerApp(const LoggerConfig& config, int domain_id)
       writer_(std::make_unique<store::RecordWriter>(
           config.db_path, store::RunStart{domain_id, "", describe(config)}, config.writer,
           [this](const store::Duplicate& d) { on_duplicate(d); },
-          [this](const store::StorageFault& f) { on_storage_fault(f); })),
+          [this](const store::StorageFault& f) { storage_alarm_.on_fault(f); })),
       participant_(participant_options(config, domain_id)),
       progress_(config.progress_interval) {
   samples_ = std::make_unique<dds::TypedReader<dds::msg::ContactSampleV2_>>(
@@ -113,37 +113,6 @@ void LoggerApp::on_duplicate(const store::Duplicate& duplicate) {
   if (duplicate.total <= kDuplicatesLoggedOneByOne || duplicate.total % kDuplicateLogEvery == 0) {
     spdlog::warn("duplicate ignored in {}: {} ({} so far)", duplicate.table, duplicate.key,
                  duplicate.total);
-  }
-}
-
-void LoggerApp::on_storage_fault(const store::StorageFault& fault) {
-  using Kind = store::StorageFault::Kind;
-  switch (fault.kind) {
-    case Kind::kWriteFailed:
-      storage_alarms_.log(spdlog::level::err, "store-failed",
-                          fmt::format("STORAGE FAULT: {}; {} rows kept in memory, retry in {} ms "
-                                      "({} failed writes, {} rows dropped so far)",
-                                      fault.error, fault.backlog_rows, fault.retry_in.count(),
-                                      fault.failed_writes, fault.dropped_total));
-      break;
-    case Kind::kRowDropped:
-      storage_alarms_.log(
-          spdlog::level::err, "store-dropped",
-          fault.error.empty()
-              ? fmt::format("STORAGE FAULT: backlog full ({} rows), {} row dropped; {} rows "
-                            "dropped so far",
-                            fault.backlog_rows, fault.table, fault.dropped_total)
-              : fmt::format("STORAGE FAULT: rows {}; {} rows dropped in all", fault.error,
-                            fault.dropped_total));
-      break;
-    case Kind::kRecovered:
-      // Always logged: it ends the alarm.
-      spdlog::warn(
-          "storage recovered after {:.1f} s: backlog committed ({} failed writes, {} rows "
-          "dropped in all)",
-          static_cast<double>(fault.outage.count()) / 1000.0, fault.failed_writes,
-          fault.dropped_total);
-      break;
   }
 }
 

@@ -9,13 +9,13 @@
 #include <memory>
 #include <string>
 
-#include "grindid/app/rate_limited_log.hpp"
 #include "grindid/dds/data_waiter.hpp"
 #include "grindid/dds/participant.hpp"
 #include "grindid/dds/typed_reader.hpp"
 #include "grindid/store/record_writer.hpp"
 #include "logger_config.hpp"
 #include "progress_log.hpp"
+#include "storage_alarm.hpp"
 
 namespace grindid::app {
 class StopSignal;
@@ -40,12 +40,12 @@ class LoggerApp {
   std::size_t take_all();
   void drain();
   void on_duplicate(const store::Duplicate& duplicate);
-  void on_storage_fault(const store::StorageFault& fault);
   void commit_before_close();
   void on_source_status(const dds::msg::SourceStatusV2_& status);
   std::uint64_t lost() const;
 
   LoggerConfig config_;
+  StorageAlarm storage_alarm_;  // before the writer, which reports to it until it is destroyed
   std::unique_ptr<store::RecordWriter> writer_;
   dds::Participant participant_;
   // Members die in reverse order: the waiter before the readers it watches, the readers
@@ -57,8 +57,6 @@ class LoggerApp {
   std::unique_ptr<dds::TypedReader<dds::msg::SimTruth_>> truth_;
   dds::DataWaiter waiter_;
   ProgressLog progress_;
-  // Storage alarms repeat on every retry and every dropped row: a few lines per period.
-  app::RateLimitedLog storage_alarms_{std::chrono::seconds(5), 2};
   std::map<std::string, int> source_states_;  // last state logged per source
   std::atomic<bool> stop_requested_{false};
 };
