@@ -28,7 +28,7 @@ add_executable(grindid_acquisition_socket_tests
 target_include_directories(grindid_acquisition_socket_tests PRIVATE
   ${PROJECT_SOURCE_DIR}/tests/dds/support)
 target_link_libraries(grindid_acquisition_socket_tests PRIVATE grindid_acquisition_service
-  GTest::gtest_main)
+  grindid_process GTest::gtest_main)
 find_program(FASTDDS_TOOL fastdds REQUIRED)
 target_compile_definitions(grindid_acquisition_socket_tests PRIVATE
   GRINDID_FAKE_NETFT="$<TARGET_FILE:grindid_fake_netft_sensor>"
@@ -43,7 +43,8 @@ if(TARGET grindid-logger AND TARGET grindid_store)
     ${PROJECT_SOURCE_DIR}/tests/dds/support/child_process.cpp
     netft_bar_test.cpp)
   target_include_directories(grindid_netft_bar_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/dds/support)
-  target_link_libraries(grindid_netft_bar_test PRIVATE grindid_store GTest::gtest_main)
+  target_link_libraries(grindid_netft_bar_test PRIVATE grindid_process grindid_store
+    GTest::gtest_main)
   target_compile_definitions(grindid_netft_bar_test PRIVATE
     GRINDID_FAKE_NETFT="$<TARGET_FILE:grindid_fake_netft_sensor>"
     GRINDID_ACQUISITION="$<TARGET_FILE:grindid-acquisition>"
