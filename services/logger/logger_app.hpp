@@ -15,6 +15,7 @@
 #include "grindid/store/record_writer.hpp"
 #include "logger_config.hpp"
 #include "progress_log.hpp"
+#include "storage_alarm.hpp"
 
 namespace grindid::app {
 class StopSignal;
@@ -39,10 +40,12 @@ class LoggerApp {
   std::size_t take_all();
   void drain();
   void on_duplicate(const store::Duplicate& duplicate);
+  void commit_before_close();
   void on_source_status(const dds::msg::SourceStatusV2_& status);
   std::uint64_t lost() const;
 
   LoggerConfig config_;
+  StorageAlarm storage_alarm_;  // before the writer, which reports to it until it is destroyed
   std::unique_ptr<store::RecordWriter> writer_;
   dds::Participant participant_;
   // Members die in reverse order: the waiter before the readers it watches, the readers
