@@ -12,6 +12,9 @@ endif()
 option(GRINDID_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GRINDID_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(GRINDID_WERROR "Treat compiler warnings as errors" OFF)
+# libFuzzer targets of the parsers (tests/fuzz, run by deploy/fuzz.sh). Needs clang: the whole
+# project is then built with coverage instrumentation and ASan + UBSan, so only for fuzzing.
+option(GRINDID_BUILD_FUZZERS "Build the libFuzzer targets (clang only)" OFF)
 
 add_compile_options(-Wall -Wextra)
 if(GRINDID_WERROR)
@@ -20,6 +23,9 @@ endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GrindidRequire)
+if(GRINDID_BUILD_FUZZERS)
+  include(GrindidFuzzing)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(spdlog REQUIRED)
@@ -47,4 +53,7 @@ include(GrindidInstall)
 include(GrindidPackage)
 if(GRINDID_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(GRINDID_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()

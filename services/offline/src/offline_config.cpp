@@ -7,7 +7,10 @@
 namespace grindid::offline {
 
 OfflineConfig load_offline_config(const std::string& path) {
-  const config::YamlDocument doc = config::YamlDocument::load(path);
+  return parse_offline_config(config::YamlDocument::load(path));
+}
+
+OfflineConfig parse_offline_config(const config::YamlDocument& doc) {
   const config::MappingReader root(doc, doc.root(), "");
   OfflineConfig c;
   const config::MappingReader input = root.child("input");

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "grindid/config/input_mapping.hpp"
+#include "grindid/config/yaml_document.hpp"
 #include "grindid/estimation/estimator.hpp"
 
 namespace grindid::offline {
@@ -21,5 +22,7 @@ struct OfflineConfig {
 
 // Throws config::ConfigError naming file, line and key.
 OfflineConfig load_offline_config(const std::string& path);
+// The same from a parsed document (its name stands in for the file in errors).
+OfflineConfig parse_offline_config(const config::YamlDocument& doc);
 
 }  // namespace grindid::offline
