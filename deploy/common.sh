@@ -16,6 +16,12 @@ GRINDID_PACKAGES=(
   gnuplot-nox
   cyclonedds-dev cyclonedds-tools
 )
+# The unit suites that use neither DDS nor the executables (deploy/test.sh --sanitize --unit).
+GRINDID_UNIT_TEST_TARGETS=(
+  grindid_config_tests grindid_io_tests grindid_netft_tests grindid_preprocess_tests
+  grindid_sim_tests grindid_analysis_tests grindid_estimation_tests
+  grindid_estimation_allocation_tests grindid_store_tests
+)
 # deploy/fuzz.sh builds with clang and links libFuzzer (Debian 12's LLVM 14).
 GRINDID_FUZZ_PACKAGES=(clang-14 libfuzzer-14-dev)
 
@@ -41,9 +47,13 @@ install_packages() {
     "${missing[@]}"
 }
 
-build_project() {
+configure_project() {
   log "configuring ($BUILD_TYPE) in $BUILD_DIR"
   cmake -S "$GRINDID_ROOT" -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE="$BUILD_TYPE" "$@"
+}
+
+build_project() {
+  configure_project "$@"
   log "building with $JOBS jobs"
   cmake --build "$BUILD_DIR" -j "$JOBS"
 }

@@ -2,7 +2,8 @@
 // The global allocation functions of this test program count calls while armed. Eigen's
 // dynamic matrices do not go through operator new but through malloc, so with glibc malloc,
 // calloc and realloc are counted too (EIGEN_RUNTIME_NO_MALLOC would only assert, and asserts
-// are off in the Release build the suite runs in).
+// are off in the Release build the suite runs in). Under AddressSanitizer, which owns malloc
+// (memory from a replaced malloc would reach ASan's free), its allocation hook counts instead.
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
@@ -13,11 +14,35 @@
 
 #include "contact_signal.hpp"
 
+#if defined(__SANITIZE_ADDRESS__)
+#define GRINDID_TEST_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define GRINDID_TEST_ASAN 1
+#endif
+#endif
+#if defined(GRINDID_TEST_ASAN)
+// From the sanitizers' allocator interface (declared here: gcc does not ship the header).
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*,
+                                                                             std::size_t),
+                                                         void (*free_hook)(const volatile void*));
+#endif
+
 namespace {
 std::atomic<bool> g_armed{false};
 std::atomic<long> g_allocations{0};
 }  // namespace
 
+#if defined(GRINDID_TEST_ASAN)
+namespace {
+// Called by ASan for every malloc, calloc, realloc and operator new.
+void count_allocation(const volatile void*, std::size_t) {
+  if (g_armed.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
+}
+[[maybe_unused]] const int g_hook_installed =
+    __sanitizer_install_malloc_and_free_hooks(count_allocation, nullptr);
+}  // namespace
+#else
 void* operator new(std::size_t size) {
 #if !defined(__GLIBC__)  // with glibc the malloc below counts it
   if (g_armed.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
@@ -50,6 +75,7 @@ void operator delete(void* p) noexcept {
 void operator delete(void* p, std::size_t) noexcept {
   std::free(p);
 }
+#endif  // GRINDID_TEST_ASAN
 
 namespace grindid::estimation::testing {
 namespace {
@@ -75,7 +101,7 @@ TEST(NoAllocation, UpdateDoesNotAllocateForAnyAlgorithm) {
   std::vector<double> probe(16);
   g_armed = false;
   EXPECT_EQ(g_allocations.load(), 1);
-#if defined(__GLIBC__)
+#if defined(__GLIBC__) || defined(GRINDID_TEST_ASAN)
   // ... and so is an Eigen heap matrix (malloc, not operator new).
   g_allocations = 0;
   g_armed = true;
