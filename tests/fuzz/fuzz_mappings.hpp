@@ -37,7 +37,10 @@ inline const std::vector<config::InputMapping>& fuzz_mappings() {
                           "  on_malformed: fail\n"
                           "  force_offset: auto\n"
                           "  contact_min_duration_s: 0.01\n"));
-    // 2: depth gauge + accelerometer fusion, force as a vector projected on the normal.
+    // 2: depth gauge + accelerometer fusion, force as a vector projected on the normal. The
+    // fusion's kernels grow with rate / crossover and their design with its square (at 10 kHz
+    // and 2 Hz it takes minutes in this build): a high crossover keeps a mutated rate from
+    // turning every input into a timeout.
     m.push_back(
         mapping_from_yaml("input:\n"
                           "  columns:\n"
@@ -49,7 +52,7 @@ inline const std::vector<config::InputMapping>& fuzz_mappings() {
                           "    force_z: {name: Fz}\n"
                           "    power: {name: P}\n"
                           "  normal: [0, 0.6, 0.8]\n"
-                          "  crossover_hz: 2.0\n"
+                          "  crossover_hz: 20.0\n"
                           "  force_offset: 0.25\n"));
     // 3: acceleration around a nominal depth, decimated to 250 Hz, in_contact column.
     m.push_back(

@@ -97,5 +97,39 @@ TEST(MalformedRows, SkippedRowsStillWorkWithDifferentiatedVelocity) {
   EXPECT_TRUE(reader.velocity_differentiated());
 }
 
+// Time steps of 1e-300 s: the measured rate sizes the preprocessing's kernels and decimation, and
+// must be a clear error at the row where it is measured, not an overflowing conversion.
+TEST(MalformedRows, AbsurdInputRateIsACsvError) {
+  std::string text = "t,x,F\n";
+  for (int i = 0; i < 40; ++i) text += std::to_string(i) + "e-300,0.001,10\n";
+  test::TempFile file("grindid_absurd_rate", text);
+  InputMapping m = mapping(InputMapping::OnMalformed::kSkip);
+  m.in_contact = std::nullopt;
+  m.preprocess.output_rate_hz = 500.0;
+  try {
+    read_contact_csv(file.path(), m);
+    FAIL() << "a 1e300 Hz input was accepted";
+  } catch (const CsvError& error) {
+    const std::string what = error.what();
+    EXPECT_EQ(what.rfind(file.path() + ":", 0), 0u) << what;
+    EXPECT_NE(what.find("Hz the preprocessing supports"), std::string::npos) << what;
+  }
+}
+
+// A finite field can overflow when scaled to SI; the row is malformed, not an infinite force.
+TEST(MalformedRows, ValueThatOverflowsWhenScaledIsMalformed) {
+  test::TempFile file("grindid_scaled_overflow",
+                      "t,x,F,contact\n0.0,0.001,10,1\n0.1,1e308,10,1\n0.2,0.001,10,1\n");
+  InputMapping m = mapping(InputMapping::OnMalformed::kSkip);
+  m.penetration = {"x", 1.0e3};
+  std::vector<std::string> reported;
+  const auto records = read_contact_csv(
+      file.path(), m, [&](const std::string& reason) { reported.push_back(reason); });
+  EXPECT_EQ(records.size(), 2u);
+  ASSERT_EQ(reported.size(), 1u);
+  EXPECT_EQ(reported[0],
+            file.path() + ":3: column 'x': '1e308' times its scale is not a finite number");
+}
+
 }  // namespace
 }  // namespace grindid::io

@@ -103,6 +103,13 @@ TEST(VelocityDifferentiator, LowPassReducesNoise) {
   EXPECT_LT(rms(filtered), 2.5e-4);
 }
 
+TEST(VelocityDifferentiator, HalfWidthStaysBoundedAtAnAbsurdRate) {
+  // The length at 1e300 Hz does not fit a size_t: it must be bounded before the conversion.
+  const std::size_t bounded = VelocityDifferentiator::filter_half_width_for(100.0, 1.0e300);
+  EXPECT_EQ(bounded, VelocityDifferentiator::filter_half_width_for(100.0, 1.0e9));
+  EXPECT_GT(bounded, VelocityDifferentiator::filter_half_width_for(100.0, 1000.0));
+}
+
 TEST(VelocityDifferentiator, RejectsBadCutoff) {
   EXPECT_THROW(VelocityDifferentiator(0.0), std::invalid_argument);
   EXPECT_THROW(VelocityDifferentiator(-1.0), std::invalid_argument);

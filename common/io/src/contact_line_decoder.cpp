@@ -120,6 +120,12 @@ std::string ContactLineDecoder::parse_row(std::string_view text, preprocess::Raw
     const auto field = fields[column.index];
     switch (detail::parse_number(field, v)) {
       case detail::NumberStatus::kOk:
+        // A finite number can still overflow when scaled to SI (1e308 g).
+        if (!std::isfinite(v * column.scale)) {
+          reason = "column '" + column.name + "': '" + std::string(field) +
+                   "' times its scale is not a finite number";
+          break;
+        }
         return v * column.scale;
       case detail::NumberStatus::kNotANumber:
         reason = "column '" + column.name + "': '" + std::string(field) + "' is not a number";
@@ -137,6 +143,11 @@ std::string ContactLineDecoder::parse_row(std::string_view text, preprocess::Raw
     if (!p) return kNaN;
     double sum = 0.0;
     for (std::size_t i = 0; i < p->columns.size(); ++i) sum += p->weights[i] * read(p->columns[i]);
+    if (reason.empty() && !std::isfinite(sum)) {
+      std::string names;
+      for (const auto& column : p->columns) names += (names.empty() ? "" : ", ") + column.name;
+      reason = "columns " + names + ": their projection on the normal is not a finite number";
+    }
     return sum;
   };
   s.time_s = value(time_, 0.0);

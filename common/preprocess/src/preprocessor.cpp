@@ -23,6 +23,12 @@ constexpr std::size_t kAdvanceHalfWidth = 24;
 // from 0.5 (the output Nyquist) on.
 constexpr double kAntiAliasCutoff = 0.4;
 constexpr double kAntiAliasTransition = 0.2;
+// Kernel lengths, delays in samples and the decimation factor all grow with the input rate, so
+// a rate far beyond any sensor (time steps of a microsecond or less: usually a wrong time scale)
+// would ask for sizes beyond memory and integers; it is an input error instead.
+constexpr double kMaxInputRateHz = 1.0e6;
+// The same for the sizes a configuration can ask for at a plausible rate.
+constexpr double kMaxSamples = 1.0e6;
 // Longest delay the penetration-path differentiator keeps (VelocityDifferentiator's limit).
 
 enum Channel { kPen, kVel, kDisp, kAcc, kForce, kChannels };
@@ -179,6 +185,12 @@ struct Preprocessor::Pipeline {
     if (probe.size() >= 2) {
       rate_hz =
           static_cast<double>(probe.size() - 1) / (probe.back().time_s - probe.front().time_s);
+      if (!(rate_hz <= kMaxInputRateHz)) {
+        throw std::runtime_error("input rate " + std::to_string(rate_hz) + " Hz is above the " +
+                                 std::to_string(kMaxInputRateHz) +
+                                 " Hz the preprocessing supports (is the time column's scale "
+                                 "right?)");
+      }
     }
     const bool needs_rate = path == MotionPath::kDisplacement || path == MotionPath::kFusion ||
                             path == MotionPath::kAccelerationNominal;
@@ -189,6 +201,11 @@ struct Preprocessor::Pipeline {
     if (config.output_rate_hz > 0.0 && rate_hz > 0.0) {
       const double ratio = rate_hz / config.output_rate_hz;
       const double rounded = std::round(ratio);
+      if (rounded > kMaxSamples) {
+        throw std::runtime_error("output_rate_hz " + std::to_string(config.output_rate_hz) +
+                                 " is too far below the input rate " + std::to_string(rate_hz) +
+                                 " Hz");
+      }
       if (rounded < 1.0 || std::abs(ratio - rounded) > 0.01 * rounded) {
         throw std::runtime_error("input rate " + std::to_string(rate_hz) +
                                  " Hz is not an integer multiple of output_rate_hz " +
@@ -210,6 +227,11 @@ struct Preprocessor::Pipeline {
       if (!present[static_cast<std::size_t>(c)]) continue;
       Kernel k = anti_alias;
       const double advance = delay_of(c) * rate_hz;
+      if (advance > kMaxSamples) {
+        throw std::runtime_error("a delay_s of " + std::to_string(delay_of(c)) + " s is " +
+                                 std::to_string(advance) + " samples at " +
+                                 std::to_string(rate_hz) + " Hz, more than the alignment supports");
+      }
       if (advance != 0.0) {
         const auto m = static_cast<std::size_t>(std::ceil(advance)) + kAdvanceHalfWidth;
         k = convolve(k, fractional_advance(advance, m));

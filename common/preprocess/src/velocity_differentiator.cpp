@@ -51,7 +51,9 @@ std::size_t VelocityDifferentiator::filter_half_width_for(double cutoff_hz, doub
   if (!(cutoff_hz < 0.4 * rate_hz)) return 0;
   // Blackman: main-lobe transition ~ 5.5 * rate / length; make it half the cutoff wide.
   const double length = 5.5 * rate_hz / (0.5 * cutoff_hz);
-  return std::min(kMaxHalfWidth, static_cast<std::size_t>(std::ceil(length / 2.0)));
+  // Bounded before the conversion: at an absurd rate the length does not fit a size_t.
+  return static_cast<std::size_t>(
+      std::min(static_cast<double>(kMaxHalfWidth), std::ceil(length / 2.0)));
 }
 
 void VelocityDifferentiator::design_filter() {

@@ -41,11 +41,9 @@ def csv_seeds():
         rows.append(f"{t * 1e3:.3f},{x * 1e3:.6f},{f + (0 if i > 3 else -f):.4f}")
     seeds["penetration"] = b"\x01" + ("\n".join(rows) + "\n").encode()
     # Mapping 2: depth gauge (um) + accelerometer (g), force vector, power.
-    # 100 Hz: the fusion's kernels grow with rate / crossover, and a short kernel keeps the
-    # fuzzer fast.
     rows = ["t,d_um,a_g,Fx,Fy,Fz,P"]
     for i in range(40):
-        t, x, _, f = contact(i, 100.0)
+        t, x, _, f = contact(i, 1000.0)
         a = -x * (2 * math.pi * 50) ** 2 / 9.80665
         rows.append(f"{t:.4f},{x * 1e6:.3f},{a:.5f},0.1,{0.6 * f:.4f},{0.8 * f:.4f},1500")
     seeds["fusion"] = b"\x02" + ("\n".join(rows) + "\n").encode()
