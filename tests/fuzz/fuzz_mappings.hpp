@@ -38,7 +38,7 @@ inline const std::vector<config::InputMapping>& fuzz_mappings() {
                           "  force_offset: auto\n"
                           "  contact_min_duration_s: 0.01\n"));
     // 2: depth gauge + accelerometer fusion, force as a vector projected on the normal. The
-    // fusion's kernels grow with rate / crossover and their design with its square (at 10 kHz
+    // fusion's kernels grow with rate / crossover, and designing them soon gets slow (at 10 kHz
     // and 2 Hz it takes minutes in this build): a high crossover keeps a mutated rate from
     // turning every input into a timeout.
     m.push_back(
