@@ -31,6 +31,9 @@ extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(con
 namespace {
 std::atomic<bool> g_armed{false};
 std::atomic<long> g_allocations{0};
+// The probes below store their buffer here, so the compiler cannot drop their allocation (it may
+// elide new/delete and malloc/free pairs when they are the standard ones, as under ASan).
+const void* volatile g_sink = nullptr;
 }  // namespace
 
 #if defined(GRINDID_TEST_ASAN)
@@ -39,8 +42,9 @@ namespace {
 void count_allocation(const volatile void*, std::size_t) {
   if (g_armed.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
 }
+void ignore_free(const volatile void*) {}  // the interface installs only both hooks together
 [[maybe_unused]] const int g_hook_installed =
-    __sanitizer_install_malloc_and_free_hooks(count_allocation, nullptr);
+    __sanitizer_install_malloc_and_free_hooks(count_allocation, ignore_free);
 }  // namespace
 #else
 void* operator new(std::size_t size) {
@@ -99,6 +103,7 @@ TEST(NoAllocation, UpdateDoesNotAllocateForAnyAlgorithm) {
   g_allocations = 0;
   g_armed = true;
   std::vector<double> probe(16);
+  g_sink = probe.data();
   g_armed = false;
   EXPECT_EQ(g_allocations.load(), 1);
 #if defined(__GLIBC__) || defined(GRINDID_TEST_ASAN)
@@ -106,6 +111,7 @@ TEST(NoAllocation, UpdateDoesNotAllocateForAnyAlgorithm) {
   g_allocations = 0;
   g_armed = true;
   const Eigen::MatrixXd heap = Eigen::MatrixXd::Random(8, 8);
+  g_sink = heap.data();
   g_armed = false;
   EXPECT_TRUE(heap.allFinite());
   EXPECT_GE(g_allocations.load(), 1);
