@@ -16,11 +16,12 @@ GRINDID_PACKAGES=(
   gnuplot-nox
   cyclonedds-dev cyclonedds-tools
 )
-# The unit suites that use neither DDS nor the executables (deploy/test.sh --sanitize --unit).
+# The suites that need no DDS (deploy/test.sh --sanitize --unit): the unit suites, and
+# grindid-offline end to end (its blackbox suite builds and starts the executable).
 GRINDID_UNIT_TEST_TARGETS=(
   grindid_config_tests grindid_io_tests grindid_netft_tests grindid_preprocess_tests
   grindid_sim_tests grindid_analysis_tests grindid_estimation_tests
-  grindid_estimation_allocation_tests grindid_store_tests
+  grindid_estimation_allocation_tests grindid_store_tests grindid_offline_blackbox_tests
 )
 # deploy/fuzz.sh builds with clang and links libFuzzer (Debian 12's LLVM 14).
 GRINDID_FUZZ_PACKAGES=(clang-14 libfuzzer-14-dev)

@@ -4,15 +4,16 @@
 #   --sanitize  build everything with AddressSanitizer and UndefinedBehaviorSanitizer (gcc) in its
 #               own build folder (build-sanitize/, or SANITIZE_BUILD_DIR) and run the suite under
 #               them: any sanitizer report fails the test that triggered it.
-#   --unit      with --sanitize: build and run only the unit suites without DDS or executables
-#               (GRINDID_UNIT_TEST_TARGETS in deploy/common.sh), each test program directly.
+#   --unit      with --sanitize: build and run only the suites without DDS (the unit suites and
+#               grindid-offline's: GRINDID_UNIT_TEST_TARGETS in deploy/common.sh), each test
+#               program directly.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
 sanitize=false
 unit_only=false
 if [[ ${1:-} == --help || ${1:-} == -h ]]; then
-  sed -n '2,8s/^# \{0,1\}//p' "${BASH_SOURCE[0]}"
+  sed -n '2,9s/^# \{0,1\}//p' "${BASH_SOURCE[0]}"
   exit 0
 fi
 if [[ ${1:-} == --sanitize ]]; then
