@@ -9,11 +9,14 @@
 // the estimator must be within 2 points (4 segments) of the batch fit's own fraction instead:
 // no estimator can beat the data, and the test should fail when one loses information, not
 // when the noise realisation is unkind to everybody.
+// GRINDID_INFORMATION_LIMIT_SEEDS=K runs K seeds instead of 20 (a longer measurement of the
+// same fractions; the suite uses the default).
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <string>
 #include <vector>
@@ -41,11 +44,17 @@ void count(Tally& t, int k, double error, double batch_error, double batch_sd, d
   if (std::abs(batch_error) < 2.0 * batch_sd) ++t.batch_itself[k];
 }
 
+std::uint64_t seeds() {
+  const char* text = std::getenv("GRINDID_INFORMATION_LIMIT_SEEDS");
+  const long long value = text != nullptr ? std::atoll(text) : 0;
+  return value > 0 ? static_cast<std::uint64_t>(value) : 20;
+}
+
 TEST(InformationLimit, EveryEstimatorIsWithinTwoBatchSdAndCoveredByItsOwnSd) {
   const std::vector<std::string> algorithms = {"ukf", "ukf-n", "rls", "rls-log"};
   std::map<std::string, Tally> tallies;
   for (const double n : {1.0, 1.5}) {
-    for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    for (std::uint64_t seed = 1; seed <= seeds(); ++seed) {
       sim::SimulationConfig sim_config;
       sim_config.exponent = n;
       sim_config.seed = seed;

@@ -99,8 +99,8 @@ Estimate EstimatorBase::fused(const ContactMeasurement& m) {
   if (result.reopened) {
     damping_detector_.restart();  // b was widened with h
   } else if (result.fused) {
-    const double d = penetration_power(m.penetration_m, e.exponent) * m.velocity_mps;
-    if (damping_detector_.observe(e.innovation_n, d) && e.damping != 0.0) {
+    if (damping_detector_.observe(e.innovation_n, result.damping_regressor) &&
+        e.damping != 0.0) {
       widen(0.0, std::abs(damping_detector_.shift() / e.damping));
       damping_shift = true;
     }
@@ -117,7 +117,7 @@ Estimate EstimatorBase::fused(const ContactMeasurement& m) {
   if (result.downweighted) e.flags |= kDownweighted;
   if (result.fused || result.gated) {
     if (nis_monitor_.observe(e.nis)) ++counters_.nis_alarms;
-    if (whiteness_.observe(std::copysign(std::sqrt(e.nis), e.innovation_n))) {
+    if (whiteness_.observe(result.normalised)) {
       ++counters_.correlation_alarms;
     }
   }

@@ -118,7 +118,10 @@ class LogRlsEstimator final : public EstimatorBase {
       const double lambda = config().forgetting_factor;
       variance_scale_ = lambda * variance_scale_ + (1.0 - lambda) * step.nis;
     }
-    return report(step, predicted, m.force_n - predicted, outcome);
+    // The damping regressor with the n of the update (the estimate after it): x^n = e^(n ln x).
+    Estimate e = report(step, predicted, m.force_n - predicted, 0.0, outcome);
+    outcome.damping_regressor = std::exp(e.exponent * log_x) * m.velocity_mps;
+    return e;
   }
 
  private:

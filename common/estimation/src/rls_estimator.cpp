@@ -105,7 +105,7 @@ class RlsEstimator final : public EstimatorBase {
       const double lambda = config().forgetting_factor;
       variance_scale_ = lambda * variance_scale_ + (1.0 - lambda) * step.nis;
     }
-    return report(step, step.predicted, step.innovation, outcome);
+    return report(step, step.predicted, step.innovation, xn * m.velocity_mps, outcome);
   }
 
  private:

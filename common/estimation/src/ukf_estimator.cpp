@@ -101,9 +101,10 @@ class UkfEstimator final : public EstimatorBase {
   Estimate fuse(const ContactMeasurement& m, Fused& outcome) override {
     filter_.set_process_sd(process_sd(config(), filter_.state()));
     filter_.set_change_sd(change_sd(1.0, 1.0, filter_.state()));
-    model_.prepare(penetration_power(m.penetration_m, config().exponent), m.velocity_mps, h0_, b0_);
+    const double xn = penetration_power(m.penetration_m, config().exponent);
+    model_.prepare(xn, m.velocity_mps, h0_, b0_);
     const UnscentedStep step = filter_.update(model_, m.force_n, robust(), detector());
-    return report(step, step.predicted, step.innovation, outcome);
+    return report(step, step.predicted, step.innovation, xn * m.velocity_mps, outcome);
   }
 
  private:

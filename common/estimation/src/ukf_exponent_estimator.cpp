@@ -199,7 +199,10 @@ class UkfExponentEstimator final : public EstimatorBase {
     filter_.set_change_sd(change_sd(1.0, 1.0, filter_.state()(1)));
     model_.prepare(m.penetration_m, m.velocity_mps);
     const UnscentedStep step = filter_.update(model_, m.force_n, robust(), detector());
-    return report(step, step.predicted, step.innovation, outcome);
+    // The damping regressor with the n of the update (the estimate after it).
+    Estimate e = report(step, step.predicted, step.innovation, 0.0, outcome);
+    outcome.damping_regressor = penetration_power(m.penetration_m, e.exponent) * m.velocity_mps;
+    return e;
   }
 
  private:

@@ -17,6 +17,8 @@
 
 #include <algorithm>
 
+#include "grindid/estimation/cusum_side.hpp"
+
 namespace grindid::estimation {
 
 class ChangeDetector {
@@ -35,44 +37,28 @@ class ChangeDetector {
   bool observe(double normalised, double innovation_n) {
     if (!enabled()) return false;
     const double nu = std::clamp(normalised, -kClip, kClip);
-    up_.add(nu - kDrift, innovation_n);
-    down_.add(-nu - kDrift, innovation_n);
-    const Side* fired = up_.g > threshold_ ? &up_ : (down_.g > threshold_ ? &down_ : nullptr);
+    up_.add(nu - kDrift, innovation_n, 1.0);
+    down_.add(-nu - kDrift, innovation_n, 1.0);
+    const CusumSide* fired =
+        up_.g > threshold_ ? &up_ : (down_.g > threshold_ ? &down_ : nullptr);
     if (fired == nullptr) return false;
-    shift_ = fired->sum / fired->count;
+    shift_ = fired->shift();
     reset();
     return true;
   }
 
   double shift() const { return shift_; }
   void reset() {
-    up_ = Side{};
-    down_ = Side{};
+    up_ = CusumSide{};
+    down_ = CusumSide{};
   }
   // Largest of the two statistics, in units of the threshold (diagnostics, tests).
   double level() const { return enabled() ? std::max(up_.g, down_.g) / threshold_ : 0.0; }
 
  private:
-  struct Side {
-    double g = 0.0;
-    double sum = 0.0;  // raw innovations since g left 0
-    double count = 0.0;
-    void add(double increment, double innovation) {
-      g += increment;
-      if (g <= 0.0) {
-        g = 0.0;
-        sum = 0.0;
-        count = 0.0;
-        return;
-      }
-      sum += innovation;
-      count += 1.0;
-    }
-  };
-
   double threshold_;
-  Side up_;
-  Side down_;
+  CusumSide up_;
+  CusumSide down_;
   double shift_ = 0.0;
 };
 

@@ -24,6 +24,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "grindid/estimation/cusum_side.hpp"
+
 namespace grindid::estimation {
 
 class DampingShiftDetector {
@@ -41,17 +43,27 @@ class DampingShiftDetector {
   bool observe(double innovation_n, double regressor) {
     if (!enabled_ || !std::isfinite(innovation_n) || !std::isfinite(regressor)) return false;
     seen_ += 1.0;
-    const double a = 1.0 / std::min(seen_, kMemory);
-    innovation_ms_ += a * (innovation_n * innovation_n - innovation_ms_);
-    regressor_ms_ += a * (regressor * regressor - regressor_ms_);
+    // A running mean while fewer than kMemory samples were seen, then an exponential one (no
+    // division per sample once it is).
+    const double a = seen_ < kMemory ? 1.0 / seen_ : 1.0 / kMemory;
+    const double innovation_sq = innovation_n * innovation_n;
+    const double dd = regressor * regressor;
+    innovation_ms_ += a * (innovation_sq - innovation_ms_);
+    regressor_ms_ += a * (dd - regressor_ms_);
     if (seen_ < kWarmUp || !(innovation_ms_ > 0.0) || !(regressor_ms_ > 0.0)) return false;
-    const double nu = std::clamp(innovation_n / std::sqrt(innovation_ms_), -kClip, kClip);
-    const double u = nu * regressor / std::sqrt(regressor_ms_);
-    up_.add(u - kDrift, innovation_n, regressor);
-    down_.add(-u - kDrift, innovation_n, regressor);
-    const Side* fired = up_.g > kThreshold ? &up_ : (down_.g > kThreshold ? &down_ : nullptr);
+    // u = clip(innovation / rms_f) * d / rms_d; an innovation beyond the clip (rare) takes the
+    // long way.
+    double u = innovation_n * regressor * inverse_rms_product();
+    if (innovation_sq > kClip * kClip * innovation_ms_) {
+      u = std::copysign(kClip, innovation_n) * regressor / std::sqrt(regressor_ms_);
+    }
+    const double fd = innovation_n * regressor;
+    up_.add(u - kDrift, fd, dd);
+    down_.add(-u - kDrift, fd, dd);
+    const CusumSide* fired =
+        up_.g > kThreshold ? &up_ : (down_.g > kThreshold ? &down_ : nullptr);
     if (fired == nullptr) return false;
-    shift_ = fired->dd > 0.0 ? fired->fd / fired->dd : 0.0;
+    shift_ = fired->shift();
     restart();
     return true;
   }
@@ -60,32 +72,33 @@ class DampingShiftDetector {
   // A new contact, or a reopening by the level detector: the statistics start again (the rms
   // are kept: the noise and the vibration are properties of the cell).
   void restart() {
-    up_ = Side{};
-    down_ = Side{};
+    up_ = CusumSide{};
+    down_ = CusumSide{};
   }
 
  private:
-  struct Side {
-    double g = 0.0;
-    double fd = 0.0;  // sum of innovation * d since g left 0
-    double dd = 0.0;  // sum of d^2
-    void add(double increment, double innovation, double d) {
-      g += increment;
-      if (g <= 0.0) {
-        *this = Side{};
-        return;
-      }
-      fd += innovation * d;
-      dd += d * d;
+  // 1 / sqrt(innovation_ms * regressor_ms). The product moves by well under 1 % per sample
+  // once the means have settled, so one Newton step from the previous value keeps it exact to
+  // rounding without the divider (this is on every update's path); after a jump (an outlier, the
+  // warm-up) it is computed afresh.
+  double inverse_rms_product() {
+    const double product = innovation_ms_ * regressor_ms_;
+    const double e = product * inverse_rms_product_ * inverse_rms_product_;
+    if (std::abs(e - 1.0) < 0.1) {
+      inverse_rms_product_ *= 1.5 - 0.5 * e;
+    } else {
+      inverse_rms_product_ = 1.0 / std::sqrt(product);
     }
-  };
+    return inverse_rms_product_;
+  }
 
   bool enabled_;
   double seen_ = 0.0;
   double innovation_ms_ = 0.0;
   double regressor_ms_ = 0.0;
-  Side up_;
-  Side down_;
+  double inverse_rms_product_ = 0.0;
+  CusumSide up_;
+  CusumSide down_;
   double shift_ = 0.0;
 };
 

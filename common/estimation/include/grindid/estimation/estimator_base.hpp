@@ -42,6 +42,9 @@ class EstimatorBase : public Estimator {
     bool downweighted = false;
     bool reopened = false;
     bool repaired = false;
+    // What the shared monitors need of the step, so that they do not compute it again.
+    double normalised = 0.0;         // innovation / sqrt(innovation variance)
+    double damping_regressor = 0.0;  // x^n x-dot, with the n of the update
   };
   // Returns the state after the update plus predicted force, innovation and NIS, and says in
   // `outcome` what the update did. Implementations pass robust() and detector() to their filter
@@ -58,12 +61,14 @@ class EstimatorBase : public Estimator {
 
   // The estimate after a filter step: the state now, with the step's prediction and NIS.
   template <class Step>
-  Estimate report(const Step& step, double predicted_n, double innovation_n, Fused& outcome) const {
+  Estimate report(const Step& step, double predicted_n, double innovation_n,
+                  double damping_regressor, Fused& outcome) const {
     Estimate estimate = current();
     estimate.predicted_force_n = predicted_n;
     estimate.innovation_n = innovation_n;
     estimate.nis = step.nis;
-    outcome = Fused{step.fused, step.gated, step.downweighted, step.reopened, step.repaired};
+    outcome = Fused{step.fused,      step.gated,       step.downweighted, step.reopened,
+                    step.repaired,   step.normalised,  damping_regressor};
     return estimate;
   }
 

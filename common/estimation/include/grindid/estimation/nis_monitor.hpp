@@ -13,6 +13,8 @@
 
 #include <algorithm>
 
+#include "grindid/estimation/alarm_latch.hpp"
+
 namespace grindid::estimation {
 
 class NisMonitor {
@@ -26,19 +28,14 @@ class NisMonitor {
         rate_(samples > 0 ? 1.0 / samples : 0.0) {}
 
   bool enabled() const { return alarm_ > 0.0; }
-  bool on() const { return on_; }
+  bool on() const { return latch_.on(); }
   double mean() const { return mean_; }
 
   // Feeds the NIS of one in-contact sample; returns true when this sample raised the alarm.
   bool observe(double nis) {
     if (!enabled() || !(nis >= 0.0)) return false;
     mean_ += rate_ * (std::min(nis, kCap) - mean_);
-    if (!on_ && mean_ > alarm_) {
-      on_ = true;
-      return true;
-    }
-    if (on_ && mean_ < clear_) on_ = false;
-    return false;
+    return latch_.update(mean_ > alarm_, mean_ < clear_);
   }
 
  private:
@@ -46,7 +43,7 @@ class NisMonitor {
   double clear_;
   double rate_;
   double mean_ = 1.0;  // the value expected with the model and noise right
-  bool on_ = false;
+  AlarmLatch latch_;
 };
 
 }  // namespace grindid::estimation

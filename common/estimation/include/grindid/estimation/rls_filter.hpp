@@ -35,6 +35,7 @@ struct RlsStep {
   double innovation = 0.0;  // y - predicted
   double variance = 0.0;    // s = r + phi^T P- phi
   double nis = 0.0;
+  double normalised = 0.0;  // innovation / sqrt(variance)
   bool fused = false;
   bool gated = false;
   bool downweighted = false;  // Huber weight applied (robust_update.hpp)
@@ -88,11 +89,14 @@ class ForgettingRls {
     step.predicted = phi.dot(theta_);
     step.innovation = y - step.predicted;
     step.variance = r + explained;
-    // One division for the NIS, the normalised innovation and (unweighted) the gain: the
-    // divider is this update's bottleneck.
+    // One division for the NIS, the normalised innovation and (unweighted) the gain, and a
+    // square root independent of it (the two overlap in the divider, this update's bottleneck:
+    // sqrt(1 / s) after 1 / s would wait for it).
+    const double sd = std::sqrt(step.variance);
     double inverse = 1.0 / step.variance;
     step.nis = step.innovation * step.innovation * inverse;
-    if (detector.observe(step.innovation * std::sqrt(inverse), step.innovation)) {
+    step.normalised = step.innovation * sd * inverse;
+    if (detector.observe(step.normalised, step.innovation)) {
       reopen(phi, r, detector.shift(), prior, pphi, step);
       inverse = 1.0 / step.variance;
     } else if (robust.gated(step.nis)) {
@@ -163,6 +167,7 @@ class ForgettingRls {
     const double explained = phi.dot(pphi);
     step.variance = r + explained;
     step.nis = step.innovation * step.innovation / step.variance;
+    step.normalised = step.innovation / std::sqrt(step.variance);
     step.reopened = true;
   }
 

@@ -33,6 +33,7 @@ struct UnscentedStep {
   double innovation = 0.0;  // F - F-
   double variance = 0.0;    // P_ff, eq. 25
   double nis = 0.0;
+  double normalised = 0.0;  // innovation / sqrt(variance)
   bool fused = false;
   bool gated = false;         // NIS above the gate: not fused (time update kept)
   bool downweighted = false;  // Huber: innovation beyond the threshold, variance inflated
@@ -90,9 +91,11 @@ class UnscentedFilter {
     step.predicted = g0 + mom.mean_offset;
     step.innovation = z - step.predicted;
     step.variance = mom.pff;
-    step.nis = step.innovation * step.innovation / mom.pff;
+    // One division and one square root for both.
+    step.normalised = step.innovation / std::sqrt(mom.pff);
+    step.nis = step.normalised * step.normalised;
 
-    if (detector.observe(step.innovation / std::sqrt(mom.pff), step.innovation)) {
+    if (detector.observe(step.normalised, step.innovation)) {
       // The innovations have been off to one side for longer than any burst: the parameters
       // moved. Widen P along the change shape until the detected shift is one predicted sd;
       // parameters outside the shape (n, a sensor offset) keep their information. With no
@@ -112,7 +115,8 @@ class UnscentedFilter {
       step.predicted = g0 + mom.mean_offset;
       step.innovation = z - step.predicted;
       step.variance = mom.pff;
-      step.nis = step.innovation * step.innovation / mom.pff;
+      step.normalised = step.innovation / std::sqrt(mom.pff);
+      step.nis = step.normalised * step.normalised;
       step.reopened = true;
     } else if (robust.gated(step.nis)) {
       P_ = mom.pxx;  // the time update is kept

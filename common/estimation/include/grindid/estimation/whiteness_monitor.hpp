@@ -14,6 +14,8 @@
 
 #include <algorithm>
 
+#include "grindid/estimation/alarm_latch.hpp"
+
 namespace grindid::estimation {
 
 class WhitenessMonitor {
@@ -25,7 +27,7 @@ class WhitenessMonitor {
       : alarm_(samples > 0 ? alarm : 0.0), rate_(samples > 0 ? 1.0 / samples : 0.0) {}
 
   bool enabled() const { return alarm_ > 0.0; }
-  bool on() const { return on_; }
+  bool on() const { return latch_.on(); }
   double correlation() const { return lag1_ / power_; }
 
   // The next innovation does not follow the last one (samples out of contact between them).
@@ -39,13 +41,8 @@ class WhitenessMonitor {
     if (have_previous_) lag1_ += rate_ * (nu * previous_ - lag1_);
     previous_ = nu;
     have_previous_ = true;
-    const double r = correlation();
-    if (!on_ && r > alarm_) {
-      on_ = true;
-      return true;
-    }
-    if (on_ && r < 0.7 * alarm_) on_ = false;
-    return false;
+    // r = lag1 / power against the thresholds, multiplied out (power > 0): no division.
+    return latch_.update(lag1_ > alarm_ * power_, lag1_ < 0.7 * alarm_ * power_);
   }
 
  private:
@@ -55,7 +52,7 @@ class WhitenessMonitor {
   double lag1_ = 0.0;
   double previous_ = 0.0;
   bool have_previous_ = false;
-  bool on_ = false;
+  AlarmLatch latch_;
 };
 
 }  // namespace grindid::estimation
