@@ -22,7 +22,7 @@ struct SourceSummary {
 struct SummaryOptions {
   std::optional<std::int64_t> run_id;  // empty: every run (a source may span runs)
   std::optional<std::string> source_id;
-  double settled_fraction = 0.2;
+  double settled_fraction = analysis::kDefaultSettledFraction;
 };
 
 std::vector<SourceSummary> summarize(store::Database& db, const SummaryOptions& options);

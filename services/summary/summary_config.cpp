@@ -1,5 +1,6 @@
 #include "summary_config.hpp"
 
+#include "grindid/analysis/settled.hpp"
 #include "grindid/config/mapping_reader.hpp"
 #include "grindid/config/yaml_document.hpp"
 
@@ -12,7 +13,8 @@ SummaryOptions load_summary_config(const std::string& path) {
   const config::MappingReader root(document, document.root(), "");
   if (root.has("summary")) {
     const auto summary = root.child("summary");
-    options.settled_fraction = summary.optional<double>("settled_fraction", 0.2);
+    options.settled_fraction =
+        summary.optional<double>("settled_fraction", analysis::kDefaultSettledFraction);
     if (!(options.settled_fraction > 0.0 && options.settled_fraction <= 1.0)) {
       summary.fail("settled_fraction", "must be in (0, 1]");
     }

@@ -23,6 +23,7 @@
 
 #include "contact_signal.hpp"
 #include "grindid/analysis/batch_fit.hpp"
+#include "grindid/analysis/settled.hpp"
 #include "grindid/sim/grinding_simulator.hpp"
 
 namespace grindid::estimation::testing {
@@ -83,7 +84,8 @@ TEST(InformationLimit, EveryEstimatorIsWithinTwoBatchSdAndCoveredByItsOwnSd) {
           const bool with_n = estimates_exponent(algorithms[a]);
           const BatchFit& batch = with_n ? free_n : fixed_n;
           const auto& estimates = trace[a];
-          const Estimate settled = settled_mean(estimates, 0, estimates.size());
+          const Estimate settled =
+              settled_mean(estimates, 0, estimates.size(), analysis::kDefaultSettledFraction);
           const Estimate& own = estimates.back();
           Tally& t = tallies[algorithms[a]];
           ++t.segments;

@@ -99,8 +99,7 @@ Estimate EstimatorBase::fused(const ContactMeasurement& m) {
   if (result.reopened) {
     damping_detector_.restart();  // b was widened with h
   } else if (result.fused) {
-    if (damping_detector_.observe(e.innovation_n, result.damping_regressor) &&
-        e.damping != 0.0) {
+    if (damping_detector_.observe(e.innovation_n, result.damping_regressor) && e.damping != 0.0) {
       widen(0.0, std::abs(damping_detector_.shift() / e.damping));
       damping_shift = true;
     }

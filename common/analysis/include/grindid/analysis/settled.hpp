@@ -14,6 +14,15 @@
 
 namespace grindid::analysis {
 
+// The default settled window: the last 20 % of each segment. A shorter tail would be closer to
+// the estimators' best value (their memories are as long as a contact, so the last estimates
+// hold the most information): on the simulator (50 seeds x 5 levels x n in {1, 1.5}, b's walk
+// 1e-4) every estimator's settled b is within 2 batch-fit sd of the truth in 95.6-96.2 % of the
+// segments with 5 % and 92.5-94.6 % with 20 % (the batch fit itself: 95.8-96.0 %). But on the
+// raw rig recordings the end of a contact (the tool lifting off) then weighs in: rls-log's
+// settled h missed its 1 % bar by up to 1.7 % with 10 %.
+inline constexpr double kDefaultSettledFraction = 0.2;
+
 // The settled window of a segment of `samples` points: its last ceil(fraction * samples)
 // points, at least one (and at most all). The one definition of the rule, used by the report
 // as well.
@@ -50,7 +59,7 @@ struct SegmentSummary {
 class SettledTracker {
  public:
   // Throws std::invalid_argument unless 0 < settled_fraction <= 1.
-  explicit SettledTracker(double settled_fraction = 0.2);
+  explicit SettledTracker(double settled_fraction = kDefaultSettledFraction);
 
   void add(const SeriesPoint& point);
   // Closes a segment still open at the end of the data.
@@ -72,6 +81,6 @@ class SettledTracker {
 };
 
 std::vector<SegmentSummary> settled_by_segment(const std::vector<SeriesPoint>& series,
-                                               double settled_fraction = 0.2);
+                                               double settled_fraction = kDefaultSettledFraction);
 
 }  // namespace grindid::analysis

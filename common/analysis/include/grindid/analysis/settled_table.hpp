@@ -23,7 +23,7 @@ struct SegmentTruth {
 struct SettledTable {
   std::vector<EstimatorSegments> estimators;  // all segmented on the same in-contact flags
   std::vector<SegmentTruth> truth;            // per segment; empty when the data carry none
-  double settled_fraction = 0.2;              // for the caption
+  double settled_fraction = kDefaultSettledFraction;  // for the caption
 };
 
 // Truth per segment from a SettledTracker fed with the true values as "estimates"

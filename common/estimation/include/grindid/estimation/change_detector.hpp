@@ -39,8 +39,7 @@ class ChangeDetector {
     const double nu = std::clamp(normalised, -kClip, kClip);
     up_.add(nu - kDrift, innovation_n, 1.0);
     down_.add(-nu - kDrift, innovation_n, 1.0);
-    const CusumSide* fired =
-        up_.g > threshold_ ? &up_ : (down_.g > threshold_ ? &down_ : nullptr);
+    const CusumSide* fired = up_.g > threshold_ ? &up_ : (down_.g > threshold_ ? &down_ : nullptr);
     if (fired == nullptr) return false;
     shift_ = fired->shift();
     reset();

@@ -60,8 +60,7 @@ class DampingShiftDetector {
     const double fd = innovation_n * regressor;
     up_.add(u - kDrift, fd, dd);
     down_.add(-u - kDrift, fd, dd);
-    const CusumSide* fired =
-        up_.g > kThreshold ? &up_ : (down_.g > kThreshold ? &down_ : nullptr);
+    const CusumSide* fired = up_.g > kThreshold ? &up_ : (down_.g > kThreshold ? &down_ : nullptr);
     if (fired == nullptr) return false;
     shift_ = fired->shift();
     restart();

@@ -67,8 +67,8 @@ class EstimatorBase : public Estimator {
     estimate.predicted_force_n = predicted_n;
     estimate.innovation_n = innovation_n;
     estimate.nis = step.nis;
-    outcome = Fused{step.fused,      step.gated,       step.downweighted, step.reopened,
-                    step.repaired,   step.normalised,  damping_regressor};
+    outcome = Fused{step.fused,    step.gated,      step.downweighted, step.reopened,
+                    step.repaired, step.normalised, damping_regressor};
     return estimate;
   }
 

@@ -4,10 +4,12 @@
 #include <cstddef>
 #include <string>
 
+#include "grindid/analysis/settled.hpp"
+
 namespace grindid::report {
 
 struct AnalysisOptions {
-  double settled_fraction = 0.2;  // settled window = last 20 % of each contact segment
+  double settled_fraction = analysis::kDefaultSettledFraction;  // of each contact segment
   double settling_band = 0.02;  // settled once the estimate stays within +-2 % of its settled value
   double confidence = 0.95;     // two-sided level of every interval
   double jitter_window_s =
