@@ -14,6 +14,9 @@ service:
   wait_readers: 0                     # matched sample readers to wait for before publishing
   wait_timeout_s: 10.0                # ... and how long (then exit 1)
   ack_timeout_s: 10.0                 # wait for acknowledgements before FINISHED
+  stop_ack_timeout_s: 0.5             # ... at most this long after SIGTERM (exit within 2 s)
+  history_s: 60.0                     # samples kept for late / restarted readers, in s
+  history_rate_hz: 0                  # ... at this rate (0: simulation.sample_rate_hz)
   status_period_s: 1.0                # SourceStatusV2_ period
   progress_period_s: 2.0              # progress log period
 

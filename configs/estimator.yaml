@@ -19,5 +19,6 @@ service:
   status_period_s: 1.0                # EstimatorStatusV2_ period
   progress_period_s: 5.0              # progress log period
   ack_timeout_s: 10.0                 # wait for acknowledgements before the final status
+  stop_ack_timeout_s: 0.5             # ... at most this long after SIGTERM (exit within 2 s)
   wait_readers: 0                     # estimate readers (e.g. the logger) to wait for first
   wait_timeout_s: 10.0                # ... and how long (then exit 1)

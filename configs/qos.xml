@@ -11,10 +11,19 @@
     in answer to heartbeats. With the 3 s default heartbeat a full history waits for the next
     heartbeat, throttling the stream to ~3.4 k samples/s; 10 ms keeps the stream flowing.
   - Resource limits are sized so the history is never the bottleneck at 512 Hz: several seconds
-    of samples per writer and reader. Topics are keyless (one instance), so max_samples_per_instance
+    of samples per writer and reader (a reader holds at least a writer's whole history, which a
+    restarted reader receives at once). Topics are keyless (one instance), so max_samples_per_instance
     equals max_samples.
-  - Estimates, status and truth are TRANSIENT_LOCAL so a logger or monitor that starts late still
-    receives what was published before it joined (estimates: the last 65536, status: the latest).
+  - Every topic is TRANSIENT_LOCAL so a logger or monitor that starts late, or is restarted after
+    a crash, still receives what was published while it was away (samples: the last 60 s,
+    estimates: the last 65536, status: the latest); the logger's INSERT OR IGNORE stores what it
+    already had only once. A late estimator answers the samples from the history too.
+  - The samples writer keeps its last N samples (KEEP_ALL bounded by max_samples): Fast DDS drops
+    the oldest once it is full if every live reader acknowledged it, and blocks (max_blocking_time,
+    retried) only while a matched reader still has not. grindid-acquisition sets N in code, from
+    service.history_s (default 60 s) times the stream's rate (service.history_rate_hz, default
+    the simulation's sample_rate_hz), overriding max_samples below; 30720 is 60 s at 512 Hz
+    for other programs using this profile.
   - Writer histories grow on demand (PREALLOCATED_WITH_REALLOC) because the strings in the types
     are unbounded.
 -->
@@ -60,16 +69,17 @@
       </rtps>
     </participant>
 
-    <!-- rt/grindid/contact_samples: reliable, KEEP_ALL, volatile, 10 ms heartbeat -->
+    <!-- rt/grindid/contact_samples: reliable, KEEP_ALL of the last 60 s, TRANSIENT_LOCAL, 10 ms
+         heartbeat (max_samples: see above, set in code by grindid-acquisition) -->
     <data_writer profile_name="grindid_samples_writer">
       <topic>
         <historyQos>
           <kind>KEEP_ALL</kind>
         </historyQos>
         <resourceLimitsQos>
-          <max_samples>8192</max_samples>
+          <max_samples>30720</max_samples>
           <max_instances>1</max_instances>
-          <max_samples_per_instance>8192</max_samples_per_instance>
+          <max_samples_per_instance>30720</max_samples_per_instance>
           <allocated_samples>1024</allocated_samples>
         </resourceLimitsQos>
       </topic>
@@ -81,7 +91,7 @@
           </max_blocking_time>
         </reliability>
         <durability>
-          <kind>VOLATILE</kind>
+          <kind>TRANSIENT_LOCAL</kind>
         </durability>
       </qos>
       <times>
@@ -98,9 +108,9 @@
           <kind>KEEP_ALL</kind>
         </historyQos>
         <resourceLimitsQos>
-          <max_samples>16384</max_samples>
+          <max_samples>32768</max_samples>
           <max_instances>1</max_instances>
-          <max_samples_per_instance>16384</max_samples_per_instance>
+          <max_samples_per_instance>32768</max_samples_per_instance>
           <allocated_samples>1024</allocated_samples>
         </resourceLimitsQos>
       </topic>
@@ -109,7 +119,7 @@
           <kind>RELIABLE</kind>
         </reliability>
         <durability>
-          <kind>VOLATILE</kind>
+          <kind>TRANSIENT_LOCAL</kind>
         </durability>
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>

@@ -1,6 +1,7 @@
 # Fast DDS plumbing shared by every DDS service: participant from the XML profiles, checked
 # create_* helpers, topic names, typed writers/readers, conversions to the estimation types.
 add_library(grindid_dds
+  src/ack_deadline.cpp
   src/checked.cpp
   src/conversions.cpp
   src/data_waiter.cpp

@@ -51,6 +51,10 @@ LoggerApp::LoggerApp(const LoggerConfig& config, int domain_id)
   waiter_.watch(truth_->get());
   spdlog::info("recording domain {} into {} (run {})", domain_id, config.db_path,
                writer_->run_id());
+  if (const auto crashed = writer_->crashed_runs_closed(); crashed > 0) {
+    spdlog::warn("{} earlier run(s) in {} were never closed (their logger died): marked crashed",
+                 crashed, config.db_path);
+  }
 }
 
 LoggerApp::~LoggerApp() = default;

@@ -180,8 +180,9 @@ TEST_F(PipelineBlackbox, SecondEstimatorJoinsMidRun) {
   EXPECT_TRUE(is_contiguous(collector.estimate_seqs("early"), 0, n - 1));
   const auto late_seqs = collector.estimate_seqs("late");
   ASSERT_FALSE(late_seqs.empty()) << late.output();
-  EXPECT_GE(late_seqs.front(), 500u);  // it started from the samples it received
-  EXPECT_TRUE(is_contiguous(late_seqs, late_seqs.front(), n - 1));
+  // It joined after 500 samples, but the samples' durable history gave it those as well.
+  EXPECT_EQ(late_seqs.front(), 0u);
+  EXPECT_TRUE(is_contiguous(late_seqs, 0, n - 1));
   const auto status = collector.last_status("late");
   ASSERT_TRUE(status);
   EXPECT_TRUE(status->finished());

@@ -49,20 +49,26 @@ double heartbeat_s(const DataWriterQos& qos) {
 // What every KEEP_ALL history must hold for several seconds of a 512 Hz stream.
 constexpr int kMinKeepAllSamples = 5 * 512;
 
-TEST_F(QosProfiles, SamplesAreReliableKeepAllVolatileWithFastHeartbeat) {
+// The samples history outlives an outage of a reader: 60 s of a 512 Hz stream (the XML's value;
+// grindid-acquisition sizes it from service.history_s and the stream's rate).
+constexpr int kMinSamplesHistory = 60 * 512;
+
+TEST_F(QosProfiles, SamplesAreReliableKeepAllTransientLocalWithFastHeartbeat) {
   const auto w = writer(kSamplesWriterProfile);
   EXPECT_EQ(w.reliability().kind, fdds::RELIABLE_RELIABILITY_QOS);
   EXPECT_EQ(w.history().kind, fdds::KEEP_ALL_HISTORY_QOS);
-  EXPECT_EQ(w.durability().kind, fdds::VOLATILE_DURABILITY_QOS);
+  // A restarted logger or a late estimator receives what it missed.
+  EXPECT_EQ(w.durability().kind, fdds::TRANSIENT_LOCAL_DURABILITY_QOS);
   // The 3 s default heartbeat throttles KEEP_ALL writers to ~3.4 k/s.
   EXPECT_NEAR(heartbeat_s(w), 0.010, 1e-9);
-  EXPECT_GE(w.resource_limits().max_samples, kMinKeepAllSamples);
+  EXPECT_GE(w.resource_limits().max_samples, kMinSamplesHistory);
   EXPECT_EQ(w.resource_limits().max_samples_per_instance, w.resource_limits().max_samples);
 
   const auto r = reader(kSamplesReaderProfile);
   EXPECT_EQ(r.reliability().kind, fdds::RELIABLE_RELIABILITY_QOS);
   EXPECT_EQ(r.history().kind, fdds::KEEP_ALL_HISTORY_QOS);
-  EXPECT_EQ(r.durability().kind, fdds::VOLATILE_DURABILITY_QOS);
+  EXPECT_EQ(r.durability().kind, fdds::TRANSIENT_LOCAL_DURABILITY_QOS);
+  // A restarted reader receives the writer's whole history at once.
   EXPECT_GE(r.resource_limits().max_samples, w.resource_limits().max_samples);
 }
 

@@ -1,5 +1,6 @@
-// (d) An estimator started while the stream runs joins it, answers from its first sample to the
-// last, and finishes with the others.
+// (d) An estimator started while the stream runs joins it and, the samples being TRANSIENT_LOCAL
+// with the last 60 s kept, first answers what was published before it joined, from seq 0: it
+// ends with an estimate for every sample and finishes with the others.
 #include <csignal>
 #include <thread>
 
@@ -33,9 +34,9 @@ TEST_F(PipelineTest, ASecondEstimatorStartedMidRunJoinsAndPublishes) {
   EXPECT_EQ(estimate_seqs(db, "ukf", "sim-7").size(), expected);
   const auto late = estimate_seqs(db, "rls", "sim-7");
   ASSERT_FALSE(late.empty()) << "the late estimator published nothing";
-  EXPECT_GT(late.front(), 0u);  // it joined after the start ...
-  EXPECT_LT(late.size(), expected);
-  EXPECT_EQ(late.back(), expected - 1);  // ... and answered up to the last sample
+  EXPECT_EQ(late.front(), 0u);  // it joined after the start, but the history had seq 0 ...
+  EXPECT_EQ(late.size(), expected);
+  EXPECT_EQ(late.back(), expected - 1);  // ... and it answered up to the last sample
   EXPECT_TRUE(contiguous(late));
   const auto status = last_status(db, "rls");
   ASSERT_TRUE(status);

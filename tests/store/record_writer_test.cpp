@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "grindid/store/queries.hpp"
+#include "grindid/store/schema.hpp"
 #include "temp_db.hpp"
 
 namespace grindid::store {
@@ -206,6 +207,50 @@ TEST(RecordWriter, OpensAndClosesARunRow) {
   EXPECT_EQ(closed->estimates_stored, 1);
   EXPECT_EQ(closed->duplicates_ignored, 0);
   EXPECT_THROW(writer.add(sample("sim-1", 1)), StoreError);
+}
+
+TEST(RecordWriter, ARunLeftOpenIsClosedAsCrashedByTheNextWriter) {
+  testing::TempDb temp;
+  std::int64_t crashed_run = 0;
+  {
+    // A recorder that died: its committed rows are in the file, its run row is still open.
+    Database db(temp.path(), Database::Mode::kReadWriteCreate);
+    create_schema(db);
+    db.exec("INSERT INTO runs(started_utc) VALUES('2026-01-01T00:00:00.000Z')");
+    crashed_run = db.last_insert_rowid();
+    for (int seq = 0; seq < 4; ++seq) {
+      db.exec("INSERT INTO samples(run_id, source_id, seq) VALUES(" + std::to_string(crashed_run) +
+              ", 'sim-1', " + std::to_string(seq) + ")");
+    }
+    db.exec("INSERT INTO estimates(run_id, estimator_id, source_id, seq) VALUES(" +
+            std::to_string(crashed_run) + ", 'ukf', 'sim-1', 0)");
+  }
+  {
+    RecordWriter writer(temp.path(), RunStart{});
+    EXPECT_EQ(writer.crashed_runs_closed(), 1);
+    for (std::uint64_t seq = 2; seq < 6; ++seq) writer.add(sample("sim-1", seq));
+    writer.close();
+    EXPECT_EQ(writer.counters().samples_stored, 2u);
+    EXPECT_EQ(writer.counters().sample_duplicates, 2u);
+  }
+  // A third writer finds nothing left open: the second run was stopped, not crashed.
+  RecordWriter third(temp.path(), RunStart{});
+  EXPECT_EQ(third.crashed_runs_closed(), 0);
+  third.close();
+
+  Database db(temp.path(), Database::Mode::kReadOnly);
+  const auto runs = list_runs(db);
+  ASSERT_EQ(runs.size(), 3u);
+  EXPECT_EQ(runs[0].run_id, crashed_run);
+  EXPECT_EQ(runs[0].end_state, std::string(kRunCrashed));
+  EXPECT_FALSE(runs[0].ended_utc);  // when it died is unknown
+  EXPECT_EQ(runs[0].samples_stored, 4);
+  EXPECT_EQ(runs[0].estimates_stored, 1);
+  EXPECT_EQ(runs[1].end_state, std::string(kRunStopped));
+  EXPECT_TRUE(runs[1].ended_utc);
+  EXPECT_EQ(runs[1].samples_stored, 2);
+  EXPECT_EQ(runs[2].end_state, std::string(kRunStopped));
+  EXPECT_EQ(count_samples(db), 6);
 }
 
 TEST(RecordWriter, ReopeningAnExistingDatabaseAddsARun) {

@@ -47,7 +47,7 @@ TEST(Schema, CreatesTheContractTablesAndColumns) {
   }
   EXPECT_EQ(columns_of(db, "estimates").size(), 17u);
   EXPECT_EQ(columns_of(db, "status").size(), 12u);
-  EXPECT_EQ(columns_of(db, "runs").size(), 9u);
+  EXPECT_EQ(columns_of(db, "runs").size(), 10u);
 }
 
 TEST(Schema, HasTheContractUniqueKeys) {
@@ -123,6 +123,28 @@ TEST(Schema, AStatusTableWithoutReopenedGetsTheColumnAndKeepsItsRows) {
   EXPECT_EQ(old.column_text(0), "old");
   EXPECT_EQ(old.column_int64(1), 12);
   EXPECT_TRUE(old.is_null(2));
+}
+
+TEST(Schema, ARunsTableWithoutEndStateGetsTheColumnAndKeepsItsRows) {
+  testing::TempDb temp;
+  {
+    Database db(temp.path(), Database::Mode::kReadWriteCreate);
+    // The runs table as grindid wrote it before a run's end state was recorded.
+    db.exec(
+        "CREATE TABLE runs(run_id INTEGER PRIMARY KEY AUTOINCREMENT, started_utc TEXT NOT NULL, "
+        "ended_utc TEXT, domain_id INTEGER, host TEXT, logger_config TEXT, samples_stored "
+        "INTEGER, estimates_stored INTEGER, duplicates_ignored INTEGER)");
+    db.exec(
+        "INSERT INTO runs(started_utc, ended_utc) VALUES('2026-01-01T00:00:00.000Z', "
+        "'2026-01-01T00:01:00.000Z')");
+  }
+  Database db(temp.path(), Database::Mode::kReadWriteCreate);
+  create_schema(db);
+  EXPECT_EQ(columns_of(db, "runs").back(), "end_state");
+  auto old = db.prepare("SELECT ended_utc, end_state FROM runs");
+  ASSERT_TRUE(old.step());
+  EXPECT_EQ(old.column_text(0), "2026-01-01T00:01:00.000Z");
+  EXPECT_TRUE(old.is_null(1));
 }
 
 TEST(Schema, RejectsAForeignDatabase) {

@@ -82,6 +82,7 @@ fdds::Subscriber* create_subscriber_checked(fdds::DomainParticipant* participant
 
 fdds::DataWriter* create_datawriter_checked(fdds::Publisher* publisher, fdds::Topic* topic,
                                             const std::string& profile,
+                                            const WriterQosAdjustment& adjust,
                                             fdds::DataWriterListener* listener,
                                             const fdds::StatusMask& mask) {
   const std::string topic_name = topic->get_name();
@@ -90,6 +91,7 @@ fdds::DataWriter* create_datawriter_checked(fdds::Publisher* publisher, fdds::To
     throw DdsError("data_writer profile '" + profile + "' for topic '" + topic_name +
                    "' not found in the loaded QoS profiles");
   }
+  if (adjust) adjust(qos);
   auto* writer = publisher->create_datawriter(topic, qos, listener, mask);
   if (writer == nullptr) {
     throw DdsError("create_datawriter failed for topic '" + topic_name + "' with profile '" +

@@ -58,12 +58,17 @@ RunRow run_from(const Statement& row) {
   run.samples_stored = optional_int(row, 6);
   run.estimates_stored = optional_int(row, 7);
   run.duplicates_ignored = optional_int(row, 8);
+  if (!row.is_null(9)) run.end_state = row.column_text(9);
   return run;
 }
 
-constexpr const char* kRunColumns =
-    "SELECT run_id, started_utc, ended_utc, domain_id, host, logger_config, samples_stored, "
-    "estimates_stored, duplicates_ignored FROM runs";
+// A file written before runs.end_state existed is read with that column as NULL.
+std::string select_runs(Database& db) {
+  return std::string(
+             "SELECT run_id, started_utc, ended_utc, domain_id, host, logger_config, "
+             "samples_stored, estimates_stored, duplicates_ignored, ") +
+         (table_has_column(db, "runs", "end_state") ? "end_state" : "NULL") + " FROM runs";
+}
 
 constexpr const char* kEstimateColumns =
     "e.run_id, e.estimator_id, e.algorithm, e.source_id, e.seq, e.stamp_s, e.stiffness, "
@@ -95,14 +100,14 @@ EstimateRow estimate_from(const Statement& row) {
 }  // namespace
 
 std::vector<RunRow> list_runs(Database& db) {
-  auto statement = db.prepare(std::string(kRunColumns) + " ORDER BY run_id");
+  auto statement = db.prepare(select_runs(db) + " ORDER BY run_id");
   std::vector<RunRow> runs;
   while (statement.step()) runs.push_back(run_from(statement));
   return runs;
 }
 
 std::optional<RunRow> find_run(Database& db, std::int64_t run_id) {
-  auto statement = db.prepare(std::string(kRunColumns) + " WHERE run_id = ?1");
+  auto statement = db.prepare(select_runs(db) + " WHERE run_id = ?1");
   statement.bind(1, run_id);
   if (!statement.step()) return std::nullopt;
   return run_from(statement);

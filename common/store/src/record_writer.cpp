@@ -37,6 +37,20 @@ Database open_with_schema(const std::string& path) {
   return db;
 }
 
+// A run still open in the file lost its recorder (killed, or the machine went down): mark it
+// crashed, with the rows it had committed, before this recorder's run begins. ended_utc stays
+// NULL: when it died is unknown. (One recorder per file: a second live one would be misjudged.)
+std::int64_t close_crashed_runs(Database& db) {
+  auto close = db.prepare(
+      "UPDATE runs SET end_state = ?1, "
+      "samples_stored = (SELECT COUNT(*) FROM samples s WHERE s.run_id = runs.run_id), "
+      "estimates_stored = (SELECT COUNT(*) FROM estimates e WHERE e.run_id = runs.run_id) "
+      "WHERE ended_utc IS NULL AND end_state IS NULL");
+  close.bind(1, std::string(kRunCrashed));
+  close.step();
+  return db.changes();
+}
+
 std::int64_t open_run(Database& db, const RunStart& run) {
   auto insert = db.prepare(
       "INSERT INTO runs(started_utc, domain_id, host, logger_config) VALUES(?1, ?2, ?3, ?4)");
@@ -71,6 +85,7 @@ RecordWriter::RecordWriter(const std::string& path, const RunStart& run, WriterO
       insert_estimate_(db_, kInsertEstimate),
       insert_status_(db_, kInsertStatus),
       insert_truth_(db_, kInsertTruth),
+      crashed_runs_closed_(close_crashed_runs(db_)),
       run_id_(open_run(db_, run)) {
   if (options_.batch_rows == 0) options_.batch_rows = 1;
   if (options_.max_backlog_rows < options_.batch_rows)
@@ -330,10 +345,10 @@ void RecordWriter::close() {
   try {
     auto update = db_.prepare(
         "UPDATE runs SET ended_utc = ?1, samples_stored = ?2, estimates_stored = ?3, "
-        "duplicates_ignored = ?4 WHERE run_id = ?5");
+        "duplicates_ignored = ?4, end_state = ?5 WHERE run_id = ?6");
     update.bind(1, utc_now_iso8601()).bind(2, as_int(counters_.samples_stored));
     update.bind(3, as_int(counters_.estimates_stored)).bind(4, as_int(counters_.duplicates()));
-    update.bind(5, run_id_);
+    update.bind(5, std::string(kRunStopped)).bind(6, run_id_);
     update.step();
     // Fold the WAL back into the main file so a closed database is a single self-contained file.
     db_.exec("PRAGMA wal_checkpoint(TRUNCATE)");

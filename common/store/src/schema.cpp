@@ -7,7 +7,7 @@ namespace {
 constexpr const char* kCreateTables = R"sql(
 CREATE TABLE IF NOT EXISTS runs(run_id INTEGER PRIMARY KEY AUTOINCREMENT, started_utc TEXT NOT NULL,
   ended_utc TEXT, domain_id INTEGER, host TEXT, logger_config TEXT, samples_stored INTEGER,
-  estimates_stored INTEGER, duplicates_ignored INTEGER);
+  estimates_stored INTEGER, duplicates_ignored INTEGER, end_state TEXT);
 CREATE TABLE IF NOT EXISTS samples(run_id INTEGER NOT NULL, source_id TEXT NOT NULL,
   seq INTEGER NOT NULL, stamp_s REAL, penetration_m REAL, velocity_mps REAL, force_n REAL,
   power_setpoint_w REAL, in_contact INTEGER, utc_s REAL, UNIQUE(source_id, seq));
@@ -31,9 +31,13 @@ std::vector<std::string> table_columns(Database& db, const std::string& table) {
   return names;
 }
 
-// A database written before samples.utc_s or status.reopened existed gets the column (NULL in
-// its old rows), so a new logger keeps appending to an old file.
+// A database written before samples.utc_s, status.reopened or runs.end_state existed gets the
+// column (NULL in its old rows), so a new logger keeps appending to an old file.
 void add_columns_of_later_versions(Database& db) {
+  const auto runs = table_columns(db, "runs");
+  if (!runs.empty() && runs.back() == "duplicates_ignored") {
+    db.exec("ALTER TABLE runs ADD COLUMN end_state TEXT");
+  }
   const auto samples = table_columns(db, "samples");
   if (!samples.empty() && samples.back() == "in_contact") {
     db.exec("ALTER TABLE samples ADD COLUMN utc_s REAL");
@@ -57,7 +61,7 @@ const std::vector<std::pair<std::string, std::vector<std::string>>>& schema_colu
   static const std::vector<std::pair<std::string, std::vector<std::string>>> kColumns = {
       {"runs",
        {"run_id", "started_utc", "ended_utc", "domain_id", "host", "logger_config",
-        "samples_stored", "estimates_stored", "duplicates_ignored"}},
+        "samples_stored", "estimates_stored", "duplicates_ignored", "end_state"}},
       {"samples",
        {"run_id", "source_id", "seq", "stamp_s", "penetration_m", "velocity_mps", "force_n",
         "power_setpoint_w", "in_contact", "utc_s"}},

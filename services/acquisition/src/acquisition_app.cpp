@@ -108,14 +108,17 @@ int AcquisitionApp::run() {
       source->kind()};
 
   dds::load_qos_profiles(options_.qos_file);
+  const auto history = history_samples(options_);
   StreamPublisher publisher(options_.domain_id, options_.participant_profile, identity,
-                            source->has_truth());
+                            source->has_truth(), history);
   const auto keep_waiting = [this] { return !stop_requested(); };
   spdlog::info("source {} ({}), domain {}, speed {}, QoS {}", identity.source_id,
                identity.source_kind, options_.domain_id,
                options_.speed > 0.0 ? fmt::format("x{:g}", options_.speed)
                                     : std::string("0 (as fast as readers allow)"),
                options_.qos_file);
+  spdlog::info("samples history: the last {} samples ({:g} s) for late and restarted readers",
+               history, options_.history_s);
 
   if (options_.wait_readers > 0) {
     spdlog::info("waiting up to {} s for {} sample reader(s)", options_.wait_timeout_s,
@@ -178,9 +181,10 @@ int AcquisitionApp::run() {
 
   const double elapsed = seconds_between(started, Clock::now());
   const double mean_rate = elapsed > 0.0 ? publisher.published() / elapsed : 0.0;
-  const bool acknowledged =
-      publisher.finish(mean_rate, last, config::milliseconds_from_seconds(options_.ack_timeout_s),
-                       source->counters());
+  dds::AckDeadline deadline(config::milliseconds_from_seconds(options_.ack_timeout_s),
+                            config::milliseconds_from_seconds(options_.stop_ack_timeout_s),
+                            [this] { return stop_requested(); });
+  const bool acknowledged = publisher.finish(mean_rate, last, deadline, source->counters());
   // The second figure includes waiting for every reader's acknowledgement: end to end.
   const double until_acknowledged = seconds_between(started, Clock::now());
   spdlog::info("finished: {} samples in {:.2f} s ({:.0f} samples/s), {} in {:.2f} s ({:.0f}/s)",

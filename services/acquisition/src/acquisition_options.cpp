@@ -1,5 +1,7 @@
 #include "acquisition_options.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "grindid/config/input_mapping.hpp"
@@ -30,6 +32,11 @@ void read_service(const config::MappingReader& node, AcquisitionOptions& options
   options.wait_readers = node.optional_non_negative<int>("wait_readers", options.wait_readers);
   options.wait_timeout_s = node.optional_positive<double>("wait_timeout_s", options.wait_timeout_s);
   options.ack_timeout_s = node.optional_positive<double>("ack_timeout_s", options.ack_timeout_s);
+  options.stop_ack_timeout_s =
+      node.optional_positive<double>("stop_ack_timeout_s", options.stop_ack_timeout_s);
+  options.history_s = node.optional_positive<double>("history_s", options.history_s);
+  options.history_rate_hz =
+      node.optional_non_negative<double>("history_rate_hz", options.history_rate_hz);
   options.status_period_s =
       node.optional_positive<double>("status_period_s", options.status_period_s);
   options.progress_period_s =
@@ -96,6 +103,13 @@ void check_live_inputs(const AcquisitionOptions& options) {
 }
 
 }  // namespace
+
+std::size_t history_samples(const AcquisitionOptions& options) {
+  const double rate =
+      options.history_rate_hz > 0.0 ? options.history_rate_hz : options.simulation.sample_rate_hz;
+  const double samples = std::ceil(options.history_s * rate * std::max(1.0, options.speed));
+  return static_cast<std::size_t>(std::max(1.0, samples));
+}
 
 bool is_live_source(const std::string& source) {
   return source == "netft" || source == "stream" || source == "live";

@@ -44,12 +44,23 @@ struct AcquisitionOptions {
   int wait_readers = 0;        // matched sample readers to wait for before publishing
   double wait_timeout_s = 10.0;
   double ack_timeout_s = 10.0;  // for wait_for_acknowledgments at the end
+  // After SIGTERM the final acknowledgement waits end at most this much later (with the
+  // teardown, the process exits within 2 s whatever the readers do).
+  double stop_ack_timeout_s = 0.5;
+  // The samples writer keeps the last history_s seconds of the stream for readers that join late
+  // or come back (a restarted logger), sized at history_rate_hz (0: the simulation's
+  // sample_rate_hz; set it for a faster live source) times the speed when above 1.
+  double history_s = 60.0;
+  double history_rate_hz = 0.0;
   double status_period_s = 1.0;
   double progress_period_s = 2.0;
   sim::SimulationConfig simulation;
   std::optional<config::InputMapping> input;  // replay and stream: the config's input: node
   LiveOptions live;                           // netft, stream, live
 };
+
+// Samples the writer's history holds (history_s at the stream's rate, at least 1).
+std::size_t history_samples(const AcquisitionOptions& options);
 
 // netft, stream and live read live inputs (LiveSource).
 bool is_live_source(const std::string& source);

@@ -2,16 +2,38 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
+
 namespace grindid::acquisition {
 
 namespace msg = dds::msg;
 
+namespace {
+
+// The FINISHED status is small and reaches a live reader within milliseconds; this is how long
+// it is waited for when the samples used up the deadline.
+constexpr std::chrono::milliseconds kFinishedStatusWait{250};
+
+dds::WriterQosAdjustment history_of(std::size_t samples) {
+  return [samples](dds::fdds::DataWriterQos& qos) {
+    const auto depth = static_cast<std::int32_t>(samples);
+    qos.resource_limits().max_samples = depth;
+    qos.resource_limits().max_samples_per_instance = depth;
+    qos.resource_limits().allocated_samples =
+        std::min(qos.resource_limits().allocated_samples, depth);
+  };
+}
+
+}  // namespace
+
 StreamPublisher::StreamPublisher(int domain_id, const std::string& participant_profile,
-                                 StreamIdentity identity, bool with_truth)
+                                 StreamIdentity identity, bool with_truth,
+                                 std::size_t history_samples)
     : identity_(std::move(identity)),
       participant_(dds::ParticipantOptions{domain_id, participant_profile,
                                            "grindid-acquisition/" + identity_.source_id}),
-      samples_(participant_, dds::kSamplesWriterProfile),
+      samples_(participant_, dds::kSamplesWriterProfile,
+               dds::MessageTraits<msg::ContactSampleV2_>::topic, history_of(history_samples)),
       status_(participant_, dds::kSourceStatusWriterProfile) {
   if (with_truth) {
     truth_ = std::make_unique<dds::TypedWriter<msg::SimTruth_>>(participant_,
@@ -71,18 +93,23 @@ void StreamPublisher::publish_status(bool finished, double rate_hz, const Source
   status_.write(status);
 }
 
-bool StreamPublisher::finish(double rate_hz, const SourceSample& last,
-                             std::chrono::milliseconds ack_timeout,
+bool StreamPublisher::finish(double rate_hz, const SourceSample& last, dds::AckDeadline& deadline,
                              const dds::SourceCounters& counters) {
-  bool acknowledged = samples_.wait_for_acknowledgments(ack_timeout);
+  const auto started = std::chrono::steady_clock::now();
+  const auto waited_ms = [&] {
+    return std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() -
+                                                                 started)
+        .count();
+  };
+  bool acknowledged = samples_.wait_for_acknowledgments(deadline);
   if (!acknowledged) {
-    spdlog::warn("not every sample was acknowledged within {} ms ({} reader(s) matched)",
-                 ack_timeout.count(), samples_.matched_readers());
+    spdlog::warn("not every sample was acknowledged after {} ms ({} reader(s) matched)",
+                 waited_ms(), samples_.matched_readers());
   }
-  if (truth_ && !truth_->wait_for_acknowledgments(ack_timeout)) acknowledged = false;
+  if (truth_ && !truth_->wait_for_acknowledgments(deadline)) acknowledged = false;
   publish_status(true, rate_hz, last, counters);
-  if (!status_.wait_for_acknowledgments(ack_timeout)) {
-    spdlog::warn("the FINISHED status was not acknowledged within {} ms", ack_timeout.count());
+  if (!status_.wait_for_acknowledgments(std::max(deadline.remaining(), kFinishedStatusWait))) {
+    spdlog::warn("the FINISHED status was not acknowledged after {} ms", waited_ms());
     acknowledged = false;
   }
   return acknowledged;

@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+#include "grindid/dds/ack_deadline.hpp"
 #include "grindid/dds/conversions.hpp"
 #include "grindid/dds/participant.hpp"
 #include "grindid/dds/typed_writer.hpp"
@@ -20,9 +21,11 @@ struct StreamIdentity {
 
 class StreamPublisher {
  public:
+  // history_samples: the samples writer keeps the last this many (its resource limits, in place
+  // of the profile's), for readers that join late or come back after an outage.
   // Throws DdsError naming the entity that could not be created.
   StreamPublisher(int domain_id, const std::string& participant_profile, StreamIdentity identity,
-                  bool with_truth);
+                  bool with_truth, std::size_t history_samples);
 
   // Waits until count sample readers matched; false on timeout or stop.
   bool wait_for_readers(int count, std::chrono::milliseconds timeout,
@@ -37,8 +40,10 @@ class StreamPublisher {
   void publish_status(bool finished, double rate_hz, const SourceSample& last,
                       const dds::SourceCounters& counters = {});
   // Waits for every sample to be acknowledged, then publishes FINISHED with the total and waits
-  // for that to be acknowledged too. False when the acknowledgements timed out.
-  bool finish(double rate_hz, const SourceSample& last, std::chrono::milliseconds ack_timeout,
+  // for that to be acknowledged too, all within the deadline (FINISHED gets a short wait of its
+  // own even when the deadline passed, so the live readers hear it). False when the
+  // acknowledgements did not all come in time.
+  bool finish(double rate_hz, const SourceSample& last, dds::AckDeadline& deadline,
               const dds::SourceCounters& counters = {});
 
   std::uint64_t published() const { return published_; }

@@ -110,15 +110,15 @@ int EstimatorApp::run() {
   }
 
   const bool complete = tracker.complete();
-  if (!estimates.wait_for_acknowledgments(
-          config::milliseconds_from_seconds(options_.ack_timeout_s))) {
-    spdlog::warn("{}: not every estimate was acknowledged within {} s", config.id,
-                 options_.ack_timeout_s);
+  dds::AckDeadline deadline(config::milliseconds_from_seconds(options_.ack_timeout_s),
+                            config::milliseconds_from_seconds(options_.stop_ack_timeout_s),
+                            [this] { return stop_requested(); });
+  if (!estimates.wait_for_acknowledgments(deadline)) {
+    spdlog::warn("{}: not every estimate was acknowledged in time", config.id);
   }
   publish_status(complete);
-  if (!status.wait_for_acknowledgments(config::milliseconds_from_seconds(options_.ack_timeout_s))) {
-    spdlog::warn("{}: the final status was not acknowledged within {} s", config.id,
-                 options_.ack_timeout_s);
+  if (!status.wait_for_acknowledgments(deadline)) {
+    spdlog::warn("{}: the final status was not acknowledged in time", config.id);
   }
   const auto& counters = answerer.estimator().counters();
   spdlog::info(

@@ -20,6 +20,8 @@ void read_service(const config::MappingReader& node, EstimatorOptions& options) 
   options.progress_period_s =
       node.optional_positive<double>("progress_period_s", options.progress_period_s);
   options.ack_timeout_s = node.optional_positive<double>("ack_timeout_s", options.ack_timeout_s);
+  options.stop_ack_timeout_s =
+      node.optional_positive<double>("stop_ack_timeout_s", options.stop_ack_timeout_s);
   options.wait_readers = node.optional_non_negative<int>("wait_readers", options.wait_readers);
   options.wait_timeout_s = node.optional_positive<double>("wait_timeout_s", options.wait_timeout_s);
   node.reject_unknown_keys();

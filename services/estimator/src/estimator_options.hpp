@@ -41,6 +41,9 @@ struct EstimatorOptions {
   double status_period_s = 1.0;
   double progress_period_s = 5.0;
   double ack_timeout_s = 10.0;
+  // After SIGTERM the final acknowledgement waits end at most this much later (see
+  // dds::AckDeadline).
+  double stop_ack_timeout_s = 0.5;
 };
 
 // Reads the config (when given) and applies the command line. Throws ConfigError naming

@@ -9,6 +9,7 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+#include <functional>
 #include <string>
 
 namespace grindid::dds {
@@ -25,8 +26,12 @@ fdds::Topic* create_topic_checked(fdds::DomainParticipant* participant, const st
                                   const std::string& type_name);
 fdds::Publisher* create_publisher_checked(fdds::DomainParticipant* participant);
 fdds::Subscriber* create_subscriber_checked(fdds::DomainParticipant* participant);
+// adjust (when set) changes the profile's QoS before the writer is created, e.g. resource limits
+// computed from a config.
+using WriterQosAdjustment = std::function<void(fdds::DataWriterQos&)>;
 fdds::DataWriter* create_datawriter_checked(fdds::Publisher* publisher, fdds::Topic* topic,
                                             const std::string& profile,
+                                            const WriterQosAdjustment& adjust = {},
                                             fdds::DataWriterListener* listener = nullptr,
                                             const fdds::StatusMask& mask = fdds::StatusMask::all());
 fdds::DataReader* create_datareader_checked(fdds::Subscriber* subscriber, fdds::Topic* topic,

@@ -4,6 +4,8 @@
 #include <chrono>
 #include <string>
 
+#include "grindid/dds/ack_deadline.hpp"
+#include "grindid/dds/checked.hpp"
 #include "grindid/dds/error.hpp"
 #include "grindid/dds/matching.hpp"
 #include "grindid/dds/participant.hpp"
@@ -12,16 +14,26 @@ namespace grindid::dds {
 
 // Throws DdsError for a write that failed for another reason than a full history.
 void throw_write_error(const fdds::DataWriter* writer, const ReturnCode& code);
+bool wait_for_acknowledgments_until(fdds::DataWriter* writer, AckDeadline& deadline);
+// Empties the writer's history, then deletes it. Fast DDS 2.9 releases the samples of a deleted
+// writer without its lock while the periodic heartbeat (armed as long as a reader has not
+// acknowledged everything) may still walk them: that thread was seen spinning at 100 % CPU in
+// StatefulWriter::add_gaps_for_holes_in_history_ for minutes while delete_datawriter waited for
+// it. clear_history removes the samples under the writer's lock first, so nothing is left to
+// walk and a writer with unacknowledged samples is deleted at once.
+void delete_writer(fdds::Publisher* publisher, fdds::DataWriter* writer);
 
 template <class Msg>
 class TypedWriter {
  public:
+  // adjust (when set) changes the profile's QoS first (see create_datawriter_checked).
   TypedWriter(Participant& participant, const std::string& profile,
-              const std::string& topic = MessageTraits<Msg>::topic)
+              const std::string& topic = MessageTraits<Msg>::topic,
+              const WriterQosAdjustment& adjust = {})
       : participant_(participant),
         writer_(create_datawriter_checked(participant.publisher(), participant.topic<Msg>(topic),
-                                          profile)) {}
-  ~TypedWriter() { participant_.publisher()->delete_datawriter(writer_); }
+                                          profile, adjust)) {}
+  ~TypedWriter() { delete_writer(participant_.publisher(), writer_); }
   TypedWriter(const TypedWriter&) = delete;
   TypedWriter& operator=(const TypedWriter&) = delete;
 
@@ -54,6 +66,12 @@ class TypedWriter {
     return writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(
                static_cast<std::int32_t>(ns / 1000000000),
                static_cast<std::uint32_t>(ns % 1000000000))) == ReturnCode::RETCODE_OK;
+  }
+
+  // The same, waiting in slices until the shared deadline has passed, so a stop requested
+  // meanwhile cuts the wait short.
+  bool wait_for_acknowledgments(AckDeadline& deadline) {
+    return wait_for_acknowledgments_until(writer_, deadline);
   }
 
   fdds::DataWriter* get() const { return writer_; }

@@ -1,5 +1,7 @@
 // Writes recorded rows into the database in batched transactions with prepared statements.
-// One run row per writer: opened by the constructor, closed (ended_utc, counts) by close().
+// One run row per writer: opened by the constructor, closed (ended_utc, counts, end_state
+// "stopped") by close(). A run a killed recorder left open is closed as "crashed" by the next
+// writer that opens the file.
 // Not thread-safe: the owner calls it from one thread.
 //
 // Rows are kept in memory until their transaction has committed. When a commit (or an insert)
@@ -129,6 +131,8 @@ class RecordWriter {
   void close();
 
   std::int64_t run_id() const { return run_id_; }
+  // Runs left open by a recorder that died, closed as crashed when this writer opened the file.
+  std::int64_t crashed_runs_closed() const { return crashed_runs_closed_; }
   const WriterCounters& counters() const { return counters_; }
   std::size_t pending_rows() const { return pending_.size(); }
   // Whether the last write failed (rows are being retained for a retry).
@@ -160,6 +164,7 @@ class RecordWriter {
   Statement insert_estimate_;
   Statement insert_status_;
   Statement insert_truth_;
+  std::int64_t crashed_runs_closed_ = 0;
   std::int64_t run_id_ = 0;
   WriterCounters counters_;
   std::deque<Row> pending_;  // in arrival order, not yet committed

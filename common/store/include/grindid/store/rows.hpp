@@ -82,6 +82,12 @@ struct RunRow {
   std::optional<std::int64_t> samples_stored;
   std::optional<std::int64_t> estimates_stored;
   std::optional<std::int64_t> duplicates_ignored;
+  // How the run ended: kRunStopped (its recorder closed it), kRunCrashed (its recorder died; the
+  // next recorder on the file closed it, counting the rows it had committed); empty while open.
+  std::optional<std::string> end_state;
 };
+
+inline constexpr const char* kRunStopped = "stopped";
+inline constexpr const char* kRunCrashed = "crashed";
 
 }  // namespace grindid::store

@@ -1,5 +1,6 @@
 #include "pipeline_fixture.hpp"
 
+#include <algorithm>
 #include <csignal>
 #include <cstdlib>
 #include <iostream>
@@ -16,7 +17,10 @@ namespace grindid::pipeline_test {
 
 void PipelineTest::SetUp() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  dir_ = grindid::test::make_scratch_dir(std::string("pipeline-") + info->name());
+  // A parameterized test's name ("Case/seed1") is not a file name.
+  std::string label = std::string("pipeline-") + info->name();
+  std::replace(label.begin(), label.end(), '/', '-');
+  dir_ = grindid::test::make_scratch_dir(label);
 }
 
 void PipelineTest::TearDown() {
@@ -73,10 +77,11 @@ Process& PipelineTest::start_estimator(int domain, const std::string& config_fil
   return start(name, "grindid-estimator", args, domain);
 }
 
-Process& PipelineTest::start_sim(int domain, int wait_readers, const std::string& speed) {
+Process& PipelineTest::start_sim(int domain, int wait_readers, const std::string& speed,
+                                 const std::string& config_path) {
   return start("acquisition", "grindid-acquisition",
-               {"--config", test_config("short_sim.yaml"), "--source", "sim", "--speed", speed,
-                "--wait-readers", std::to_string(wait_readers), "--wait-timeout", "30"},
+               {"--config", config_path, "--source", "sim", "--speed", speed, "--wait-readers",
+                std::to_string(wait_readers), "--wait-timeout", "30"},
                domain);
 }
 
@@ -94,7 +99,11 @@ std::string PipelineTest::bin(const std::string& executable) {
 }
 
 std::uint64_t PipelineTest::short_sim_samples() {
-  const auto document = config::YamlDocument::load(test_config("short_sim.yaml"));
+  return simulated_samples(test_config("short_sim.yaml"));
+}
+
+std::uint64_t PipelineTest::simulated_samples(const std::string& config_path) {
+  const auto document = config::YamlDocument::load(config_path);
   const config::MappingReader root(document, document.root(), "");
   return sim::GrindingSimulator(config::parse_simulation(root.child("simulation"))).total_samples();
 }

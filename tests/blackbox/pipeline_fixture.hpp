@@ -30,7 +30,9 @@ class PipelineTest : public ::testing::Test {
   Process& start_logger(int domain, const std::string& db, std::vector<std::string> extra = {});
   Process& start_estimator(int domain, const std::string& config_file,
                            std::vector<std::string> extra = {"--exit-when-finished"});
-  Process& start_sim(int domain, int wait_readers, const std::string& speed = "0");
+  // The simulated acquisition on a config (default: the pipeline suite's short_sim.yaml).
+  Process& start_sim(int domain, int wait_readers, const std::string& speed = "0",
+                     const std::string& config_path = test_config("short_sim.yaml"));
 
   // Runs a program to its end and returns its exit code (-1 on timeout).
   int run_to_end(const std::string& name, const std::string& executable,
@@ -47,6 +49,8 @@ class PipelineTest : public ::testing::Test {
 
   // Samples the short simulation publishes (computed by the simulator library itself).
   static std::uint64_t short_sim_samples();
+  // The same for the simulation: of any config file.
+  static std::uint64_t simulated_samples(const std::string& config_path);
 
   std::filesystem::path dir_;
   std::vector<std::unique_ptr<Process>> processes_;
