@@ -4,11 +4,11 @@
 #   170-172 LoggerKilledAndRestarted/seed7, seed42, seed13 (killed 1.69, 2.44, 3.45 s in)
 #   173     SigtermStopsEveryProcessWhileADeadReaderHoldsUnacknowledgedData
 # Range reserved for these tests: 170-179 (domain ids end at 232: Fast DDS's port arithmetic).
-# Known to fail now and then (1 of 10 suite runs here), from Fast DDS's SHM transport: a logger
-# SIGKILLed while holding its SHM port's mutex leaves it locked, and sends to that port block 1 s
-# each until the port is declared unhealthy (the logs then show "Interprocess mutex timeout when
-# locking" / "NOT Healthy"): a stop took ~3.9 s, and a logger restarted on the dead one's
-# participant id (so its SHM port) received nothing. See README "QoS".
+# Known to fail now and then (2 of 33 logger restarts here), from Fast DDS 2.9's SHM transport:
+# a logger SIGKILLed while holding its SHM port's mutex leaves it locked; sends to that port
+# block 1 s each until the writers mark it unhealthy ("Interprocess mutex timeout when locking",
+# "NOT Healthy"), and as they never reopen it, a logger restarted on the dead one's participant
+# id (so that port) receives nothing. A stop then took ~3.9 s. See README "QoS".
 set(_faults_executables grindid-logger grindid-acquisition grindid-estimator)
 grindid_require_targets(tests/faults ${_faults_executables} grindid_blackbox)
 
