@@ -21,3 +21,6 @@ service:
   ack_timeout_s: 10.0                 # wait for acknowledgements before the final status
   wait_readers: 0                     # estimate readers (e.g. the logger) to wait for first
   wait_timeout_s: 10.0                # ... and how long (then exit 1)
+  checkpoint_dir: checkpoints         # filter-state checkpoints <dir>/<id>.checkpoint, relative
+                                      # to the working directory; "" turns them off
+  checkpoint_period_s: 1.0            # ... rewritten this often while samples are answered

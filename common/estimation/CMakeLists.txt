@@ -1,6 +1,7 @@
 # The estimation core: Hunt-Crossley model, UKF / RLS estimators, the common interface.
 # Eigen and the standard library only (no middleware, no YAML, no logging framework).
 add_library(grindid_estimation
+  src/config_fingerprint.cpp
   src/config_validation.cpp
   src/estimator_base.cpp
   src/factory.cpp

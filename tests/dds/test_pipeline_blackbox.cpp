@@ -36,6 +36,11 @@ class PipelineBlackbox : public ::testing::Test {
 
   ChildProcess& start(const std::string& exe, std::vector<std::string> args,
                       const std::string& log_name) {
+    if (exe == GRINDID_ESTIMATOR_EXE) {
+      // Checkpoints in this test's own folder, never the working directory's.
+      args.push_back("--checkpoint-dir");
+      args.push_back(grindid::test::process_scratch_dir().file(log_name + "-checkpoints"));
+    }
     args.insert(args.begin(), exe);
     const std::string log = grindid::test::process_scratch_dir().file(log_name + ".log");
     children_.push_back(std::make_unique<ChildProcess>(args, log));

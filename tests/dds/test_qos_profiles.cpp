@@ -53,7 +53,7 @@ TEST_F(QosProfiles, SamplesAreReliableKeepAllVolatileWithFastHeartbeat) {
   const auto w = writer(kSamplesWriterProfile);
   EXPECT_EQ(w.reliability().kind, fdds::RELIABLE_RELIABILITY_QOS);
   EXPECT_EQ(w.history().kind, fdds::KEEP_ALL_HISTORY_QOS);
-  EXPECT_EQ(w.durability().kind, fdds::VOLATILE_DURABILITY_QOS);
+  EXPECT_EQ(w.durability().kind, fdds::TRANSIENT_LOCAL_DURABILITY_QOS);
   // The 3 s default heartbeat throttles KEEP_ALL writers to ~3.4 k/s.
   EXPECT_NEAR(heartbeat_s(w), 0.010, 1e-9);
   EXPECT_GE(w.resource_limits().max_samples, kMinKeepAllSamples);
@@ -62,7 +62,7 @@ TEST_F(QosProfiles, SamplesAreReliableKeepAllVolatileWithFastHeartbeat) {
   const auto r = reader(kSamplesReaderProfile);
   EXPECT_EQ(r.reliability().kind, fdds::RELIABLE_RELIABILITY_QOS);
   EXPECT_EQ(r.history().kind, fdds::KEEP_ALL_HISTORY_QOS);
-  EXPECT_EQ(r.durability().kind, fdds::VOLATILE_DURABILITY_QOS);
+  EXPECT_EQ(r.durability().kind, fdds::TRANSIENT_LOCAL_DURABILITY_QOS);
   EXPECT_GE(r.resource_limits().max_samples, w.resource_limits().max_samples);
 }
 

@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "resume_decision.hpp"
 #include "stream_tracker.hpp"
 
 namespace grindid::estimator {
@@ -67,6 +70,63 @@ TEST(StreamTracker, FinishedBeforeAnySampleWaitsForTheSamples) {
   tracker.accept("s", 0);
   tracker.accept("s", 1);
   EXPECT_TRUE(tracker.complete());
+}
+
+checkpoint::StreamPosition checkpointed(std::uint64_t last_seq, double last_utc_s = 1000.0) {
+  checkpoint::StreamPosition p;
+  p.source_id = "s";
+  p.first_seq = 10;
+  p.last_seq = last_seq;
+  p.last_utc_s = last_utc_s;
+  p.received = last_seq - 10 + 1 - 2;
+  p.missed = 2;
+  return p;
+}
+
+TEST(StreamTracker, AResumedStreamSkipsTheAnsweredSeqsWithoutCountingThemMissed) {
+  StreamTracker tracker("");
+  tracker.resume(checkpointed(99));
+  for (std::uint64_t seq = 0; seq <= 99; ++seq) EXPECT_FALSE(tracker.accept("s", seq));
+  EXPECT_EQ(tracker.already_answered(), 100u);
+  EXPECT_TRUE(tracker.accept("s", 100));
+  EXPECT_TRUE(tracker.accept("s", 101));
+  EXPECT_EQ(tracker.missed(), 2u);     // the checkpointed count, nothing new
+  EXPECT_EQ(tracker.received(), 90u);  // 88 before the restart and 2 after
+  EXPECT_EQ(tracker.first_seq(), 10u);
+  EXPECT_EQ(tracker.source_id(), "s");
+  const auto p = tracker.position();
+  EXPECT_EQ(p.last_seq, 101u);
+  EXPECT_EQ(p.received, 90u);
+  tracker.on_finished("s", 102);
+  EXPECT_TRUE(tracker.complete());
+}
+
+TEST(StreamTracker, AResumedStreamCountsTheSamplesLostWhileDownAsMissed) {
+  StreamTracker tracker("");
+  tracker.resume(checkpointed(99));
+  EXPECT_TRUE(tracker.accept("s", 105));
+  EXPECT_EQ(tracker.missed(), 2u + 5u);
+}
+
+TEST(ResumeDecision, ResumesTheSameStreamAfterOrBeforeTheCheckpointedSeq) {
+  EXPECT_TRUE(decide_resume(checkpointed(99), "s", 100, 1001.0).resume);
+  EXPECT_TRUE(decide_resume(checkpointed(99), "s", 150, 1001.0).resume);  // an outage
+  EXPECT_TRUE(decide_resume(checkpointed(99), "s", 0, 990.0).resume);     // the history
+  EXPECT_TRUE(decide_resume(checkpointed(99), "s", 99, 1000.0).resume);
+  EXPECT_TRUE(decide_resume(checkpointed(99), "s", 5, std::nan("")).resume);
+  EXPECT_TRUE(decide_resume(checkpointed(99, std::nan("")), "s", 5, 2000.0).resume);
+}
+
+TEST(ResumeDecision, StartsFreshOnAnotherSourceOrANewStream) {
+  const auto other = decide_resume(checkpointed(99), "t", 100, 1001.0);
+  EXPECT_FALSE(other.resume);
+  EXPECT_NE(other.reason.find("of source s, the stream is t"), std::string::npos) << other.reason;
+  const auto restarted = decide_resume(checkpointed(99), "s", 0, 1001.0);
+  EXPECT_FALSE(restarted.resume);
+  EXPECT_NE(restarted.reason.find("restarted"), std::string::npos) << restarted.reason;
+  const auto far = decide_resume(checkpointed(99), "s", 100 + kMaxResumeGap, 1001.0);
+  EXPECT_FALSE(far.resume);
+  EXPECT_NE(far.reason.find("another stream"), std::string::npos) << far.reason;
 }
 
 }  // namespace

@@ -7,6 +7,7 @@ add_executable(grindid_estimation_tests
   innovation_monitor_test.cpp
   model_mismatch_test.cpp
   rls_filter_test.cpp
+  state_restore_test.cpp
   robustness_test.cpp
   ukf_linear_kf_test.cpp)
 target_link_libraries(grindid_estimation_tests PRIVATE grindid_estimation grindid_analysis

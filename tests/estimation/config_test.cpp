@@ -71,8 +71,7 @@ const std::vector<Case>& invalid_cases() {
       {"force_saturation_n", [=](EstimatorConfig& c) { c.force_saturation_n = nan; }},
       {"nis_alarm_mean", [=](EstimatorConfig& c) { c.nis_alarm_mean = nan; }},
       {"correlation_alarm", [=](EstimatorConfig& c) { c.correlation_alarm = nan; }},
-      {"innovation_monitor_samples",
-       [](EstimatorConfig& c) { c.innovation_monitor_samples = -1; }},
+      {"innovation_monitor_samples", [](EstimatorConfig& c) { c.innovation_monitor_samples = -1; }},
       {"huber_threshold", [=](EstimatorConfig& c) { c.huber_threshold = nan; }},
       {"contact_reopen_rel", [](EstimatorConfig& c) { c.contact_reopen_rel = -0.1; }},
       {"change_detection_samples", [](EstimatorConfig& c) { c.change_detection_samples = -1; }},
@@ -226,6 +225,7 @@ TEST(DescribeFlags, NamesEverySetFlag) {
   EXPECT_EQ(describe_flags(kSaturated), "saturated");
   EXPECT_EQ(describe_flags(kUpdated | kNisHigh), "updated|nis_high");
   EXPECT_EQ(describe_flags(kCorrelated), "correlated");
+  EXPECT_EQ(describe_flags(kUpdated | kResumed), "updated|resumed");
   EXPECT_EQ(describe_flags(kRejectedGate | kRejectedNonFinite),
             "rejected_gate|rejected_non_finite");
   EXPECT_EQ(describe_flags(1u << 12), "unknown_0x1000");

@@ -9,6 +9,7 @@
 #   66 LaunchRunsTheShortDemoToItsEndAndPrintsTheSummary
 #   67 CtrlCToTheLauncherStopsEveryProcessAndClosesTheRun
 #   68, 69 StartupFailure.* (fail before any DDS traffic)
+#   187 AKilledEstimatorResumesFromItsCheckpointAndMissesNothing
 # Range reserved for these tests: 60-79.
 set(_pipeline_executables grindid-logger grindid-launch grindid-summary grindid-acquisition
   grindid-estimator grindid-offline)
@@ -23,6 +24,7 @@ add_executable(grindid_pipeline_tests
   late_estimator_test.cpp
   logger_stop_test.cpp
   launch_test.cpp
+  estimator_restart_test.cpp
   startup_failure_test.cpp)
 target_link_libraries(grindid_pipeline_tests PRIVATE grindid_process grindid_store grindid_config grindid_sim
   grindid_io grindid_estimation GTest::gtest_main)

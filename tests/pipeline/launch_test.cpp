@@ -12,9 +12,10 @@ namespace {
 TEST_F(PipelineTest, LaunchRunsTheShortDemoToItsEndAndPrintsTheSummary) {
   constexpr int kDomain = 66;
   const auto db_path = scratch("launch.db");
-  auto& launch = start(
-      "launch", "grindid-launch",
-      {test_config("launch_short.yaml"), "--set", "db=" + db_path, "--color", "never"}, kDomain);
+  auto& launch = start("launch", "grindid-launch",
+                       {test_config("launch_short.yaml"), "--set", "db=" + db_path, "--set",
+                        "checkpoints=" + scratch("checkpoints"), "--color", "never"},
+                       kDomain);
   ASSERT_EQ(launch.wait_or_kill(90s), 0);
   const auto log = launch.log();
   // Every child got the launcher's domain, and its lines carry its name.
@@ -44,10 +45,11 @@ TEST_F(PipelineTest, LaunchRunsTheShortDemoToItsEndAndPrintsTheSummary) {
 TEST_F(PipelineTest, CtrlCToTheLauncherStopsEveryProcessAndClosesTheRun) {
   constexpr int kDomain = 67;
   const auto db_path = scratch("interrupted.db");
-  auto& launch = start("launch", "grindid-launch",
-                       {test_config("launch_short.yaml"), "--set", "db=" + db_path, "--set",
-                        "speed=0.5", "--color", "never"},
-                       kDomain);
+  auto& launch =
+      start("launch", "grindid-launch",
+            {test_config("launch_short.yaml"), "--set", "db=" + db_path, "--set",
+             "checkpoints=" + scratch("checkpoints"), "--set", "speed=0.5", "--color", "never"},
+            kDomain);
   ASSERT_TRUE(wait_for_recorded_samples(db_path, 200, 30s)) << launch.log();
   launch.send(SIGINT);
   EXPECT_EQ(launch.wait_or_kill(30s), 130);

@@ -67,7 +67,9 @@ Process& PipelineTest::start_logger(int domain, const std::string& db,
 
 Process& PipelineTest::start_estimator(int domain, const std::string& config_file,
                                        std::vector<std::string> extra) {
-  std::vector<std::string> args{"--config", test_config(config_file)};
+  // Checkpoints in the test's own folder, never the working directory's.
+  std::vector<std::string> args{"--config", test_config(config_file), "--checkpoint-dir",
+                                scratch("checkpoints")};
   args.insert(args.end(), extra.begin(), extra.end());
   const auto name = std::filesystem::path(config_file).stem().string();
   return start(name, "grindid-estimator", args, domain);
@@ -93,8 +95,8 @@ std::string PipelineTest::bin(const std::string& executable) {
   return std::string(GRINDID_BIN_DIR) + "/" + executable;
 }
 
-std::uint64_t PipelineTest::short_sim_samples() {
-  const auto document = config::YamlDocument::load(test_config("short_sim.yaml"));
+std::uint64_t PipelineTest::sim_samples(const std::string& config_file) {
+  const auto document = config::YamlDocument::load(test_config(config_file));
   const config::MappingReader root(document, document.root(), "");
   return sim::GrindingSimulator(config::parse_simulation(root.child("simulation"))).total_samples();
 }

@@ -45,8 +45,9 @@ class PipelineTest : public ::testing::Test {
   static bool wait_for_recorded_samples(const std::string& db_path, std::int64_t count,
                                         std::chrono::milliseconds timeout);
 
-  // Samples the short simulation publishes (computed by the simulator library itself).
-  static std::uint64_t short_sim_samples();
+  // Samples a simulation config publishes (computed by the simulator library itself).
+  static std::uint64_t sim_samples(const std::string& config_file);
+  static std::uint64_t short_sim_samples() { return sim_samples("short_sim.yaml"); }
 
   std::filesystem::path dir_;
   std::vector<std::unique_ptr<Process>> processes_;

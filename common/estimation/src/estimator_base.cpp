@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 #include "grindid/estimation/hunt_crossley.hpp"
 
@@ -22,6 +23,64 @@ bool worth_reporting(std::uint64_t count) {
 }
 
 }  // namespace
+
+template <class Self, class Archive>
+void EstimatorBase::visit_state(Self& self, Archive& a) {
+  a("counters.updates", self.counters_.updates);
+  a("counters.skipped", self.counters_.skipped);
+  a("counters.rejected", self.counters_.rejected);
+  a("counters.repaired", self.counters_.repaired);
+  a("counters.reopened", self.counters_.reopened);
+  a("counters.saturated", self.counters_.saturated);
+  a("counters.nis_alarms", self.counters_.nis_alarms);
+  a("counters.correlation_alarms", self.counters_.correlation_alarms);
+  a("samples_out_of_contact", self.samples_out_of_contact_);
+  a("seen_contact", self.seen_contact_);
+  a.part("change_detector", self.detector_);
+  a.part("damping_detector", self.damping_detector_);
+  a.part("nis_monitor", self.nis_monitor_);
+  a.part("whiteness_monitor", self.whiteness_);
+}
+
+EstimatorState EstimatorBase::save_state() const {
+  EstimatorState state;
+  state.algorithm = config_.algorithm;
+  state.config_fingerprint = config_fingerprint(config_);
+  StateSaver out(state.entries);
+  visit_state(*this, out);
+  save_filter(out);
+  return state;
+}
+
+void EstimatorBase::check_origin(const EstimatorState& state) const {
+  if (state.algorithm != config_.algorithm) {
+    throw StateMismatch("estimator state is of algorithm '" + state.algorithm + "', not '" +
+                        config_.algorithm + "'");
+  }
+  if (state.layout_version != EstimatorState::kLayoutVersion) {
+    throw StateMismatch("estimator state has layout version " +
+                        std::to_string(state.layout_version) + ", this build reads " +
+                        std::to_string(EstimatorState::kLayoutVersion));
+  }
+  if (state.config_fingerprint != config_fingerprint(config_)) {
+    throw StateMismatch("estimator state was saved with another configuration of " +
+                        config_.algorithm + " (config fingerprint differs)");
+  }
+}
+
+void EstimatorBase::restore_state(const EstimatorState& state) {
+  check_origin(state);
+  {  // Everything is checked before anything changes, so a bad state leaves this unchanged.
+    StateLoader check(state.entries);
+    visit_state(std::as_const(*this), check);
+    check_filter(check);
+    check.finish();
+  }
+  StateLoader in(state.entries);
+  visit_state(*this, in);
+  restore_filter(in);
+  in.finish();
+}
 
 EstimatorBase::EstimatorBase(EstimatorConfig config, WarningSink warn)
     : config_(std::move(config)),

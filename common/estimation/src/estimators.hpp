@@ -27,6 +27,25 @@ struct Algorithm {
 // Throws std::invalid_argument("field: reason") for the first invalid value.
 void validate_shared_config(const EstimatorConfig& config, const Algorithm& algorithm);
 
+// Implements the algorithm's part of save_state / restore_state from the one list of its fields,
+// Derived::visit_state (state_archive.hpp).
+template <class Derived>
+class StatefulEstimator : public EstimatorBase {
+ public:
+  using EstimatorBase::EstimatorBase;
+
+ protected:
+  void save_filter(StateSaver& out) const final {
+    Derived::visit_state(static_cast<const Derived&>(*this), out);
+  }
+  void check_filter(StateLoader& in) const final {
+    Derived::visit_state(static_cast<const Derived&>(*this), in);
+  }
+  void restore_filter(StateLoader& in) final {
+    Derived::visit_state(static_cast<Derived&>(*this), in);
+  }
+};
+
 inline double square(double v) {
   return v * v;
 }

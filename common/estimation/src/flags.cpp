@@ -19,6 +19,7 @@ std::string describe_flags(std::uint32_t flags) {
       {kSaturated, "saturated"},
       {kNisHigh, "nis_high"},
       {kCorrelated, "correlated"},
+      {kResumed, "resumed"},
   };
   std::string text;
   std::uint32_t known = 0;

@@ -37,10 +37,10 @@ namespace {
 using Vector3 = Eigen::Vector3d;
 using Matrix3 = Eigen::Matrix3d;
 
-class LogRlsEstimator final : public EstimatorBase {
+class LogRlsEstimator final : public StatefulEstimator<LogRlsEstimator> {
  public:
   LogRlsEstimator(const EstimatorConfig& c, const WarningSink& warn)
-      : EstimatorBase(c, warn),
+      : StatefulEstimator(c, warn),
         c0_(damping_scale(c) / c.initial_stiffness),
         rls_(Vector3(std::log(c.initial_stiffness), c.exponent,
                      c.initial_damping / c.initial_stiffness / c0_),
@@ -48,6 +48,15 @@ class LogRlsEstimator final : public EstimatorBase {
              Vector3(c.stiffness_forgetting_factor, c.exponent_forgetting_factor,
                      c.forgetting_factor),
              ForgettingMode::kPerParameter, c.max_covariance_trace) {}
+
+  // The centring, the noise scale the residuals show and the filter; c0 comes from the config.
+  template <class Self, class Archive>
+  static void visit_state(Self& self, Archive& a) {
+    a("log_x0", self.log_x0_);
+    a("centred", self.centred_);
+    a("variance_scale", self.variance_scale_);
+    a.part("rls", self.rls_);
+  }
 
   Estimate current() const override {
     const auto& theta = rls_.parameters();

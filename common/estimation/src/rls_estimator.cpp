@@ -25,12 +25,17 @@ template <int N>
 using Vector = Eigen::Matrix<double, N, 1>;
 
 template <int N>
-class RlsEstimator final : public EstimatorBase {
+class RlsEstimator final : public StatefulEstimator<RlsEstimator<N>> {
   using Params = Vector<N>;
+  using Base = StatefulEstimator<RlsEstimator<N>>;
+  using Base::config;
+  using Base::detector;
+  using Base::robust;
+  using Fused = typename Base::Fused;
 
  public:
   RlsEstimator(const EstimatorConfig& c, const WarningSink& warn)
-      : EstimatorBase(c, warn),
+      : Base(c, warn),
         h0_(c.initial_stiffness),
         b0_(damping_scale(c)),
         noise_variance_(c.force_noise_sd * c.force_noise_sd),
@@ -42,6 +47,13 @@ class RlsEstimator final : public EstimatorBase {
     Params relative_change = Params::Ones();         // h and b by the same relative amount
     if constexpr (N == 3) relative_change(2) = 0.0;  // f0 is the sensor's, not the contact's
     rls_.set_relative_change(relative_change);
+  }
+
+  // The noise scale the residuals show and the filter; the rest comes from the config.
+  template <class Self, class Archive>
+  static void visit_state(Self& self, Archive& a) {
+    a("variance_scale", self.variance_scale_);
+    a.part("rls", self.rls_);
   }
 
   Estimate current() const override {
@@ -105,7 +117,7 @@ class RlsEstimator final : public EstimatorBase {
       const double lambda = config().forgetting_factor;
       variance_scale_ = lambda * variance_scale_ + (1.0 - lambda) * step.nis;
     }
-    return report(step, step.predicted, step.innovation, outcome);
+    return this->report(step, step.predicted, step.innovation, outcome);
   }
 
  private:

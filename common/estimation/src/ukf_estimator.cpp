@@ -43,12 +43,17 @@ class FixedExponentModel {
 };
 
 template <int N>
-class UkfEstimator final : public EstimatorBase {
+class UkfEstimator final : public StatefulEstimator<UkfEstimator<N>> {
   using State = Vector<N>;
+  using Base = StatefulEstimator<UkfEstimator<N>>;
+  using Base::config;
+  using Base::detector;
+  using Base::robust;
+  using Fused = typename Base::Fused;
 
  public:
   UkfEstimator(const EstimatorConfig& c, const WarningSink& warn)
-      : EstimatorBase(c, warn),
+      : Base(c, warn),
         h0_(c.initial_stiffness),
         b0_(damping_scale(c)),
         filter_(fixed_exponent_initial_state<N>(c, h0_, b0_),
@@ -56,6 +61,12 @@ class UkfEstimator final : public EstimatorBase {
                 process_sd(c, fixed_exponent_initial_state<N>(c, h0_, b0_)).cwiseAbs2(),
                 square(c.force_noise_sd),
                 make_sigma_weights(2 * N + 1, c.alpha, c.beta, c.kappa, warn)) {}
+
+  // h0 and b0 come from the config, the model is prepared afresh for every sample.
+  template <class Self, class Archive>
+  static void visit_state(Self& self, Archive& a) {
+    a.part("ukf", self.filter_);
+  }
 
   Estimate current() const override {
     const auto& s = filter_.state();
@@ -103,7 +114,7 @@ class UkfEstimator final : public EstimatorBase {
     filter_.set_change_sd(change_sd(1.0, 1.0, filter_.state()));
     model_.prepare(penetration_power(m.penetration_m, config().exponent), m.velocity_mps, h0_, b0_);
     const UnscentedStep step = filter_.update(model_, m.force_n, robust(), detector());
-    return report(step, step.predicted, step.innovation, outcome);
+    return this->report(step, step.predicted, step.innovation, outcome);
   }
 
  private:

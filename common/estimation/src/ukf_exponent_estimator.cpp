@@ -138,18 +138,29 @@ Matrix<N> initial_covariance(const EstimatorConfig& c, double h0, double b0) {
 }
 
 template <int N>
-class UkfExponentEstimator final : public EstimatorBase {
+class UkfExponentEstimator final : public StatefulEstimator<UkfExponentEstimator<N>> {
   using State = Vector<N>;
+  using Base = StatefulEstimator<UkfExponentEstimator<N>>;
+  using Base::config;
+  using Base::detector;
+  using Base::robust;
+  using Fused = typename Base::Fused;
 
  public:
   UkfExponentEstimator(const EstimatorConfig& c, const WarningSink& warn)
-      : EstimatorBase(c, warn),
+      : Base(c, warn),
         h0_(c.initial_stiffness),
         b0_(damping_scale(c)),
         model_(h0_, b0_, c.exponent_min, c.exponent_max),
         filter_(initial_state<N>(c, b0_), initial_covariance<N>(c, h0_, b0_),
                 process_sd(c, c.initial_damping / b0_).cwiseAbs2(), square(c.force_noise_sd),
                 make_sigma_weights(2 * N + 1, c.alpha, c.beta, c.kappa, warn)) {}
+
+  // h0 and b0 come from the config; the model's caches are refilled for every sample.
+  template <class Self, class Archive>
+  static void visit_state(Self& self, Archive& a) {
+    a.part("ukf", self.filter_);
+  }
 
   Estimate current() const override {
     const auto& s = filter_.state();
@@ -199,7 +210,7 @@ class UkfExponentEstimator final : public EstimatorBase {
     filter_.set_change_sd(change_sd(1.0, 1.0, filter_.state()(1)));
     model_.prepare(m.penetration_m, m.velocity_mps);
     const UnscentedStep step = filter_.update(model_, m.force_n, robust(), detector());
-    return report(step, step.predicted, step.innovation, outcome);
+    return this->report(step, step.predicted, step.innovation, outcome);
   }
 
  private:

@@ -3,8 +3,11 @@
 #include <spdlog/spdlog.h>
 
 #include <cmath>
+#include <limits>
+#include <optional>
 #include <stdexcept>
 
+#include "checkpoint_keeper.hpp"
 #include "grindid/config/duration.hpp"
 #include "grindid/dds/conversions.hpp"
 #include "grindid/dds/data_waiter.hpp"
@@ -12,6 +15,7 @@
 #include "grindid/dds/qos_profiles.hpp"
 #include "grindid/dds/typed_reader.hpp"
 #include "grindid/dds/typed_writer.hpp"
+#include "resume_decision.hpp"
 #include "sample_answerer.hpp"
 #include "stream_tracker.hpp"
 
@@ -37,6 +41,32 @@ int EstimatorApp::run() {
                                                      }),
                           options_.skip_no_contact);
   StreamTracker tracker(options_.source_id);
+  CheckpointKeeper keeper(options_.checkpoint_dir, config.id, options_.checkpoint_period_s);
+  std::optional<checkpoint::Checkpoint> pending = keeper.load(config);
+  std::string resume_note;  // appended to the status summary after a resume
+  double last_utc_s = std::numeric_limits<double>::quiet_NaN();
+  const auto position = [&] {
+    checkpoint::StreamPosition p = tracker.position();
+    p.last_utc_s = last_utc_s;
+    return p;
+  };
+  // The first sample of the followed stream decides (resume_decision.hpp).
+  const auto decide = [&](const msg::ContactSampleV2_& sample) {
+    const auto decision =
+        decide_resume(pending->stream, sample.source_id(), sample.seq(), sample.utc_s());
+    if (decision.resume) {
+      answerer.resume(pending->state);
+      tracker.resume(pending->stream);
+      last_utc_s = pending->stream.last_utc_s;
+      resume_note = "; resumed from checkpoint at seq " + std::to_string(pending->stream.last_seq);
+      spdlog::info("{}: resumed from checkpoint {} at seq {}", config.id, keeper.path(),
+                   pending->stream.last_seq);
+    } else {
+      spdlog::warn("{}: not resuming from checkpoint {}: {}; starting fresh", config.id,
+                   keeper.path(), decision.reason);
+    }
+    pending.reset();
+  };
 
   dds::load_qos_profiles(options_.qos_file);
   dds::Participant participant(dds::ParticipantOptions{
@@ -69,16 +99,31 @@ int EstimatorApp::run() {
     dds::StreamCounts counts{tracker.source_id(), tracker.received(), tracker.missed(),
                              answerer.skipped_outside_contact()};
     status.write(dds::to_status_message(config, answerer.estimator().counters(), counts,
-                                        answerer.estimator().summary(), finished));
+                                        answerer.estimator().summary() + resume_note, finished));
   };
   const auto on_source_status = [&](const msg::SourceStatusV2_& s, const auto&) {
     if (s.state() == msg::SOURCE_FINISHED)
       tracker.on_finished(s.source_id(), s.samples_published());
   };
   bool interrupted = false;
-  const auto on_sample = [&](const msg::ContactSampleV2_& sample, const auto&) {
-    if (interrupted || !tracker.accept(sample.source_id(), sample.seq())) return;
-    if (!estimates.write(answerer.answer(sample), keep_waiting)) interrupted = true;
+  const auto started = std::chrono::system_clock::now();
+  // Published before this process started: from the writer's durable history.
+  const auto from_history = [&](const auto& info) {
+    const auto published = std::chrono::seconds(info.source_timestamp.seconds()) +
+                           std::chrono::nanoseconds(info.source_timestamp.nanosec());
+    return published < started.time_since_epoch();
+  };
+  const auto on_sample = [&](const msg::ContactSampleV2_& sample, const auto& info) {
+    if (interrupted) return;
+    if (pending && (options_.source_id.empty() || sample.source_id() == options_.source_id)) {
+      decide(sample);
+    }
+    if (!tracker.accept(sample.source_id(), sample.seq())) return;
+    if (!estimates.write(answerer.answer(sample, from_history(info)), keep_waiting)) {
+      interrupted = true;
+    }
+    last_utc_s = sample.utc_s();
+    keeper.answered();
   };
 
   publish_status(false);
@@ -92,6 +137,7 @@ int EstimatorApp::run() {
       if (Clock::now() >= next_status) break;
     }
     const auto now = Clock::now();
+    keeper.maybe_save(answerer.estimator(), position(), now);
     if (now >= next_status) {
       publish_status(false);
       next_status = now + config::milliseconds_from_seconds(options_.status_period_s);
@@ -110,6 +156,7 @@ int EstimatorApp::run() {
   }
 
   const bool complete = tracker.complete();
+  keeper.save_final(answerer.estimator(), position());
   if (!estimates.wait_for_acknowledgments(
           config::milliseconds_from_seconds(options_.ack_timeout_s))) {
     spdlog::warn("{}: not every estimate was acknowledged within {} s", config.id,
@@ -123,13 +170,16 @@ int EstimatorApp::run() {
   const auto& counters = answerer.estimator().counters();
   spdlog::info(
       "{}: {} {}: {} samples answered (first seq {}), {} updates, {} skipped, {} rejected, "
-      "{} repaired, {} missing",
+      "{} repaired, {} missing, {} answered before a restart, {} flagged resumed, {} checkpoint(s) "
+      "written{}",
       config.id, complete ? "stream complete" : "stopped",
       tracker.source_id().empty() ? std::string("(no source)") : tracker.source_id(),
       tracker.received(),
       tracker.first_seq() ? std::to_string(*tracker.first_seq()) : std::string("-"),
       counters.updates, counters.skipped + answerer.skipped_outside_contact(), counters.rejected,
-      counters.repaired, tracker.missed());
+      counters.repaired, tracker.missed(), tracker.already_answered(), answerer.resumed_estimates(),
+      keeper.saves(),
+      keeper.enabled() ? " to " + keeper.path() : std::string(" (checkpoints off)"));
   return 0;
 }
 

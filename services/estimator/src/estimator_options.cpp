@@ -22,6 +22,9 @@ void read_service(const config::MappingReader& node, EstimatorOptions& options) 
   options.ack_timeout_s = node.optional_positive<double>("ack_timeout_s", options.ack_timeout_s);
   options.wait_readers = node.optional_non_negative<int>("wait_readers", options.wait_readers);
   options.wait_timeout_s = node.optional_positive<double>("wait_timeout_s", options.wait_timeout_s);
+  options.checkpoint_dir = node.optional<std::string>("checkpoint_dir", options.checkpoint_dir);
+  options.checkpoint_period_s =
+      node.optional_positive<double>("checkpoint_period_s", options.checkpoint_period_s);
   node.reject_unknown_keys();
 }
 
@@ -48,6 +51,13 @@ void add_command_line(CLI::App& cli, CommandLine& line) {
       ->check(CLI::NonNegativeNumber);
   cli.add_option("--wait-timeout", line.wait_timeout_s,
                  "seconds to wait for --wait-readers before giving up")
+      ->check(CLI::PositiveNumber);
+  cli.add_option("--checkpoint-dir", line.checkpoint_dir,
+                 "folder of the filter-state checkpoints (<id>.checkpoint; default: checkpoints "
+                 "in the working directory, \"\" turns them off); a restart with the same --id "
+                 "resumes from it on the same stream");
+  cli.add_option("--checkpoint-period", line.checkpoint_period_s,
+                 "seconds between checkpoints while samples are answered (default 1)")
       ->check(CLI::PositiveNumber);
 }
 
@@ -78,6 +88,8 @@ EstimatorOptions load_options(const CommandLine& line) {
   if (line.skip_no_contact) options.skip_no_contact = true;
   if (line.wait_readers) options.wait_readers = *line.wait_readers;
   if (line.wait_timeout_s) options.wait_timeout_s = *line.wait_timeout_s;
+  if (line.checkpoint_dir) options.checkpoint_dir = *line.checkpoint_dir;
+  if (line.checkpoint_period_s) options.checkpoint_period_s = *line.checkpoint_period_s;
   // Validates the (possibly overridden) algorithm and tuning before any DDS entity exists.
   estimation::make_estimator(options.estimator);
   return options;

@@ -22,6 +22,8 @@ struct CommandLine {
   bool skip_no_contact = false;
   std::optional<int> wait_readers;
   std::optional<double> wait_timeout_s;
+  std::optional<std::string> checkpoint_dir;
+  std::optional<double> checkpoint_period_s;
 };
 
 void add_command_line(CLI::App& cli, CommandLine& line);
@@ -41,6 +43,11 @@ struct EstimatorOptions {
   double status_period_s = 1.0;
   double progress_period_s = 5.0;
   double ack_timeout_s = 10.0;
+  // Checkpoints of the filter state (checkpoint_keeper.hpp): <checkpoint_dir>/<id>.checkpoint,
+  // relative to the working directory; "" turns them off. Rewritten every checkpoint_period_s
+  // while samples are answered and at the end.
+  std::string checkpoint_dir = "checkpoints";
+  double checkpoint_period_s = 1.0;
 };
 
 // Reads the config (when given) and applies the command line. Throws ConfigError naming

@@ -12,7 +12,15 @@ SampleAnswerer::SampleAnswerer(std::unique_ptr<estimation::Estimator> estimator,
   last_ = estimator_->current();
 }
 
-dds::msg::Estimate_ SampleAnswerer::answer(const dds::msg::ContactSampleV2_& sample) {
+void SampleAnswerer::resume(const estimation::EstimatorState& state) {
+  estimator_->restore_state(state);
+  last_ = estimator_->current();
+  resumed_ = true;
+  mark_next_ = true;
+}
+
+dds::msg::Estimate_ SampleAnswerer::answer(const dds::msg::ContactSampleV2_& sample,
+                                           bool from_history) {
   const auto started = std::chrono::steady_clock::now();
   if (skip_no_contact_ && !sample.in_contact()) {
     last_ = estimator_->current();
@@ -22,6 +30,11 @@ dds::msg::Estimate_ SampleAnswerer::answer(const dds::msg::ContactSampleV2_& sam
     ++skipped_outside_contact_;
   } else {
     last_ = estimator_->update(dds::to_measurement(sample));
+  }
+  if (mark_next_ || (resumed_ && from_history)) {
+    last_.flags |= estimation::kResumed;
+    mark_next_ = false;
+    ++resumed_estimates_;
   }
   const auto update_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
                              std::chrono::steady_clock::now() - started)

@@ -19,6 +19,14 @@ bool StreamTracker::accept(const std::string& source_id, std::uint64_t seq) {
     }
     return false;
   }
+  if (resumed_through_ && seq <= *resumed_through_) {
+    // The durable history replays what was answered before the restart: one line, then counted.
+    if (already_answered_++ == 0) {
+      spdlog::info("skipping the samples of {} up to seq {}: answered before the restart",
+                   source_id_, *resumed_through_);
+    }
+    return false;
+  }
   if (!first_seq_) {
     first_seq_ = seq;
     next_seq_ = seq;
@@ -36,6 +44,25 @@ bool StreamTracker::accept(const std::string& source_id, std::uint64_t seq) {
   if (seq >= next_seq_) next_seq_ = seq + 1;
   ++received_;
   return true;
+}
+
+void StreamTracker::resume(const checkpoint::StreamPosition& position) {
+  source_id_ = position.source_id;
+  first_seq_ = position.first_seq;
+  next_seq_ = position.last_seq + 1;
+  received_ = position.received;
+  missed_ = position.missed;
+  resumed_through_ = position.last_seq;
+}
+
+checkpoint::StreamPosition StreamTracker::position() const {
+  checkpoint::StreamPosition p;
+  p.source_id = source_id_;
+  p.first_seq = first_seq_.value_or(0);
+  p.last_seq = next_seq_ > 0 ? next_seq_ - 1 : 0;
+  p.received = received_;
+  p.missed = missed_;
+  return p;
 }
 
 void StreamTracker::on_finished(const std::string& source_id, std::uint64_t samples_published) {

@@ -1,12 +1,16 @@
 // Follows one source's sample stream: which source (the first seen, unless one was named), seq
 // gaps (logged and counted, never silent), and whether the stream is complete (FINISHED seen and
-// every sample up to seq N-1 answered).
+// every sample up to seq N-1 answered). After a resume from a checkpoint it continues the
+// checkpointed counts, and samples up to the checkpointed seq (the durable history of what was
+// answered before the restart) are already answered: not accepted again, counted, not missed.
 #pragma once
 
 #include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
+
+#include "grindid/checkpoint/checkpoint.hpp"
 
 namespace grindid::estimator {
 
@@ -15,8 +19,15 @@ class StreamTracker {
   // An empty source_id follows the first source a sample arrives from.
   explicit StreamTracker(std::string source_id);
 
-  // False for a sample of another source (ignored, counted, logged now and then).
+  // False for a sample of another source (ignored, counted, logged now and then) and for one
+  // answered before a resume.
   bool accept(const std::string& source_id, std::uint64_t seq);
+  // Continues the checkpointed stream: its source, first seq and counts; seqs up to last_seq
+  // are already answered.
+  void resume(const checkpoint::StreamPosition& position);
+  // Where the stream stands, for a checkpoint; last_seq is the last seq accepted, and
+  // last_utc_s is the caller's (the tracker does not see the samples' times).
+  checkpoint::StreamPosition position() const;
   // Records a FINISHED status with the source's total sample count.
   void on_finished(const std::string& source_id, std::uint64_t samples_published);
 
@@ -28,6 +39,7 @@ class StreamTracker {
   std::uint64_t received() const { return received_; }
   std::uint64_t missed() const { return missed_; }
   std::uint64_t ignored() const { return ignored_; }
+  std::uint64_t already_answered() const { return already_answered_; }
   std::optional<std::uint64_t> first_seq() const { return first_seq_; }
   std::optional<std::uint64_t> total() const;
 
@@ -39,6 +51,8 @@ class StreamTracker {
   std::uint64_t missed_ = 0;
   std::uint64_t out_of_order_ = 0;
   std::uint64_t ignored_ = 0;
+  std::optional<std::uint64_t> resumed_through_;  // last seq answered before the resume
+  std::uint64_t already_answered_ = 0;
   std::map<std::string, std::uint64_t> finished_totals_;
 };
 

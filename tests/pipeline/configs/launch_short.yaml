@@ -1,9 +1,10 @@
 # grindid-launch on the short simulation: the demo's layout in a few seconds. The tests give
-# --domain and --set db=FILE.
+# --domain, --set db=FILE and --set checkpoints=FOLDER.
 stop_timeout_s: 10
 finish_timeout_s: 60
 vars:
   db: grindid-short.db
+  checkpoints: grindid-short-checkpoints
   speed: "0"
 processes:
   - name: logger
@@ -12,11 +13,13 @@ processes:
     role: recorder
   - name: ukf
     executable: grindid-estimator
-    args: [--config, "${CONFIG_DIR}/estimator_ukf.yaml", --exit-when-finished]
+    args: [--config, "${CONFIG_DIR}/estimator_ukf.yaml", --exit-when-finished,
+           --checkpoint-dir, "${checkpoints}"]
     role: worker
   - name: rls
     executable: grindid-estimator
-    args: [--config, "${CONFIG_DIR}/estimator_rls.yaml", --exit-when-finished]
+    args: [--config, "${CONFIG_DIR}/estimator_rls.yaml", --exit-when-finished,
+           --checkpoint-dir, "${checkpoints}"]
     role: worker
   - name: acquisition
     executable: grindid-acquisition

@@ -52,6 +52,14 @@ class ChangeDetector {
   // Largest of the two statistics, in units of the threshold (diagnostics, tests).
   double level() const { return enabled() ? std::max(up_.g, down_.g) / threshold_ : 0.0; }
 
+  // What it has seen (state_archive.hpp); the threshold comes from the config.
+  template <class Self, class Archive>
+  static void visit_state(Self& self, Archive& a) {
+    a.part("up", self.up_);
+    a.part("down", self.down_);
+    a("shift", self.shift_);
+  }
+
  private:
   struct Side {
     double g = 0.0;
@@ -67,6 +75,12 @@ class ChangeDetector {
       }
       sum += innovation;
       count += 1.0;
+    }
+    template <class Self, class Archive>
+    static void visit_state(Self& self, Archive& a) {
+      a("g", self.g);
+      a("sum", self.sum);
+      a("count", self.count);
     }
   };
 

@@ -64,6 +64,17 @@ class DampingShiftDetector {
     down_ = Side{};
   }
 
+  // What it has seen (state_archive.hpp); whether it is enabled comes from the config.
+  template <class Self, class Archive>
+  static void visit_state(Self& self, Archive& a) {
+    a("seen", self.seen_);
+    a("innovation_ms", self.innovation_ms_);
+    a("regressor_ms", self.regressor_ms_);
+    a.part("up", self.up_);
+    a.part("down", self.down_);
+    a("shift", self.shift_);
+  }
+
  private:
   struct Side {
     double g = 0.0;
@@ -77,6 +88,12 @@ class DampingShiftDetector {
       }
       fd += innovation * d;
       dd += d * d;
+    }
+    template <class Self, class Archive>
+    static void visit_state(Self& self, Archive& a) {
+      a("g", self.g);
+      a("fd", self.fd);
+      a("dd", self.dd);
     }
   };
 

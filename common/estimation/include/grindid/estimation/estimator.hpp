@@ -9,6 +9,8 @@
 #include <string_view>
 #include <vector>
 
+#include "grindid/estimation/estimator_state.hpp"
+
 namespace grindid::estimation {
 
 // One synchronised sensor reading, in SI units.
@@ -32,6 +34,9 @@ enum EstimateFlag : std::uint32_t {
   kSaturated = 1u << 7,           // |F| at or beyond force_saturation_n: not fused, state untouched
   kNisHigh = 1u << 8,             // running mean NIS above nis_alarm_mean: the sd are too small
   kCorrelated = 1u << 9,          // innovations not white (lag-1 r > correlation_alarm): ditto
+  // Set by the service, never by an estimator: the first estimate after the estimator resumed
+  // from a checkpoint (restore_state) instead of starting from the initial values.
+  kResumed = 1u << 10,
 };
 
 // Names of the flags, for logs and CSV headers ("updated|covariance_repaired").
@@ -211,6 +216,15 @@ class Estimator {
 
   // One line naming the algorithm and its key tuning, for status messages.
   virtual std::string summary() const = 0;
+
+  // The complete state (parameters, covariance, detectors, monitors, counters, contact
+  // bookkeeping, noise-scale estimates), to continue with later in a new estimator of the same
+  // algorithm and config (checkpoint and resume).
+  virtual EstimatorState save_state() const = 0;
+  // Continues from a saved state: afterwards every update() returns bit for bit what the saved
+  // estimator's would have. Throws StateMismatch naming the reason when the state is of another
+  // algorithm, another config (fingerprint) or another layout; the estimator is then unchanged.
+  virtual void restore_state(const EstimatorState& state) = 0;
 };
 
 // Names accepted by make_estimator, in documentation order.

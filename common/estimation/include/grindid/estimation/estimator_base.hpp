@@ -12,6 +12,7 @@
 #include "grindid/estimation/estimator.hpp"
 #include "grindid/estimation/nis_monitor.hpp"
 #include "grindid/estimation/robust_update.hpp"
+#include "grindid/estimation/state_archive.hpp"
 #include "grindid/estimation/whiteness_monitor.hpp"
 
 namespace grindid::estimation {
@@ -26,6 +27,10 @@ class EstimatorBase : public Estimator {
 
   const EstimatorCounters& counters() const final { return counters_; }
   const EstimatorConfig& config() const final { return config_; }
+
+  // The shared part (this class's fields) and then the algorithm's (save_filter etc.).
+  EstimatorState save_state() const final;
+  void restore_state(const EstimatorState& state) final;
 
   // Parameter covariance in physical units, order [h b] or [h b n]. For diagnostics and tests.
   virtual Eigen::MatrixXd parameter_covariance() const = 0;
@@ -67,6 +72,12 @@ class EstimatorBase : public Estimator {
     return estimate;
   }
 
+  // The algorithm's own state, listed once in its visit_state (state_archive.hpp): saved,
+  // checked without changing anything, and restored.
+  virtual void save_filter(StateSaver& out) const = 0;
+  virtual void check_filter(StateLoader& in) const = 0;
+  virtual void restore_filter(StateLoader& in) = 0;
+
   const RobustUpdate& robust() const { return robust_; }
   ChangeDetector& detector() { return detector_; }
 
@@ -78,6 +89,11 @@ class EstimatorBase : public Estimator {
   Estimate saturated(const ContactMeasurement& measurement);
   Estimate skipped(const ContactMeasurement& measurement);
   Estimate fused(const ContactMeasurement& measurement);
+
+  template <class Self, class Archive>
+  static void visit_state(Self& self, Archive& a);
+  // Throws StateMismatch unless the state was saved by this algorithm, config and layout.
+  void check_origin(const EstimatorState& state) const;
 
   EstimatorConfig config_;
   WarningSink warn_;

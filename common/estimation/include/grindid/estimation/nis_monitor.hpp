@@ -41,6 +41,13 @@ class NisMonitor {
     return false;
   }
 
+  // What it has seen (state_archive.hpp); the thresholds come from the config.
+  template <class Self, class Archive>
+  static void visit_state(Self& self, Archive& a) {
+    a("mean", self.mean_);
+    a("on", self.on_);
+  }
+
  private:
   double alarm_;
   double clear_;

@@ -72,6 +72,15 @@ class ForgettingRls {
     P0_ = (J * P0_ * J.transpose()).eval();
   }
 
+  // The parameters, their covariance and the repair fallback, which transform() moves
+  // (state_archive.hpp); forgetting and the reopening shape come from the config.
+  template <class Self, class Archive>
+  static void visit_state(Self& self, Archive& a) {
+    a("theta", self.theta_);
+    a("P", self.P_);
+    a("P0", self.P0_);
+  }
+
   // The hot path is kept small enough to be inlined into the estimators; the rare paths
   // (repair, reopening at a detected change) are out of line.
   __attribute__((always_inline)) RlsStep update(const Vector& phi, double y, double r,

@@ -76,6 +76,16 @@ class UnscentedFilter {
   // almost wholly to whichever parameter happens to have the largest walk.
   void set_change_sd(const Vector& change_sd) { change_sd_ = change_sd; }
 
+  // The state, its covariance and the walks last set (state_archive.hpp); P0, the noise and the
+  // weights come from the config.
+  template <class Self, class Archive>
+  static void visit_state(Self& self, Archive& a) {
+    a("x", self.x_);
+    a("P", self.P_);
+    a("process_sd", self.process_sd_);
+    a("change_sd", self.change_sd_);
+  }
+
   // One time + measurement update with the force z, screened by `robust` (robust_update.hpp):
   // gate, Huber weight, and the change detector that reopens P by the size of a detected shift.
   template <class Model>

@@ -48,6 +48,16 @@ class WhitenessMonitor {
     return false;
   }
 
+  // What it has seen (state_archive.hpp); the thresholds come from the config.
+  template <class Self, class Archive>
+  static void visit_state(Self& self, Archive& a) {
+    a("power", self.power_);
+    a("lag1", self.lag1_);
+    a("previous", self.previous_);
+    a("have_previous", self.have_previous_);
+    a("on", self.on_);
+  }
+
  private:
   double alarm_;
   double rate_;

@@ -1,0 +1,5 @@
+# The checkpoint file format and its atomic write.
+grindid_require_targets(tests/checkpoint grindid_checkpoint grindid_estimation)
+add_executable(grindid_checkpoint_tests checkpoint_format_test.cpp checkpoint_file_test.cpp)
+target_link_libraries(grindid_checkpoint_tests PRIVATE grindid_checkpoint GTest::gtest_main)
+gtest_discover_tests(grindid_checkpoint_tests PROPERTIES LABELS checkpoint)
