@@ -3,7 +3,7 @@
 # each for a while on a copy of its seed corpus.
 # Usage: deploy/fuzz.sh [--seconds N] [target...]
 #   --seconds N   how long each target runs (default 60)
-#   target        contact_csv, stream_line, netft_rdt, yaml_config (default: all four)
+#   target        contact_csv, stream_line, netft_rdt, yaml_config, checkpoint_file (default: all)
 # Environment: FUZZ_BUILD_DIR (default build-fuzz/), FUZZ_FINDINGS_DIR (default a new
 #   grindid-fuzz-findings-XXXXXX under $TMPDIR), JOBS (build jobs).
 # Prints the executions per target. A crash, sanitizer report, hang (10 s per input), memory
@@ -12,7 +12,7 @@
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
-ALL_TARGETS=(contact_csv stream_line netft_rdt yaml_config)
+ALL_TARGETS=(contact_csv stream_line netft_rdt yaml_config checkpoint_file)
 seconds=60
 targets=()
 while (($#)); do

@@ -185,7 +185,8 @@ TEST_F(PipelineBlackbox, SecondEstimatorJoinsMidRun) {
   EXPECT_TRUE(is_contiguous(collector.estimate_seqs("early"), 0, n - 1));
   const auto late_seqs = collector.estimate_seqs("late");
   ASSERT_FALSE(late_seqs.empty()) << late.output();
-  EXPECT_GE(late_seqs.front(), 500u);  // it started from the samples it received
+  // The samples topic is durable (TRANSIENT_LOCAL): the late joiner gets the history too.
+  EXPECT_EQ(late_seqs.front(), 0u);
   EXPECT_TRUE(is_contiguous(late_seqs, late_seqs.front(), n - 1));
   const auto status = collector.last_status("late");
   ASSERT_TRUE(status);

@@ -3,7 +3,7 @@
 # designed error as a correct answer, so what libFuzzer reports is a crash, a sanitizer report,
 # a hang or an unexpected exception.
 grindid_require_targets(tests/fuzz grindid_io grindid_config grindid_netft
-                        grindid_offline_service)
+                        grindid_offline_service grindid_checkpoint)
 
 function(grindid_add_fuzzer name source)
   add_executable(${name} ${source})
@@ -19,5 +19,6 @@ grindid_add_fuzzer(fuzz_contact_csv contact_csv_fuzzer.cpp grindid_io)
 grindid_add_fuzzer(fuzz_stream_line stream_line_fuzzer.cpp grindid_io)
 grindid_add_fuzzer(fuzz_netft_rdt netft_rdt_fuzzer.cpp grindid_netft)
 grindid_add_fuzzer(fuzz_yaml_config yaml_config_fuzzer.cpp grindid_config grindid_offline_service)
+grindid_add_fuzzer(fuzz_checkpoint_file checkpoint_file_fuzzer.cpp grindid_checkpoint)
 # `cmake --build <dir> --target grindid_fuzzers` builds just these and what they need.
 add_custom_target(grindid_fuzzers DEPENDS ${GRINDID_FUZZERS})

@@ -116,7 +116,8 @@ est_extra=()
 [ "$scenario" = server ] && est_extra=(--discovery server)
 for algorithm in ukf rls; do
   run_in e "estimator-$algorithm" "$bin/grindid-estimator" "${common[@]}" "${est_extra[@]}" \
-    --id "$algorithm-mh" --algorithm "$algorithm" --exit-when-finished
+    --id "$algorithm-mh" --algorithm "$algorithm" --exit-when-finished \
+    --checkpoint-dir "$work/checkpoints"
 done
 run_in a acquisition "$bin/grindid-acquisition" "${common[@]}" --config "$sim" --speed "$speed" \
   --source-id "mh-$scenario" --wait-readers 3 --wait-timeout 30

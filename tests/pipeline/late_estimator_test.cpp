@@ -1,5 +1,6 @@
 // (d) An estimator started while the stream runs joins it, answers from its first sample to the
-// last, and finishes with the others.
+// last, and finishes with the others. The samples topic is durable (TRANSIENT_LOCAL), so the
+// late estimator receives the history and answers the stream from seq 0 as well.
 #include <csignal>
 #include <thread>
 
@@ -33,8 +34,8 @@ TEST_F(PipelineTest, ASecondEstimatorStartedMidRunJoinsAndPublishes) {
   EXPECT_EQ(estimate_seqs(db, "ukf", "sim-7").size(), expected);
   const auto late = estimate_seqs(db, "rls", "sim-7");
   ASSERT_FALSE(late.empty()) << "the late estimator published nothing";
-  EXPECT_GT(late.front(), 0u);  // it joined after the start ...
-  EXPECT_LT(late.size(), expected);
+  EXPECT_EQ(late.front(), 0u);  // it joined after the start but got the history ...
+  EXPECT_EQ(late.size(), expected);
   EXPECT_EQ(late.back(), expected - 1);  // ... and answered up to the last sample
   EXPECT_TRUE(contiguous(late));
   const auto status = last_status(db, "rls");

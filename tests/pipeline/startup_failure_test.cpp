@@ -64,6 +64,10 @@ TEST_F(StartupFailure, EveryExecutableHasHelp) {
     run_to_end(std::string(executable) + "-domain", executable, {"--help"}, 30s);
     EXPECT_NE(processes_.back()->log().find("--domain"), std::string::npos) << executable;
   }
+  EXPECT_EQ(run_to_end("estimator-help", "grindid-estimator", {"--help"}, 30s), 0);
+  const auto help = processes_.back()->log();
+  EXPECT_NE(help.find("--checkpoint-dir"), std::string::npos) << help;
+  EXPECT_NE(help.find("--checkpoint-period"), std::string::npos) << help;
 }
 
 }  // namespace

@@ -55,7 +55,8 @@ pids+=($!) && foreign_logger_pid=$!
 pids+=($!) && logger_pid=$!
 for algorithm in ukf rls; do
   "$bin/grindid-estimator" "${common[@]}" --security "$work/sec" --id "$algorithm-secure" \
-    --algorithm "$algorithm" --exit-when-finished >"$work/estimator_$algorithm.log" 2>&1 &
+    --algorithm "$algorithm" --exit-when-finished --checkpoint-dir "$work/checkpoints" \
+    >"$work/estimator_$algorithm.log" 2>&1 &
   pids+=($!) && eval "${algorithm}_pid=$!"
 done
 

@@ -137,6 +137,37 @@ input:
 }
 
 
+def fnv1a64(data):
+    h = 0xCBF29CE484222325
+    for byte in data:
+        h = ((h ^ byte) * 0x100000001B3) & 0xFFFFFFFFFFFFFFFF
+    return h
+
+
+def checkpoint(entries, estimator_id="ukf-1", last_seq=299):
+    """A checkpoint file as common/checkpoint/include/grindid/checkpoint/checkpoint.hpp says."""
+    body = (
+        "grindid-estimator-checkpoint 1\n"
+        f"estimator_id {estimator_id}\nsource_id sim-7\nfirst_seq 0\nlast_seq {last_seq}\n"
+        f"last_utc_s {float(1.8e9).hex()[2:]}\nreceived {last_seq + 1}\nmissed 0\n"
+        "algorithm ukf\nconfig_fingerprint 0123456789abcdef\nlayout_version 1\n"
+        f"entries {len(entries)}\n"
+    )
+    for name, value in entries:
+        text = value if isinstance(value, str) else float(value).hex().replace("0x", "")
+        body += f"{name} {text}\n"
+    return body + f"checksum {fnv1a64(body.encode()):016x}\n"
+
+
+CHECKPOINT_SEEDS = {
+    "empty-state": checkpoint([]),
+    "state": checkpoint([("counters.updates", 288.0), ("seen_contact", 1.0),
+                         ("ukf.x[0]", 1.02), ("ukf.P[0,1]", -3.5e-7), ("ukf.P[1,1]", 2.5e-4),
+                         ("change_detector.shift", "nan"), ("nis_monitor.mean", "inf")]),
+    "encoded-id": checkpoint([("x", 0.5)], estimator_id="ukf%201%2F%25"),
+}
+
+
 def main():
     for name, data in csv_seeds().items():
         write("contact_csv", name + ".bin", data)
@@ -145,6 +176,8 @@ def main():
         write("netft_rdt", name + ".bin", data)
     for name, text in YAML_SEEDS.items():
         write("yaml_config", name + ".yaml", text)
+    for name, text in CHECKPOINT_SEEDS.items():
+        write("checkpoint_file", name + ".checkpoint", text)
 
 
 if __name__ == "__main__":
