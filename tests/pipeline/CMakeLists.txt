@@ -10,6 +10,7 @@
 #   67 CtrlCToTheLauncherStopsEveryProcessAndClosesTheRun
 #   68, 69 StartupFailure.* (fail before any DDS traffic)
 #   187 AKilledEstimatorResumesFromItsCheckpointAndMissesNothing
+#   188 ADamagedCheckpointIsReportedAndTheEstimatorStartsFresh
 # Range reserved for these tests: 60-79.
 set(_pipeline_executables grindid-logger grindid-launch grindid-summary grindid-acquisition
   grindid-estimator grindid-offline)
@@ -26,7 +27,7 @@ add_executable(grindid_pipeline_tests
   launch_test.cpp
   estimator_restart_test.cpp
   startup_failure_test.cpp)
-target_link_libraries(grindid_pipeline_tests PRIVATE grindid_process grindid_store grindid_config grindid_sim
+target_link_libraries(grindid_pipeline_tests PRIVATE grindid_checkpoint grindid_process grindid_store grindid_config grindid_sim
   grindid_io grindid_estimation GTest::gtest_main)
 target_compile_definitions(grindid_pipeline_tests PRIVATE
   GRINDID_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"

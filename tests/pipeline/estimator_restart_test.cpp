@@ -5,11 +5,13 @@
 // sample from it, the same as those of an identical estimator that ran uninterrupted alongside.
 #include <csignal>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <thread>
 
 #include "db_checks.hpp"
+#include "grindid/checkpoint/checkpoint_file.hpp"
 #include "grindid/estimation/estimator.hpp"
 #include "grindid/store/queries.hpp"
 #include "pipeline_fixture.hpp"
@@ -141,6 +143,43 @@ TEST_F(EstimatorRestartTest, AKilledEstimatorResumesFromItsCheckpointAndMissesNo
   const Row& twin_last = uninterrupted.rbegin()->second;
   EXPECT_NEAR(last.stiffness, twin_last.stiffness, 1e-9 * twin_last.stiffness);
   EXPECT_NEAR(last.damping, twin_last.damping, 1e-9 * twin_last.damping);
+}
+
+// A damaged checkpoint is reported naming the file, the estimator starts fresh, answers the whole
+// stream and leaves a valid checkpoint behind.
+TEST_F(EstimatorRestartTest, ADamagedCheckpointIsReportedAndTheEstimatorStartsFresh) {
+  // See above for the choice of id.
+  constexpr int kDomain = 188;
+  const auto db_path = scratch("damaged.db");
+  const std::string folder = scratch("checkpoints");
+  const std::string checkpoint = folder + "/ukf.checkpoint";
+  std::filesystem::create_directories(folder);
+  std::ofstream(checkpoint) << "grindid-estimator-checkpoint 1\nestimator_id ukf\nsource_id si";
+  auto& logger = start_logger(kDomain, db_path);
+  auto& ukf = start_estimator(kDomain, "estimator_ukf.yaml");
+  auto& acquisition = start_sim(kDomain, 2);
+  ASSERT_EQ(acquisition.wait_or_kill(60s), 0);
+  ASSERT_EQ(ukf.wait_or_kill(30s), 0);
+  logger.send(SIGTERM);
+  ASSERT_EQ(logger.wait_or_kill(30s), 0);
+
+  const std::string log = ukf.log();
+  EXPECT_NE(log.find("checkpoint " + checkpoint + ": line 3: the last line has no end"),
+            std::string::npos)
+      << log;
+  EXPECT_NE(log.find("starting fresh"), std::string::npos) << log;
+  store::Database db(db_path, store::Database::Mode::kReadOnly);
+  const auto seqs = estimate_seqs(db, "ukf", "sim-7");
+  EXPECT_EQ(seqs.size(), short_sim_samples());
+  EXPECT_TRUE(contiguous(seqs));
+  for (const auto& [seq, row] : estimates_of(db, "ukf")) {
+    ASSERT_FALSE(row.flags & estimation::kResumed) << seq;
+  }
+  const auto rewritten = checkpoint::read_checkpoint_file(checkpoint);
+  ASSERT_TRUE(rewritten.has_value());
+  EXPECT_EQ(rewritten->stream.source_id, "sim-7");
+  EXPECT_EQ(rewritten->stream.last_seq, short_sim_samples() - 1);
+  EXPECT_EQ(rewritten->stream.received, short_sim_samples());
 }
 
 }  // namespace

@@ -59,6 +59,7 @@ void CheckpointKeeper::save_final(const estimation::Estimator& estimator,
 
 void CheckpointKeeper::save(const estimation::Estimator& estimator,
                             const checkpoint::StreamPosition& position) {
+  const auto started = Clock::now();
   checkpoint::Checkpoint c;
   c.estimator_id = estimator.config().id;
   c.stream = position;
@@ -67,6 +68,7 @@ void CheckpointKeeper::save(const estimation::Estimator& estimator,
     checkpoint::write_checkpoint_file(path_, c);
     dirty_ = false;
     ++saves_;
+    save_ms_ += std::chrono::duration<double, std::milli>(Clock::now() - started).count();
   } catch (const std::exception& error) {
     ++failures_;
     errors_.log(spdlog::level::err, "checkpoint",

@@ -41,6 +41,8 @@ class CheckpointKeeper {
 
   std::uint64_t saves() const { return saves_; }
   std::uint64_t failures() const { return failures_; }
+  // Mean time of a save (state, format, write, fsync, rename), ms; 0 before the first.
+  double mean_save_ms() const { return saves_ > 0 ? save_ms_ / static_cast<double>(saves_) : 0.0; }
 
  private:
   void save(const estimation::Estimator& estimator, const checkpoint::StreamPosition& position);
@@ -51,6 +53,7 @@ class CheckpointKeeper {
   bool dirty_ = false;
   std::uint64_t saves_ = 0;
   std::uint64_t failures_ = 0;
+  double save_ms_ = 0.0;
   app::RateLimitedLog errors_{std::chrono::seconds(10), 1};
 };
 

@@ -137,7 +137,9 @@ int EstimatorApp::run() {
       if (Clock::now() >= next_status) break;
     }
     const auto now = Clock::now();
-    keeper.maybe_save(answerer.estimator(), position(), now);
+    // An interrupted write left an update whose estimate was never published: the checkpoint
+    // before it is the one to resume from (that sample is then answered again).
+    if (!interrupted) keeper.maybe_save(answerer.estimator(), position(), now);
     if (now >= next_status) {
       publish_status(false);
       next_status = now + config::milliseconds_from_seconds(options_.status_period_s);
@@ -156,7 +158,7 @@ int EstimatorApp::run() {
   }
 
   const bool complete = tracker.complete();
-  keeper.save_final(answerer.estimator(), position());
+  if (!interrupted) keeper.save_final(answerer.estimator(), position());
   if (!estimates.wait_for_acknowledgments(
           config::milliseconds_from_seconds(options_.ack_timeout_s))) {
     spdlog::warn("{}: not every estimate was acknowledged within {} s", config.id,
@@ -171,15 +173,15 @@ int EstimatorApp::run() {
   spdlog::info(
       "{}: {} {}: {} samples answered (first seq {}), {} updates, {} skipped, {} rejected, "
       "{} repaired, {} missing, {} answered before a restart, {} flagged resumed, {} checkpoint(s) "
-      "written{}",
+      "written{} (mean {:.2f} ms)",
       config.id, complete ? "stream complete" : "stopped",
       tracker.source_id().empty() ? std::string("(no source)") : tracker.source_id(),
       tracker.received(),
       tracker.first_seq() ? std::to_string(*tracker.first_seq()) : std::string("-"),
       counters.updates, counters.skipped + answerer.skipped_outside_contact(), counters.rejected,
       counters.repaired, tracker.missed(), tracker.already_answered(), answerer.resumed_estimates(),
-      keeper.saves(),
-      keeper.enabled() ? " to " + keeper.path() : std::string(" (checkpoints off)"));
+      keeper.saves(), keeper.enabled() ? " to " + keeper.path() : std::string(" (checkpoints off)"),
+      keeper.mean_save_ms());
   return 0;
 }
 
