@@ -116,6 +116,11 @@ TEST_F(EstimatorRestartTest, AKilledEstimatorResumesFromItsCheckpointAndMissesNo
   std::cout << "resumed after seq " << resumed_at << "; " << flagged
             << " estimate(s) stored flagged resumed, the first at seq " << first_flagged << " of "
             << expected << "\n";
+  const auto final_line = log.find("stream complete");
+  if (final_line != std::string::npos) {
+    std::cout << "restarted estimator: "
+              << log.substr(final_line, log.find('\n', final_line) - final_line) << "\n";
+  }
   EXPECT_GT(flagged, 0u) << "no estimate flagged resumed";
   EXPECT_GT(first_flagged, static_cast<std::uint64_t>(resumed_at));
   EXPECT_NE(log.find(" flagged resumed"), std::string::npos) << log;
