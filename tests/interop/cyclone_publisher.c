@@ -20,7 +20,8 @@ static dds_entity_t make_writer(dds_entity_t participant, const dds_topic_descri
     fprintf(stderr, "dds_create_topic %s: %s\n", name, dds_strretcode(-topic));
     exit(1);
   }
-  /* The QoS of grindid's writers of these topics (reliable, KEEP_ALL; status transient local). */
+  /* The QoS of grindid's writers of these topics (reliable, KEEP_ALL, transient local: a volatile
+     writer would not match grindid's transient-local readers). */
   dds_qos_t* qos = dds_create_qos();
   dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
   dds_qset_history(qos, DDS_HISTORY_KEEP_ALL, 0);
@@ -51,7 +52,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   const dds_entity_t samples = make_writer(participant, &grindid_msg_dds__ContactSampleV2__desc,
-                                           "rt/grindid/contact_samples", 0);
+                                           "rt/grindid/contact_samples", 1);
   const dds_entity_t status =
       make_writer(participant, &grindid_msg_dds__SourceStatusV2__desc, "rt/grindid/source_status", 1);
 
