@@ -71,7 +71,9 @@ Process& PipelineTest::start_logger(int domain, const std::string& db,
 
 Process& PipelineTest::start_estimator(int domain, const std::string& config_file,
                                        std::vector<std::string> extra) {
-  std::vector<std::string> args{"--config", test_config(config_file)};
+  // Checkpoints in the test's own folder, never the working directory's.
+  std::vector<std::string> args{"--config", test_config(config_file), "--checkpoint-dir",
+                                scratch("checkpoints")};
   args.insert(args.end(), extra.begin(), extra.end());
   const auto name = std::filesystem::path(config_file).stem().string();
   return start(name, "grindid-estimator", args, domain);

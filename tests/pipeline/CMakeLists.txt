@@ -9,6 +9,8 @@
 #   66 LaunchRunsTheShortDemoToItsEndAndPrintsTheSummary
 #   67 CtrlCToTheLauncherStopsEveryProcessAndClosesTheRun
 #   68, 69 StartupFailure.* (fail before any DDS traffic)
+#   187 AKilledEstimatorResumesFromItsCheckpointAndMissesNothing
+#   188 ADamagedCheckpointIsReportedAndTheEstimatorStartsFresh
 # Range reserved for these tests: 60-79.
 set(_pipeline_executables grindid-logger grindid-launch grindid-summary grindid-acquisition
   grindid-estimator grindid-offline)
@@ -20,9 +22,10 @@ add_executable(grindid_pipeline_tests
   late_estimator_test.cpp
   logger_stop_test.cpp
   launch_test.cpp
+  estimator_restart_test.cpp
   startup_failure_test.cpp)
 # The fixture (PipelineTest, Process, db_checks) is tests/blackbox's grindid_blackbox.
-target_link_libraries(grindid_pipeline_tests PRIVATE grindid_blackbox grindid_process grindid_store
+target_link_libraries(grindid_pipeline_tests PRIVATE grindid_blackbox grindid_checkpoint grindid_process grindid_store
   grindid_config grindid_sim grindid_io grindid_estimation GTest::gtest_main)
 # The tests run the executables, so they must be built first.
 add_dependencies(grindid_pipeline_tests ${_pipeline_executables})

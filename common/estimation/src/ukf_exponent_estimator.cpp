@@ -138,18 +138,29 @@ Matrix<N> initial_covariance(const EstimatorConfig& c, double h0, double b0) {
 }
 
 template <int N>
-class UkfExponentEstimator final : public EstimatorBase {
+class UkfExponentEstimator final : public StatefulEstimator<UkfExponentEstimator<N>> {
   using State = Vector<N>;
+  using Base = StatefulEstimator<UkfExponentEstimator<N>>;
+  using Base::config;
+  using Base::detector;
+  using Base::robust;
+  using Fused = typename Base::Fused;
 
  public:
   UkfExponentEstimator(const EstimatorConfig& c, const WarningSink& warn)
-      : EstimatorBase(c, warn),
+      : Base(c, warn),
         h0_(c.initial_stiffness),
         b0_(damping_scale(c)),
         model_(h0_, b0_, c.exponent_min, c.exponent_max),
         filter_(initial_state<N>(c, b0_), initial_covariance<N>(c, h0_, b0_),
                 process_sd(c, c.initial_damping / b0_).cwiseAbs2(), square(c.force_noise_sd),
                 make_sigma_weights(2 * N + 1, c.alpha, c.beta, c.kappa, warn)) {}
+
+  // h0 and b0 come from the config; the model's caches are refilled for every sample.
+  template <class Self, class Archive>
+  static void visit_state(Self& self, Archive& a) {
+    a.part("ukf", self.filter_);
+  }
 
   Estimate current() const override {
     const auto& s = filter_.state();
@@ -200,7 +211,7 @@ class UkfExponentEstimator final : public EstimatorBase {
     model_.prepare(m.penetration_m, m.velocity_mps);
     const UnscentedStep step = filter_.update(model_, m.force_n, robust(), detector());
     // The damping regressor with the n of the update (the estimate after it).
-    Estimate e = report(step, step.predicted, step.innovation, 0.0, outcome);
+    Estimate e = this->report(step, step.predicted, step.innovation, 0.0, outcome);
     outcome.damping_regressor = penetration_power(m.penetration_m, e.exponent) * m.velocity_mps;
     return e;
   }

@@ -19,6 +19,12 @@ class AlarmLatch {
     return false;
   }
 
+  // What it has seen (state_archive.hpp).
+  template <class Self, class Archive>
+  static void visit_state(Self& self, Archive& a) {
+    a("on", self.on_);
+  }
+
  private:
   bool on_ = false;
 };

@@ -54,6 +54,14 @@ class ChangeDetector {
   // Largest of the two statistics, in units of the threshold (diagnostics, tests).
   double level() const { return enabled() ? std::max(up_.g, down_.g) / threshold_ : 0.0; }
 
+  // What it has seen (state_archive.hpp); the threshold comes from the config.
+  template <class Self, class Archive>
+  static void visit_state(Self& self, Archive& a) {
+    a.part("up", self.up_);
+    a.part("down", self.down_);
+    a("shift", self.shift_);
+  }
+
  private:
   double threshold_;
   CusumSide up_;

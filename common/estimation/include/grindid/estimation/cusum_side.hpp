@@ -25,6 +25,14 @@ struct CusumSide {
 
   // The shift since g left 0 (0 when nothing was summed).
   double shift() const { return denominator > 0.0 ? numerator / denominator : 0.0; }
+
+  // What it has seen (state_archive.hpp).
+  template <class Self, class Archive>
+  static void visit_state(Self& self, Archive& a) {
+    a("g", self.g);
+    a("numerator", self.numerator);
+    a("denominator", self.denominator);
+  }
 };
 
 }  // namespace grindid::estimation

@@ -75,11 +75,23 @@ class DampingShiftDetector {
     down_ = CusumSide{};
   }
 
+  // What it has seen (state_archive.hpp); whether it is enabled comes from the config.
+  template <class Self, class Archive>
+  static void visit_state(Self& self, Archive& a) {
+    a("seen", self.seen_);
+    a("innovation_ms", self.innovation_ms_);
+    a("regressor_ms", self.regressor_ms_);
+    a("inverse_rms_product", self.inverse_rms_product_);
+    a.part("up", self.up_);
+    a.part("down", self.down_);
+    a("shift", self.shift_);
+  }
+
  private:
-  // 1 / sqrt(innovation_ms * regressor_ms). The product moves by well under 1 % per sample
-  // once the means have settled, so one Newton step from the previous value keeps it exact to
-  // rounding without the divider (this is on every update's path); after a jump (an outlier, the
-  // warm-up) it is computed afresh.
+  // 1 / sqrt(innovation_ms * regressor_ms). Once the means have settled the product moves by
+  // about 1 % per sample, so one Newton step from the previous value keeps it right to ~1e-5
+  // (3/8 of the squared step) without the divider, which is on every update's path; after a
+  // jump of more than 10 % (an outlier, the warm-up) it is computed afresh.
   double inverse_rms_product() {
     const double product = innovation_ms_ * regressor_ms_;
     const double e = product * inverse_rms_product_ * inverse_rms_product_;

@@ -38,6 +38,13 @@ class NisMonitor {
     return latch_.update(mean_ > alarm_, mean_ < clear_);
   }
 
+  // What it has seen (state_archive.hpp); the thresholds come from the config.
+  template <class Self, class Archive>
+  static void visit_state(Self& self, Archive& a) {
+    a("mean", self.mean_);
+    a.part("alarm", self.latch_);
+  }
+
  private:
   double alarm_;
   double clear_;

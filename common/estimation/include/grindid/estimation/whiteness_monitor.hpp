@@ -45,6 +45,16 @@ class WhitenessMonitor {
     return latch_.update(lag1_ > alarm_ * power_, lag1_ < 0.7 * alarm_ * power_);
   }
 
+  // What it has seen (state_archive.hpp); the thresholds come from the config.
+  template <class Self, class Archive>
+  static void visit_state(Self& self, Archive& a) {
+    a("power", self.power_);
+    a("lag1", self.lag1_);
+    a("previous", self.previous_);
+    a("have_previous", self.have_previous_);
+    a.part("alarm", self.latch_);
+  }
+
  private:
   double alarm_;
   double rate_;
