@@ -47,13 +47,25 @@
           <transport_id>grindid_udp</transport_id>
         </userTransports>
         <useBuiltinTransports>false</useBuiltinTransports>
-        <!-- A participant missing the first replies of the others waits for their next periodic
-             announcement: with the 3 s default a late estimator sometimes joined 2-3 s late. -->
+        <!-- Lease: the others drop a participant they have not heard from for this long, with
+             its readers and writers. With the 20 s default a SIGKILLed reader kept the source's
+             KEEP_ALL history filling for 20 s (the source then blocked); 1.5 s drops a dead
+             peer within the 2 s the design allows.
+             Announcement: how often a participant says it is alive. Six per lease, so five in a
+             row (1.25 s of a starved or overloaded host) may be late or lost before a live peer
+             is dropped. It also bounds how late a participant that missed the first replies of
+             the others joins (the 3 s default let a late estimator join 2-3 s late).
+             Sources that die are noticed sooner (<= 1 s) by their readers' own watchdog on the
+             data (common/dds source_watchdog.hpp), not by this lease. -->
         <builtin>
           <discovery_config>
+            <leaseDuration>
+              <sec>1</sec>
+              <nanosec>500000000</nanosec>
+            </leaseDuration>
             <leaseAnnouncement>
               <sec>0</sec>
-              <nanosec>500000000</nanosec>
+              <nanosec>250000000</nanosec>
             </leaseAnnouncement>
           </discovery_config>
         </builtin>

@@ -1,3 +1,8 @@
+# The source watchdog is plain C++ (no middleware), so DDS-free libraries such as the monitor's
+# model can use it.
+add_library(grindid_source_watchdog src/source_watchdog.cpp)
+target_include_directories(grindid_source_watchdog PUBLIC include)
+
 # Fast DDS plumbing shared by every DDS service: participant from the XML profiles, checked
 # create_* helpers, topic names, typed writers/readers, conversions to the estimation types.
 add_library(grindid_dds
@@ -15,5 +20,5 @@ add_library(grindid_dds
   src/typed_writer.cpp)
 target_include_directories(grindid_dds PUBLIC include)
 target_link_libraries(grindid_dds
-  PUBLIC grindid_msgs grindid_estimation grindid_app fastrtps fastcdr
+  PUBLIC grindid_source_watchdog grindid_msgs grindid_estimation grindid_app fastrtps fastcdr
   PRIVATE grindid_config spdlog::spdlog)

@@ -18,11 +18,12 @@
 #   acquisition  publishes contact_samples, source_status, sim_truth
 #   estimator    subscribes contact_samples, source_status; publishes estimates, estimator_status
 #   logger       subscribes every grindid topic, publishes nothing
-#   monitor      subscribes estimates, estimator_status, source_status, publishes nothing
+#   monitor      subscribes contact_samples (best effort: to see a source fall silent),
+#                estimates, estimator_status, source_status, publishes nothing
 set -euo pipefail
 
 if [ $# -lt 1 ] || [ "$1" = "-h" ] || [ "$1" = "--help" ]; then
-  sed -n '2,24p' "$0" | sed 's/^# \{0,1\}//'
+  sed -n '2,25p' "$0" | sed 's/^# \{0,1\}//'
   [ $# -ge 1 ] && exit 0 || exit 2
 fi
 command -v openssl >/dev/null || { echo "setup.sh: openssl not found (apt-get install openssl)" >&2; exit 1; }
@@ -48,7 +49,7 @@ subscribes() {
     acquisition) echo "" ;;
     estimator) echo "contact_samples source_status" ;;
     logger) echo "contact_samples estimates estimator_status source_status sim_truth" ;;
-    monitor) echo "estimates estimator_status source_status" ;;
+    monitor) echo "contact_samples estimates estimator_status source_status" ;;
   esac
 }
 for role in "${roles[@]}"; do publishes "$role" >/dev/null; done

@@ -4,6 +4,7 @@ add_library(grindid_estimator_service STATIC
   src/estimator_app.cpp
   src/estimator_options.cpp
   src/sample_answerer.cpp
+  src/source_loss_watch.cpp
   src/stream_tracker.cpp)
 target_include_directories(grindid_estimator_service PUBLIC src)
 target_link_libraries(grindid_estimator_service PUBLIC

@@ -59,6 +59,7 @@ int LoggerApp::run(const app::StopSignal* signal) {
   while (!stop_requested_.load() && !(signal && signal->requested())) {
     waiter_.wait(std::chrono::milliseconds(100));
     take_all();
+    check_sources();
     writer_->flush_if_due();
     progress_.maybe_log(writer_->counters(), lost(), writer_->pending_rows());
   }
@@ -80,7 +81,13 @@ void LoggerApp::stop() {
 std::size_t LoggerApp::take_all() {
   auto& writer = *writer_;
   std::size_t taken = 0;
-  taken += samples_->take([&](const auto& m, const auto&) { writer.add(to_row(m)); }, kTakeBatch);
+  const auto now = dds::SourceWatchdog::Clock::now();
+  taken += samples_->take(
+      [&](const auto& m, const auto&) {
+        source_watchdog_.on_sample(m.source_id(), now);
+        writer.add(to_row(m));
+      },
+      kTakeBatch);
   taken += estimates_->take([&](const auto& m, const auto&) { writer.add(to_row(m)); }, kTakeBatch);
   taken += estimator_status_->take([&](const auto& m, const auto&) { writer.add(to_row(m)); });
   taken += truth_->take([&](const auto& m, const auto&) { writer.add(to_row(m)); });
@@ -131,16 +138,53 @@ void LoggerApp::commit_before_close() {
 }
 
 void LoggerApp::on_source_status(const dds::msg::SourceStatusV2_& status) {
+  const bool finished = status.state() == dds::msg::SourceState_::SOURCE_FINISHED;
+  source_watchdog_.on_status(status.source_id(), finished, status.samples_published(),
+                             dds::SourceWatchdog::Clock::now());
+  source_kinds_[status.source_id()] = status.source_kind();
   const int state = static_cast<int>(status.state());
   auto [it, inserted] = source_states_.emplace(status.source_id(), state);
   if (!inserted && it->second == state) return;
   it->second = state;
-  if (status.state() == dds::msg::SourceState_::SOURCE_FINISHED) {
+  if (finished) {
     spdlog::info("source {} finished: {} samples published", status.source_id(),
                  status.samples_published());
   } else {
     spdlog::info("source {} ({}) running", status.source_id(), status.source_kind());
   }
+  record_source_state(
+      status.source_id(),
+      dds::to_string(finished ? dds::SourceLiveness::kFinished : dds::SourceLiveness::kRunning),
+      "status", status.samples_published(), store::kMissing);
+}
+
+void LoggerApp::check_sources() {
+  for (const auto& change : source_watchdog_.check(dds::SourceWatchdog::Clock::now())) {
+    if (dds::is_alarm(change)) {
+      spdlog::warn("{}", dds::describe(change));
+    } else {
+      spdlog::info("{}", dds::describe(change));
+    }
+    const double quiet_s = std::chrono::duration<double>(change.quiet_for).count();
+    record_source_state(change.source_id, dds::to_string(change.to), "watchdog",
+                        change.samples_published, quiet_s);
+  }
+}
+
+void LoggerApp::record_source_state(const std::string& source_id, const std::string& state,
+                                    const char* origin,
+                                    std::optional<std::uint64_t> samples_published,
+                                    double quiet_s) {
+  store::SourceStatusRow row;
+  row.source_id = source_id;
+  if (const auto kind = source_kinds_.find(source_id); kind != source_kinds_.end()) {
+    row.source_kind = kind->second;
+  }
+  row.state = state;
+  row.origin = origin;
+  row.samples_published = samples_published;
+  row.quiet_s = quiet_s;
+  writer_->add(row);
 }
 
 std::uint64_t LoggerApp::lost() const {

@@ -7,10 +7,12 @@
 #include <atomic>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "grindid/dds/data_waiter.hpp"
 #include "grindid/dds/participant.hpp"
+#include "grindid/dds/source_watchdog.hpp"
 #include "grindid/dds/typed_reader.hpp"
 #include "grindid/store/record_writer.hpp"
 #include "logger_config.hpp"
@@ -42,6 +44,11 @@ class LoggerApp {
   void on_duplicate(const store::Duplicate& duplicate);
   void commit_before_close();
   void on_source_status(const dds::msg::SourceStatusV2_& status);
+  // Logs and records the sources that fell silent, were lost or came back since the last check.
+  void check_sources();
+  void record_source_state(const std::string& source_id, const std::string& state,
+                           const char* origin, std::optional<std::uint64_t> samples_published,
+                           double quiet_s);
   std::uint64_t lost() const;
 
   LoggerConfig config_;
@@ -57,7 +64,9 @@ class LoggerApp {
   std::unique_ptr<dds::TypedReader<dds::msg::SimTruth_>> truth_;
   dds::DataWaiter waiter_;
   ProgressLog progress_;
-  std::map<std::string, int> source_states_;  // last state logged per source
+  std::map<std::string, int> source_states_;         // last received state per source
+  std::map<std::string, std::string> source_kinds_;  // as their status said
+  dds::SourceWatchdog source_watchdog_;
   std::atomic<bool> stop_requested_{false};
 };
 

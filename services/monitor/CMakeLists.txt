@@ -5,6 +5,7 @@ add_library(grindid_monitor_model
   src/monitor_view.cpp)
 target_include_directories(grindid_monitor_model PUBLIC include
   ${PROJECT_SOURCE_DIR}/common/estimation/include)
+target_link_libraries(grindid_monitor_model PUBLIC grindid_source_watchdog)
 
 grindid_require_targets(services/monitor grindid_config grindid_dds)
 add_executable(grindid-monitor

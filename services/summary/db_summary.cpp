@@ -76,12 +76,16 @@ std::vector<analysis::SegmentTruth> truth_for(const std::vector<analysis::Segmen
 std::vector<SourceSummary> summarize(store::Database& db, const SummaryOptions& options) {
   store::RowFilter filter{options.run_id, options.source_id, std::nullopt};
   std::vector<SourceSummary> summaries;
+  const auto truncated = store::truncated_sources(db, filter);
   for (const auto& source : store::list_sources(db, filter)) {
     store::RowFilter source_filter{options.run_id, source, std::nullopt};
     SourceSummary summary;
     summary.source_id = source;
     summary.samples = store::count_samples(db, source_filter);
     summary.in_contact_samples = store::count_in_contact_samples(db, source_filter);
+    for (const auto& last : truncated) {
+      if (last.source_id == source) summary.cut_off = store::describe_truncation(last);
+    }
     summary.table.settled_fraction = options.settled_fraction;
     const auto samples = store::read_samples(db, source_filter);
     for (const auto& estimator : store::list_estimators(db, source_filter)) {
@@ -101,12 +105,21 @@ std::vector<SourceSummary> summarize(store::Database& db, const SummaryOptions& 
   return summaries;
 }
 
+std::vector<std::string> cut_off_streams(const std::vector<SourceSummary>& summaries) {
+  std::vector<std::string> lines;
+  for (const auto& summary : summaries) {
+    if (summary.cut_off) lines.push_back("source " + summary.source_id + ": " + *summary.cut_off);
+  }
+  return lines;
+}
+
 std::string format_summary(const std::vector<SourceSummary>& summaries) {
   std::ostringstream text;
   if (summaries.empty()) text << "no samples recorded\n";
   for (const auto& summary : summaries) {
     text << "source " << summary.source_id << ": " << summary.samples << " samples, "
          << summary.in_contact_samples << " in contact\n";
+    if (summary.cut_off) text << "  " << *summary.cut_off << "\n";
     for (const auto& [name, count] : summary.estimators) {
       text << "  " << name << ": " << count << " estimates\n";
     }

@@ -17,6 +17,9 @@ struct SourceSummary {
   std::int64_t in_contact_samples = 0;
   std::vector<std::pair<std::string, std::int64_t>> estimators;  // "id (algorithm)", estimates
   analysis::SettledTable table;
+  // Set when the source's recorded status history ends silent or lost: the stream was cut off
+  // (the source died), not finished.
+  std::optional<std::string> cut_off;
 };
 
 struct SummaryOptions {
@@ -29,6 +32,9 @@ std::vector<SourceSummary> summarize(store::Database& db, const SummaryOptions& 
 
 // The printed form: a header per source, then the table.
 std::string format_summary(const std::vector<SourceSummary>& summaries);
+
+// "source S: stream cut off: ..." for every source whose stream was cut off.
+std::vector<std::string> cut_off_streams(const std::vector<SourceSummary>& summaries);
 
 // "source S, estimator segment N: incomplete (...)" for every segment without a settled value.
 std::vector<std::string> segments_without_settled_value(

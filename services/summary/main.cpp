@@ -45,6 +45,7 @@ int main(int argc, char** argv) {
     grindid::store::Database db(db_path, grindid::store::Database::Mode::kReadOnly);
     const auto summaries = grindid::summary::summarize(db, options);
     std::cout << grindid::summary::format_summary(summaries) << std::flush;
+    for (const auto& line : grindid::summary::cut_off_streams(summaries)) spdlog::warn("{}", line);
     const auto missing = grindid::summary::segments_without_settled_value(summaries);
     for (const auto& line : missing) spdlog::warn("no settled value: {}", line);
     if (missing.empty() || allow_incomplete) return 0;

@@ -6,6 +6,7 @@
 #   43 typed pub/sub         44 listener + late reader     45 wait-for-readers timeout
 #   50 pipeline (2 estimators)  51 mid-run join  52 bad profile  53 replay  55 no readers
 #   58, 59 Cyclone DDS interop (tests/interop)   230 status counters (2 contacts)
+#   217 dead participant (lease)
 # 140-169: tests/security 140-149, tests/multihost 150-159, tests/install 160, benchmarks 165-166.
 grindid_require_targets(tests/dds grindid-acquisition grindid-estimator)
 find_program(FASTDDS_TOOL fastdds REQUIRED)
@@ -16,6 +17,8 @@ add_executable(grindid_dds_unit_tests
   test_pacer.cpp
   test_qos_profiles.cpp
   test_service_options.cpp
+  test_source_loss_watch.cpp
+  test_source_watchdog.cpp
   test_stream_tracker.cpp
   test_typed_pubsub.cpp
   test_wire_names.cpp)
@@ -29,6 +32,7 @@ gtest_discover_tests(grindid_dds_unit_tests TEST_PREFIX "dds." DISCOVERY_TIMEOUT
 add_executable(grindid_dds_blackbox_tests
   support/child_process.cpp
   support/stream_collector.cpp
+  test_dead_participant.cpp
   test_pipeline_blackbox.cpp)
 target_include_directories(grindid_dds_blackbox_tests PRIVATE support .)
 target_link_libraries(grindid_dds_blackbox_tests PRIVATE grindid_dds grindid_process grindid_sim

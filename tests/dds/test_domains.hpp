@@ -16,5 +16,6 @@ inline constexpr int kBadProfile = 52;
 inline constexpr int kReplay = 53;
 inline constexpr int kNoReadersProcess = 55;
 inline constexpr int kStatusCounters = 230;
+inline constexpr int kDeadParticipant = 217;
 
 }  // namespace grindid::test::domains

@@ -108,11 +108,18 @@ TEST_F(QosProfiles, TruthIsReliableKeepAllTransientLocal) {
   EXPECT_EQ(r.durability().kind, fdds::TRANSIENT_LOCAL_DURABILITY_QOS);
 }
 
-TEST_F(QosProfiles, ParticipantProfileExists) {
+TEST_F(QosProfiles, ParticipantProfileDropsADeadPeerWithinTwoSeconds) {
   fdds::DomainParticipantQos qos;
-  EXPECT_EQ(fdds::DomainParticipantFactory::get_instance()->get_participant_qos_from_profile(
+  ASSERT_EQ(fdds::DomainParticipantFactory::get_instance()->get_participant_qos_from_profile(
                 kParticipantProfile, qos),
             ReturnCode::RETCODE_OK);
+  const auto& discovery = qos.wire_protocol().builtin.discovery_config;
+  const double lease_s = discovery.leaseDuration.to_ns() * 1e-9;
+  const double announcement_s = discovery.leaseDuration_announcementperiod.to_ns() * 1e-9;
+  EXPECT_LE(lease_s, 2.0);
+  // Several announcements per lease, so a late or lost one does not drop a live peer.
+  EXPECT_LE(announcement_s * 4, lease_s);
+  EXPECT_GT(announcement_s, 0.0);
 }
 
 TEST_F(QosProfiles, LoadingTheSameFileTwiceIsHarmless) {

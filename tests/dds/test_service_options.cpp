@@ -81,19 +81,23 @@ TEST(AcquisitionOptions, ReplayNeedsAnInputFile) {
 TEST(EstimatorOptions, ConfigEntryWithCommandLineOverrides) {
   const auto file = write_config("est_ok.yaml",
                                  "estimator:\n  id: fast\n  algorithm: rls\n"
-                                 "service:\n  exit_when_finished: true\n");
+                                 "service:\n  exit_when_finished: true\n"
+                                 "  source_lost_grace_s: 7.5\n");
   estimator::CommandLine line;
   line.common.config_file = file;
   auto options = estimator::load_options(line);
   EXPECT_EQ(options.estimator.id, "fast");
   EXPECT_EQ(options.estimator.algorithm, "rls");
   EXPECT_TRUE(options.exit_when_finished);
+  EXPECT_DOUBLE_EQ(options.source_lost_grace_s, 7.5);
 
   line.algorithm = "ukf-n";
   line.id = "other";
+  line.source_lost_grace_s = 3.0;
   options = estimator::load_options(line);
   EXPECT_EQ(options.estimator.algorithm, "ukf-n");
   EXPECT_EQ(options.estimator.id, "other");
+  EXPECT_DOUBLE_EQ(options.source_lost_grace_s, 3.0);
 }
 
 TEST(EstimatorOptions, DefaultsWithoutConfig) {
@@ -102,6 +106,7 @@ TEST(EstimatorOptions, DefaultsWithoutConfig) {
   EXPECT_EQ(options.estimator.algorithm, "ukf");
   EXPECT_EQ(options.estimator.id, "ukf");
   EXPECT_FALSE(options.exit_when_finished);
+  EXPECT_DOUBLE_EQ(options.source_lost_grace_s, 5.0);
 }
 
 TEST(EstimatorOptions, UnknownAlgorithmOnTheCommandLine) {

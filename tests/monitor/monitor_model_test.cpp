@@ -182,6 +182,36 @@ TEST(MonitorModel, TracksSourcesFromTheirStatus) {
   EXPECT_EQ(m.snapshot(t0 + 2100ms).sources[0].presence, Presence::kGone);
 }
 
+TEST(MonitorModel, ASourceWhoseSamplesStopShowsSilentWithinOneSecondOnce) {
+  MonitorModel m;
+  SourceStatusUpdate src;
+  src.source_id = "sim-1";
+  src.samples_published = 512;
+  for (auto t = t0; t < t0 + 1s; t += 2ms) m.on_source_sample("sim-1", t);
+  m.on_source_status(src, "src-w", t0 + 1s);
+  EXPECT_EQ(m.snapshot(t0 + 1s + 500ms).sources[0].presence, Presence::kActive);
+  // Its status still comes (an idle or dying source), its samples do not.
+  Snapshot s = m.snapshot(t0 + 1s + 900ms);
+  EXPECT_EQ(s.sources[0].presence, Presence::kSilent);
+  EXPECT_TRUE(has_event(s, "source sim-1 silent"));
+  s = m.snapshot(t0 + 1s + 950ms);
+  int silent_events = 0;
+  for (const auto& e : s.events) silent_events += e.text.find("silent") != std::string::npos;
+  EXPECT_EQ(silent_events, 1);
+  for (auto t = t0 + 2s; t < t0 + 2100ms; t += 2ms) m.on_source_sample("sim-1", t);
+  s = m.snapshot(t0 + 2100ms);
+  EXPECT_EQ(s.sources[0].presence, Presence::kActive);
+  EXPECT_TRUE(has_event(s, "source sim-1 running again"));
+}
+
+TEST(MonitorModel, ASourceKnownOnlyFromItsStatusIsNeverSilent) {
+  MonitorModel m;
+  SourceStatusUpdate src;
+  src.source_id = "sim-1";
+  for (int i = 0; i < 5; ++i) m.on_source_status(src, "src-w", t0 + i * 1s);
+  EXPECT_EQ(m.snapshot(t0 + 4900ms).sources[0].presence, Presence::kActive);
+}
+
 TEST(MonitorModel, KeepsOnlyTheNewestEvents) {
   MonitorSettings settings;
   settings.max_events = 3;

@@ -9,7 +9,8 @@
 #   66 LaunchRunsTheShortDemoToItsEndAndPrintsTheSummary
 #   67 CtrlCToTheLauncherStopsEveryProcessAndClosesTheRun
 #   68, 69 StartupFailure.* (fail before any DDS traffic)
-# Range reserved for these tests: 60-79.
+# Range reserved for these tests: 60-79, and
+#   218 SigkillToTheAcquisitionIsNoticedRecordedAndEndsTheEstimator
 set(_pipeline_executables grindid-logger grindid-launch grindid-summary grindid-acquisition
   grindid-estimator grindid-offline)
 grindid_require_targets(tests/pipeline ${_pipeline_executables})
@@ -22,6 +23,7 @@ add_executable(grindid_pipeline_tests
   replay_equality_test.cpp
   late_estimator_test.cpp
   logger_stop_test.cpp
+  source_loss_test.cpp
   launch_test.cpp
   startup_failure_test.cpp)
 target_link_libraries(grindid_pipeline_tests PRIVATE grindid_process grindid_store grindid_config grindid_sim

@@ -178,6 +178,58 @@ TEST(RecordWriter, StoresStatusCountersIncludingReopened) {
   EXPECT_FALSE(rows[1].reopened);  // no value, not a count of 0
 }
 
+SourceStatusRow source_state(const std::string& source, const std::string& state,
+                             const std::string& origin) {
+  SourceStatusRow row;
+  row.source_id = source;
+  row.source_kind = "sim";
+  row.state = state;
+  row.origin = origin;
+  return row;
+}
+
+TEST(RecordWriter, StoresTheSourceStatusHistoryAndTellsATruncatedStream) {
+  testing::TempDb temp;
+  {
+    RecordWriter writer(temp.path(), RunStart{});
+    auto running = source_state("cut", "running", "status");
+    running.samples_published = 0;
+    writer.add(running);
+    auto silent = source_state("cut", "silent", "watchdog");
+    silent.samples_published = 1200;
+    silent.quiet_s = 0.85;
+    writer.add(silent);
+    writer.add(source_state("cut", "lost", "watchdog"));
+    writer.add(source_state("done", "running", "status"));
+    writer.add(source_state("done", "silent", "watchdog"));
+    writer.add(source_state("done", "running", "watchdog"));  // it resumed
+    writer.add(source_state("done", "finished", "status"));
+    writer.close();
+    EXPECT_EQ(writer.counters().source_status_stored, 7u);
+  }
+  Database db(temp.path(), Database::Mode::kReadOnly);
+  const auto rows = read_source_status(db, RowFilter{std::nullopt, std::string("cut"), {}});
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[0].state, "running");
+  EXPECT_EQ(rows[0].origin, "status");
+  ASSERT_TRUE(rows[0].samples_published);
+  EXPECT_EQ(*rows[0].samples_published, 0u);
+  EXPECT_TRUE(std::isnan(rows[0].quiet_s));
+  EXPECT_EQ(rows[1].state, "silent");
+  EXPECT_DOUBLE_EQ(rows[1].quiet_s, 0.85);
+  EXPECT_FALSE(rows[2].samples_published);
+  EXPECT_FALSE(rows[2].received_utc.empty());  // stamped on arrival
+  const auto truncated = truncated_sources(db);
+  ASSERT_EQ(truncated.size(), 1u);
+  EXPECT_EQ(truncated[0].source_id, "cut");
+  EXPECT_EQ(truncated[0].state, "lost");
+  EXPECT_EQ(describe_truncation(truncated[0]),
+            "stream cut off: the source went lost without FINISHED");
+  EXPECT_EQ(describe_truncation(rows[1]),
+            "stream cut off: the source went silent without FINISHED (1200 published by its last "
+            "status)");
+}
+
 TEST(RecordWriter, OpensAndClosesARunRow) {
   testing::TempDb temp;
   RecordWriter writer(temp.path(), RunStart{7, "", "cfg text"});

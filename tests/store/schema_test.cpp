@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "grindid/store/database.hpp"
+#include "grindid/store/queries.hpp"
 #include "temp_db.hpp"
 
 namespace grindid::store {
@@ -123,6 +124,23 @@ TEST(Schema, AStatusTableWithoutReopenedGetsTheColumnAndKeepsItsRows) {
   EXPECT_EQ(old.column_text(0), "old");
   EXPECT_EQ(old.column_int64(1), 12);
   EXPECT_TRUE(old.is_null(2));
+}
+
+TEST(Schema, ADatabaseWithoutSourceStatusGetsTheTableAndReadsAsEmptyBefore) {
+  testing::TempDb temp;
+  {
+    Database db(temp.path(), Database::Mode::kReadWriteCreate);
+    // A file of a grindid that did not record the source status yet.
+    db.exec(
+        "CREATE TABLE truth(run_id INTEGER NOT NULL, source_id TEXT NOT NULL, seq_begin INTEGER "
+        "NOT NULL, stamp_s REAL, power_setpoint_w REAL, stiffness REAL, damping REAL, exponent "
+        "REAL, UNIQUE(source_id, seq_begin))");
+    EXPECT_TRUE(read_source_status(db).empty());
+    EXPECT_TRUE(truncated_sources(db).empty());
+  }
+  Database db(temp.path(), Database::Mode::kReadWriteCreate);
+  create_schema(db);
+  EXPECT_EQ(columns_of(db, "source_status").size(), 8u);
 }
 
 TEST(Schema, RejectsAForeignDatabase) {

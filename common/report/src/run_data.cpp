@@ -34,6 +34,11 @@ RunData load_run(store::Database& db, std::int64_t run_id) {
     }
     series_list.back().rows.push_back(std::move(row));
   }
+  for (const auto& last : store::truncated_sources(db, filter)) {
+    if (const auto it = by_source.find(last.source_id); it != by_source.end()) {
+      it->second.cut_off = store::describe_truncation(last);
+    }
+  }
   for (auto& [id, s] : by_source) {
     auto by_seq = [](const auto& a, const auto& b) { return a.seq < b.seq; };
     std::stable_sort(s.samples.begin(), s.samples.end(), by_seq);

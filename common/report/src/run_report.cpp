@@ -104,6 +104,11 @@ WrittenFiles write_run_report(const RunReport& report, const ReportOptions& opti
   std::ostringstream text;
   text << "grindid estimator comparison, run " << report.data->run.run_id << " (started "
        << report.data->run.started_utc << ")\n\n";
+  for (const auto& analysis : report.analyses) {
+    if (!analysis.source->cut_off.empty()) {
+      text << "Source " << analysis.source->source_id << ": " << analysis.source->cut_off << "\n\n";
+    }
+  }
   for (std::size_t s = 0; s < report.analyses.size(); ++s) {
     const std::string stem = safe_name(report.analyses[s].source->source_id);
     for (const auto& table : report.tables[s]) {
@@ -134,6 +139,7 @@ WrittenFiles write_run_report(const RunReport& report, const ReportOptions& opti
     const SourceAnalysis& analysis = report.analyses[s];
     HtmlSection section;
     section.heading = "Source " + analysis.source->source_id;
+    if (!analysis.source->cut_off.empty()) section.heading += " (" + analysis.source->cut_off + ")";
     for (std::size_t t = 0; t < report.tables[s].size(); ++t) {
       // table2 and the verdicts lead; the detailed tables follow the figures.
       (t < 2 ? section.overview : section.details).push_back(&report.tables[s][t]);

@@ -1,5 +1,7 @@
 #include "grindid/store/queries.hpp"
 
+#include <map>
+
 #include "grindid/store/schema.hpp"
 
 namespace grindid::store {
@@ -200,6 +202,49 @@ std::vector<TruthRow> read_truth(Database& db, const RowFilter& filter) {
     rows.push_back(std::move(t));
   }
   return rows;
+}
+
+std::vector<SourceStatusRow> read_source_status(Database& db, const RowFilter& filter) {
+  if (!table_has_column(db, "source_status", "state")) return {};
+  const auto where = where_for(filter, false);
+  auto statement = prepare_filtered(
+      db,
+      "SELECT run_id, received_utc, source_id, source_kind, state, origin, samples_published, "
+      "quiet_s FROM source_status" +
+          where.sql + " ORDER BY rowid",
+      filter);
+  std::vector<SourceStatusRow> rows;
+  while (statement.step()) {
+    SourceStatusRow s;
+    s.run_id = statement.column_int64(0);
+    s.received_utc = statement.column_text(1);
+    s.source_id = statement.column_text(2);
+    s.source_kind = statement.column_text(3);
+    s.state = statement.column_text(4);
+    s.origin = statement.column_text(5);
+    if (!statement.is_null(6)) s.samples_published = as_uint(statement.column_int64(6));
+    s.quiet_s = statement.column_double(7);
+    rows.push_back(std::move(s));
+  }
+  return rows;
+}
+
+std::vector<SourceStatusRow> truncated_sources(Database& db, const RowFilter& filter) {
+  std::map<std::string, SourceStatusRow> last;
+  for (auto& row : read_source_status(db, filter)) last[row.source_id] = std::move(row);
+  std::vector<SourceStatusRow> truncated;
+  for (auto& [source, row] : last) {
+    if (row.state == "silent" || row.state == "lost") truncated.push_back(std::move(row));
+  }
+  return truncated;
+}
+
+std::string describe_truncation(const SourceStatusRow& last) {
+  std::string text = "stream cut off: the source went " + last.state + " without FINISHED";
+  if (last.samples_published) {
+    text += " (" + std::to_string(*last.samples_published) + " published by its last status)";
+  }
+  return text;
 }
 
 std::int64_t count_samples(Database& db, const RowFilter& filter) {

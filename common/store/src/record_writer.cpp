@@ -27,6 +27,10 @@ constexpr const char* kInsertTruth =
     "INSERT OR IGNORE INTO truth(run_id, source_id, seq_begin, stamp_s, power_setpoint_w, "
     "stiffness, damping, exponent) VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)";
 
+constexpr const char* kInsertSourceStatus =
+    "INSERT INTO source_status(run_id, received_utc, source_id, source_kind, state, origin, "
+    "samples_published, quiet_s) VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)";
+
 std::int64_t as_int(std::uint64_t value) {
   return static_cast<std::int64_t>(value);
 }
@@ -71,6 +75,7 @@ RecordWriter::RecordWriter(const std::string& path, const RunStart& run, WriterO
       insert_estimate_(db_, kInsertEstimate),
       insert_status_(db_, kInsertStatus),
       insert_truth_(db_, kInsertTruth),
+      insert_source_status_(db_, kInsertSourceStatus),
       run_id_(open_run(db_, run)) {
   if (options_.batch_rows == 0) options_.batch_rows = 1;
   if (options_.max_backlog_rows < options_.batch_rows)
@@ -104,6 +109,12 @@ void RecordWriter::add(const StatusRow& row) {
 
 void RecordWriter::add(const TruthRow& row) {
   enqueue(row, "truth", counters_.truth_dropped);
+}
+
+void RecordWriter::add(const SourceStatusRow& row) {
+  SourceStatusRow stamped = row;
+  if (stamped.received_utc.empty()) stamped.received_utc = utc_now_iso8601();
+  enqueue(std::move(stamped), "source_status", counters_.source_status_dropped);
 }
 
 void RecordWriter::enqueue(Row row, const char* table, std::uint64_t& dropped) {
@@ -176,6 +187,7 @@ void RecordWriter::write_batch(std::size_t rows) {
   counters_.estimates_stored += c.estimates_stored;
   counters_.status_stored += c.status_stored;
   counters_.truth_stored += c.truth_stored;
+  counters_.source_status_stored += c.source_status_stored;
   counters_.sample_duplicates += c.sample_duplicates;
   counters_.estimate_duplicates += c.estimate_duplicates;
   counters_.truth_duplicates += c.truth_duplicates;
@@ -258,12 +270,29 @@ bool RecordWriter::insert(const TruthRow& row, BatchTally& tally) {
   return false;
 }
 
+bool RecordWriter::insert(const SourceStatusRow& row, BatchTally& tally) {
+  auto& s = insert_source_status_;
+  s.bind(1, run_id_).bind(2, row.received_utc).bind(3, row.source_id).bind(4, row.source_kind);
+  s.bind(5, row.state).bind(6, row.origin);
+  if (row.samples_published) {
+    s.bind(7, as_int(*row.samples_published));
+  } else {
+    s.bind_null(7);
+  }
+  s.bind(8, row.quiet_s);
+  s.step();
+  s.reset();
+  ++tally.counted.source_status_stored;
+  return true;
+}
+
 void RecordWriter::abandon_transaction() {
   // A statement that failed mid-step keeps its error until reset.
   insert_sample_.reset();
   insert_estimate_.reset();
   insert_status_.reset();
   insert_truth_.reset();
+  insert_source_status_.reset();
   // SQLite rolls some failed transactions back by itself (a full disk may); roll back the rest.
   if (db_.in_transaction()) {
     try {
@@ -315,8 +344,10 @@ void RecordWriter::close() {
               ++counters_.estimates_dropped;
             } else if constexpr (std::is_same_v<T, StatusRow>) {
               ++counters_.status_dropped;
-            } else {
+            } else if constexpr (std::is_same_v<T, TruthRow>) {
               ++counters_.truth_dropped;
+            } else {
+              ++counters_.source_status_dropped;
             }
           },
           row);

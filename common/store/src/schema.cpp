@@ -22,6 +22,9 @@ CREATE TABLE IF NOT EXISTS status(run_id INTEGER NOT NULL, received_utc TEXT, es
 CREATE TABLE IF NOT EXISTS truth(run_id INTEGER NOT NULL, source_id TEXT NOT NULL,
   seq_begin INTEGER NOT NULL, stamp_s REAL, power_setpoint_w REAL, stiffness REAL, damping REAL,
   exponent REAL, UNIQUE(source_id, seq_begin));
+CREATE TABLE IF NOT EXISTS source_status(run_id INTEGER NOT NULL, received_utc TEXT,
+  source_id TEXT NOT NULL, source_kind TEXT, state TEXT NOT NULL, origin TEXT NOT NULL,
+  samples_published INTEGER, quiet_s REAL);
 )sql";
 
 std::vector<std::string> table_columns(Database& db, const std::string& table) {
@@ -71,6 +74,9 @@ const std::vector<std::pair<std::string, std::vector<std::string>>>& schema_colu
       {"truth",
        {"run_id", "source_id", "seq_begin", "stamp_s", "power_setpoint_w", "stiffness", "damping",
         "exponent"}},
+      {"source_status",
+       {"run_id", "received_utc", "source_id", "source_kind", "state", "origin",
+        "samples_published", "quiet_s"}},
   };
   return kColumns;
 }

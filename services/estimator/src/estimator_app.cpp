@@ -13,6 +13,7 @@
 #include "grindid/dds/typed_reader.hpp"
 #include "grindid/dds/typed_writer.hpp"
 #include "sample_answerer.hpp"
+#include "source_loss_watch.hpp"
 #include "stream_tracker.hpp"
 
 namespace grindid::estimator {
@@ -37,6 +38,8 @@ int EstimatorApp::run() {
                                                      }),
                           options_.skip_no_contact);
   StreamTracker tracker(options_.source_id);
+  SourceLossWatch loss_watch(config.id,
+                             config::milliseconds_from_seconds(options_.source_lost_grace_s));
 
   dds::load_qos_profiles(options_.qos_file);
   dds::Participant participant(dds::ParticipantOptions{
@@ -72,11 +75,13 @@ int EstimatorApp::run() {
                                         answerer.estimator().summary(), finished));
   };
   const auto on_source_status = [&](const msg::SourceStatusV2_& s, const auto&) {
-    if (s.state() == msg::SOURCE_FINISHED)
-      tracker.on_finished(s.source_id(), s.samples_published());
+    const bool finished = s.state() == msg::SOURCE_FINISHED;
+    loss_watch.on_status(s.source_id(), finished, s.samples_published(), Clock::now());
+    if (finished) tracker.on_finished(s.source_id(), s.samples_published());
   };
   bool interrupted = false;
   const auto on_sample = [&](const msg::ContactSampleV2_& sample, const auto&) {
+    loss_watch.on_sample(sample.source_id(), Clock::now());
     if (interrupted || !tracker.accept(sample.source_id(), sample.seq())) return;
     if (!estimates.write(answerer.answer(sample), keep_waiting)) interrupted = true;
   };
@@ -85,6 +90,7 @@ int EstimatorApp::run() {
   auto next_status = Clock::now() + config::milliseconds_from_seconds(options_.status_period_s);
   auto next_progress = Clock::now() + config::milliseconds_from_seconds(options_.progress_period_s);
   std::uint64_t received_at_progress = 0;
+  bool source_lost = false;
   while (!stop_requested()) {
     waiter.wait(std::chrono::milliseconds(100));
     sources.take(on_source_status);
@@ -107,6 +113,15 @@ int EstimatorApp::run() {
       next_progress = now + config::milliseconds_from_seconds(options_.progress_period_s);
     }
     if (options_.exit_when_finished && tracker.complete()) break;
+    loss_watch.check(tracker.source_id(), now);
+    if (options_.exit_when_finished && loss_watch.gave_up(tracker.source_id(), now)) {
+      source_lost = true;
+      spdlog::warn(
+          "{}: giving up on source {}: nothing heard for {} s and no FINISHED; exiting "
+          "with code {} (stream incomplete)",
+          config.id, tracker.source_id(), loss_watch.grace().count() / 1000.0, kExitSourceLost);
+      break;
+    }
   }
 
   const bool complete = tracker.complete();
@@ -124,13 +139,13 @@ int EstimatorApp::run() {
   spdlog::info(
       "{}: {} {}: {} samples answered (first seq {}), {} updates, {} skipped, {} rejected, "
       "{} repaired, {} missing",
-      config.id, complete ? "stream complete" : "stopped",
+      config.id, complete ? "stream complete" : (source_lost ? "source lost" : "stopped"),
       tracker.source_id().empty() ? std::string("(no source)") : tracker.source_id(),
       tracker.received(),
       tracker.first_seq() ? std::to_string(*tracker.first_seq()) : std::string("-"),
       counters.updates, counters.skipped + answerer.skipped_outside_contact(), counters.rejected,
       counters.repaired, tracker.missed());
-  return 0;
+  return source_lost ? kExitSourceLost : 0;
 }
 
 }  // namespace grindid::estimator

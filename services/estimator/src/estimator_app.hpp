@@ -14,8 +14,9 @@ namespace grindid::estimator {
 class EstimatorApp {
  public:
   EstimatorApp(EstimatorOptions options, const app::StopSignal& signal);
-  // Runs until stopped or, with exit_when_finished, until the stream is complete; returns the
-  // exit code. Throws on a start-up failure (QoS, DDS entities).
+  // Runs until stopped or, with exit_when_finished, until the stream is complete (0) or its
+  // source was lost for the grace (kExitSourceLost); returns the exit code. Throws on a
+  // start-up failure (QoS, DDS entities).
   int run();
   void stop() { stopped_ = true; }
 

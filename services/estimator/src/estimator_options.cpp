@@ -22,6 +22,8 @@ void read_service(const config::MappingReader& node, EstimatorOptions& options) 
   options.ack_timeout_s = node.optional_positive<double>("ack_timeout_s", options.ack_timeout_s);
   options.wait_readers = node.optional_non_negative<int>("wait_readers", options.wait_readers);
   options.wait_timeout_s = node.optional_positive<double>("wait_timeout_s", options.wait_timeout_s);
+  options.source_lost_grace_s =
+      node.optional_positive<double>("source_lost_grace_s", options.source_lost_grace_s);
   node.reject_unknown_keys();
 }
 
@@ -40,7 +42,13 @@ void add_command_line(CLI::App& cli, CommandLine& line) {
   cli.add_option("--source-id", line.source_id,
                  "follow only this source (default: the first seen)");
   cli.add_flag("--exit-when-finished", line.exit_when_finished,
-               "exit once the source FINISHED and every sample was answered");
+               "exit (code 0) once the source FINISHED and every sample was answered; if the "
+               "source vanishes without FINISHED, exit with code 3 after --source-lost-grace-s");
+  cli.add_option("--source-lost-grace-s", line.source_lost_grace_s,
+                 "with --exit-when-finished: seconds the followed source may send nothing (no "
+                 "sample, no status) before the estimator gives up on it (default 5, at least "
+                 "the 2.5 s after which a source counts as lost)")
+      ->check(CLI::PositiveNumber);
   cli.add_flag("--skip-no-contact", line.skip_no_contact,
                "answer samples with in_contact false as skipped without feeding the estimator");
   cli.add_option("--wait-readers", line.wait_readers,
@@ -78,6 +86,7 @@ EstimatorOptions load_options(const CommandLine& line) {
   if (line.skip_no_contact) options.skip_no_contact = true;
   if (line.wait_readers) options.wait_readers = *line.wait_readers;
   if (line.wait_timeout_s) options.wait_timeout_s = *line.wait_timeout_s;
+  if (line.source_lost_grace_s) options.source_lost_grace_s = *line.source_lost_grace_s;
   // Validates the (possibly overridden) algorithm and tuning before any DDS entity exists.
   estimation::make_estimator(options.estimator);
   return options;

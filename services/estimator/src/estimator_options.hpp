@@ -22,6 +22,7 @@ struct CommandLine {
   bool skip_no_contact = false;
   std::optional<int> wait_readers;
   std::optional<double> wait_timeout_s;
+  std::optional<double> source_lost_grace_s;
 };
 
 void add_command_line(CLI::App& cli, CommandLine& line);
@@ -38,6 +39,9 @@ struct EstimatorOptions {
   // is not answered and gone before they discovered this estimator. Samples wait meanwhile.
   int wait_readers = 0;
   double wait_timeout_s = 10.0;
+  // With exit_when_finished: how long the followed source may send nothing (it died without
+  // FINISHED) before the estimator ends with kExitSourceLost (source_loss_watch.hpp).
+  double source_lost_grace_s = 5.0;
   double status_period_s = 1.0;
   double progress_period_s = 5.0;
   double ack_timeout_s = 10.0;

@@ -119,6 +119,23 @@ class FeedListener : public fdds::DataReaderListener {
   std::string topic_;
 };
 
+// Only tells the model that a source's sample arrived, so it sees a source fall silent.
+class SampleListener : public fdds::DataReaderListener {
+ public:
+  explicit SampleListener(MonitorModel& model) : model_(model) {}
+
+  void on_data_available(fdds::DataReader* reader) override {
+    dds::msg::ContactSampleV2_ sample;
+    fdds::SampleInfo info;
+    while (reader->take_next_sample(&sample, &info) == ReturnCode::RETCODE_OK) {
+      if (info.valid_data) model_.on_source_sample(sample.source_id(), Clock::now());
+    }
+  }
+
+ private:
+  MonitorModel& model_;
+};
+
 fdds::DataReaderQos reader_qos(fdds::Subscriber* subscriber, const std::string& profile) {
   fdds::DataReaderQos qos;
   if (subscriber->get_datareader_qos_from_profile(profile, qos) != ReturnCode::RETCODE_OK) {
@@ -147,7 +164,8 @@ class DdsFeed::Readers {
       : participant_(participant),
         estimates_listener_(model, dds::kEstimatesTopic),
         status_listener_(model, dds::kEstimatorStatusTopic),
-        source_listener_(model, dds::kSourceStatusTopic) {
+        source_listener_(model, dds::kSourceStatusTopic),
+        samples_listener_(model) {
     fdds::Subscriber* subscriber = participant.subscriber();
     fdds::DataReaderQos estimates = reader_qos(subscriber, dds::kEstimatesReaderProfile);
     // A live view needs what comes next, not the writers' stored history: volatile, shallow.
@@ -168,26 +186,49 @@ class DdsFeed::Readers {
       remove_readers();
       throw;
     }
+    create_samples_reader(subscriber);
   }
   ~Readers() { remove_readers(); }
 
   std::size_t matched_estimate_writers() const { return dds::matched_writers(estimates_); }
 
  private:
+  // Best effort and KEEP_LAST 1: the source's reliable writer never waits for the monitor, and
+  // a monitor that cannot keep up only misses samples it would not show anyway. Without it (e.g.
+  // security permissions of an older setup) sources are judged from their status only.
+  void create_samples_reader(fdds::Subscriber* subscriber) {
+    fdds::DataReaderQos samples = reader_qos(subscriber, dds::kSamplesReaderProfile);
+    samples.reliability().kind = fdds::BEST_EFFORT_RELIABILITY_QOS;
+    samples.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
+    samples.history().depth = 1;
+    samples.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
+    samples_ =
+        subscriber->create_datareader(participant_.topic<dds::msg::ContactSampleV2_>(), samples,
+                                      &samples_listener_, fdds::StatusMask::data_available());
+    if (!samples_) {
+      spdlog::warn(
+          "no reader on {} (not permitted?): a source that falls silent shows only "
+          "once its status stops",
+          dds::kContactSamplesTopic);
+    }
+  }
+
   void remove_readers() {
-    for (fdds::DataReader* r : {estimates_, status_, source_}) {
+    for (fdds::DataReader* r : {samples_, estimates_, status_, source_}) {
       if (r) {
         r->set_listener(nullptr);
         participant_.subscriber()->delete_datareader(r);
       }
     }
-    estimates_ = status_ = source_ = nullptr;
+    samples_ = estimates_ = status_ = source_ = nullptr;
   }
 
   dds::Participant& participant_;
   FeedListener<dds::msg::Estimate_> estimates_listener_;
   FeedListener<dds::msg::EstimatorStatusV2_> status_listener_;
   FeedListener<dds::msg::SourceStatusV2_> source_listener_;
+  SampleListener samples_listener_;
+  fdds::DataReader* samples_ = nullptr;
   fdds::DataReader* estimates_ = nullptr;
   fdds::DataReader* status_ = nullptr;
   fdds::DataReader* source_ = nullptr;

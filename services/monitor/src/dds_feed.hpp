@@ -1,5 +1,6 @@
 // The monitor's only DDS part: readers on the estimates, estimator status and source status
-// topics, feeding MonitorModel from the middleware's listener threads.
+// topics, and a best-effort one on the samples (to see a source fall silent), feeding
+// MonitorModel from the middleware's listener threads.
 #pragma once
 
 #include <memory>

@@ -24,6 +24,8 @@ const char* to_string(Presence presence) {
       return "finished";
     case Presence::kGone:
       return "gone";
+    case Presence::kSilent:
+      return "silent";
   }
   return "?";
 }
@@ -89,6 +91,14 @@ void MonitorModel::on_source_status(const SourceStatusUpdate& update, const std:
   if (update.finished && !s.status.finished)
     add_event(now, "source " + update.source_id + " finished");
   s.status = update;
+  if (source_watchdog_.state(update.source_id)) {
+    source_watchdog_.on_status(update.source_id, update.finished, update.samples_published, now);
+  }
+}
+
+void MonitorModel::on_source_sample(const std::string& source_id, TimePoint now) {
+  std::lock_guard lock(mutex_);
+  source_watchdog_.on_sample(source_id, now);
 }
 
 void MonitorModel::on_writer_lost(const std::string& writer, TimePoint now) {
@@ -153,11 +163,17 @@ Snapshot MonitorModel::snapshot(TimePoint now) {
     note_stale(e, row.presence, id);
     snap.estimators.push_back(std::move(row));
   }
+  for (const auto& change : source_watchdog_.check(now)) add_event(now, dds::describe(change));
   for (auto& [id, s] : sources_) {
     SourceRow row;
     row.status = s.status;
     row.age_s = seconds_between(s.last_heard, now);
     row.presence = presence_of(s, s.status.finished, now);
+    const auto liveness = source_watchdog_.state(id);
+    if (row.presence == Presence::kActive && liveness &&
+        (*liveness == dds::SourceLiveness::kSilent || *liveness == dds::SourceLiveness::kLost)) {
+      row.presence = Presence::kSilent;
+    }
     row.is_new = row.presence == Presence::kActive && now - s.first_heard < settings_.new_for;
     note_stale(s, row.presence, "source " + id);
     snap.sources.push_back(std::move(row));

@@ -23,6 +23,8 @@ struct SourceData {
   std::vector<store::SampleRow> samples;    // ordered by seq
   std::vector<EstimatorSeries> estimators;  // ordered by estimator_id
   std::vector<store::TruthRow> truth;       // ordered by seq_begin; empty unless simulated
+  // Set when its recorded status history ends silent or lost (store::describe_truncation).
+  std::string cut_off;
 };
 
 struct RunData {

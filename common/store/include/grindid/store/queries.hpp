@@ -27,6 +27,8 @@ std::vector<SampleRow> read_samples(Database& db, const RowFilter& filter = {});
 std::vector<EstimateRow> read_estimates(Database& db, const RowFilter& filter = {});
 std::vector<StatusRow> read_status(Database& db, const RowFilter& filter = {});
 std::vector<TruthRow> read_truth(Database& db, const RowFilter& filter = {});
+// In insertion order; empty for a file written before the table existed.
+std::vector<SourceStatusRow> read_source_status(Database& db, const RowFilter& filter = {});
 
 std::int64_t count_samples(Database& db, const RowFilter& filter = {});
 std::int64_t count_in_contact_samples(Database& db, const RowFilter& filter = {});
@@ -55,6 +57,11 @@ struct EstimateWithSample {
 std::vector<EstimateWithSample> read_estimate_series(Database& db, const std::string& estimator_id,
                                                      const std::string& source_id,
                                                      std::optional<std::int64_t> run_id = {});
+
+// Sources whose last recorded state is silent or lost: their stream was cut off, not finished.
+std::vector<SourceStatusRow> truncated_sources(Database& db, const RowFilter& filter = {});
+// "stream cut off: the source went lost without FINISHED (514 published by its last status)".
+std::string describe_truncation(const SourceStatusRow& last);
 
 // "ok" for a sound file, otherwise SQLite's first complaint.
 std::string integrity_check(Database& db);

@@ -52,6 +52,7 @@ struct WriterCounters {
   std::uint64_t estimates_stored = 0;
   std::uint64_t status_stored = 0;
   std::uint64_t truth_stored = 0;
+  std::uint64_t source_status_stored = 0;
   std::uint64_t sample_duplicates = 0;
   std::uint64_t estimate_duplicates = 0;
   std::uint64_t truth_duplicates = 0;
@@ -62,13 +63,15 @@ struct WriterCounters {
   std::uint64_t estimates_dropped = 0;
   std::uint64_t status_dropped = 0;
   std::uint64_t truth_dropped = 0;
+  std::uint64_t source_status_dropped = 0;
   std::uint64_t failed_writes = 0;  // transactions rolled back by a transient error
 
   std::uint64_t rows_stored() const {
-    return samples_stored + estimates_stored + status_stored + truth_stored;
+    return samples_stored + estimates_stored + status_stored + truth_stored + source_status_stored;
   }
   std::uint64_t rows_dropped() const {
-    return samples_dropped + estimates_dropped + status_dropped + truth_dropped;
+    return samples_dropped + estimates_dropped + status_dropped + truth_dropped +
+           source_status_dropped;
   }
   std::uint64_t duplicates() const {
     return sample_duplicates + estimate_duplicates + truth_duplicates;
@@ -93,7 +96,7 @@ struct StorageFault {
   };
   Kind kind = Kind::kWriteFailed;
   std::string error;                // SQLite's message (kWriteFailed, and kRowDropped at close)
-  std::string table;                // kRowDropped: "samples", "estimates", "status" or "truth"
+  std::string table;                // kRowDropped: the table of the refused row
   std::size_t backlog_rows = 0;     // rows retained in memory now
   std::uint64_t failed_writes = 0;  // failed attempts so far (all faults)
   std::uint64_t dropped_total = 0;  // rows dropped so far (all tables)
@@ -116,6 +119,7 @@ class RecordWriter {
   void add(const EstimateRow& row);
   void add(const StatusRow& row);
   void add(const TruthRow& row);
+  void add(const SourceStatusRow& row);
 
   // Commits when a batch is full or old enough (while failing: when the back-off has passed);
   // returns true if everything pending was committed.
@@ -138,7 +142,7 @@ class RecordWriter {
   Database& database() { return db_; }
 
  private:
-  using Row = std::variant<SampleRow, EstimateRow, StatusRow, TruthRow>;
+  using Row = std::variant<SampleRow, EstimateRow, StatusRow, TruthRow, SourceStatusRow>;
   struct BatchTally;
 
   void enqueue(Row row, const char* table, std::uint64_t& dropped);
@@ -148,6 +152,7 @@ class RecordWriter {
   bool insert(const EstimateRow& row, BatchTally& tally);
   bool insert(const StatusRow& row, BatchTally& tally);
   bool insert(const TruthRow& row, BatchTally& tally);
+  bool insert(const SourceStatusRow& row, BatchTally& tally);
   void abandon_transaction();
   void on_write_failed(const StoreError& error);
   void report(StorageFault fault) const;
@@ -160,6 +165,7 @@ class RecordWriter {
   Statement insert_estimate_;
   Statement insert_status_;
   Statement insert_truth_;
+  Statement insert_source_status_;
   std::int64_t run_id_ = 0;
   WriterCounters counters_;
   std::deque<Row> pending_;  // in arrival order, not yet committed

@@ -72,6 +72,21 @@ struct TruthRow {
   double exponent = kMissing;
 };
 
+// One change of a source's state as the logger saw it: a received SourceStatusV2_ state change
+// (origin "status": running, finished) or the logger's own verdict when the source stopped
+// sending (origin "watchdog": silent, lost, and running again when it resumed). A stream whose
+// last row is silent or lost was truncated; one ending in finished was complete.
+struct SourceStatusRow {
+  std::int64_t run_id = 0;
+  std::string received_utc;  // the writer fills it when empty
+  std::string source_id;
+  std::string source_kind;
+  std::string state;                               // running, finished, silent, lost
+  std::string origin;                              // status, watchdog
+  std::optional<std::uint64_t> samples_published;  // as the last status said (none before one)
+  double quiet_s = kMissing;  // watchdog rows: seconds since the source's last sample
+};
+
 struct RunRow {
   std::int64_t run_id = 0;
   std::string started_utc;

@@ -1,4 +1,5 @@
-// The recording schema (design contract): tables runs, samples, estimates, status, truth.
+// The recording schema (design contract): tables runs, samples, estimates, status, truth,
+// source_status (added later: an older file gets it when a logger opens it).
 #pragma once
 
 #include <string>

@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "grindid/dds/source_watchdog.hpp"
+
 namespace grindid::monitor {
 
 using Clock = std::chrono::steady_clock;
@@ -54,7 +56,9 @@ struct SourceStatusUpdate {
 
 // kGone: every writer it was heard from has left the domain (unmatched / liveliness lost).
 // kStale: nothing heard for stale_after. kFinished: its last status said finished.
-enum class Presence { kActive, kStale, kFinished, kGone };
+// kSilent (sources only): its samples stopped (the source watchdog's verdict) although it was
+// heard from lately; a source that died shows silent within 1 s, stale or gone later.
+enum class Presence { kActive, kStale, kFinished, kGone, kSilent };
 const char* to_string(Presence presence);
 
 struct EstimatorRow {
@@ -106,6 +110,9 @@ class MonitorModel {
   void on_estimator_status(const EstimatorStatusUpdate& update, const std::string& writer,
                            TimePoint now);
   void on_source_status(const SourceStatusUpdate& update, const std::string& writer, TimePoint now);
+  // A sample of the source arrived. Sources never heard of this way (no sample reader, e.g. not
+  // permitted) are judged from their status only and never shown silent.
+  void on_source_sample(const std::string& source_id, TimePoint now);
   // The writer left the domain: whatever was heard only from departed writers is gone.
   void on_writer_lost(const std::string& writer, TimePoint now);
 
@@ -148,6 +155,7 @@ class MonitorModel {
   std::map<std::string, Source> sources_;
   std::deque<std::pair<TimePoint, std::string>> events_;
   std::optional<TimePoint> last_appearance_;
+  dds::SourceWatchdog source_watchdog_;  // of the sources whose samples it has seen
 };
 
 }  // namespace grindid::monitor
