@@ -7,6 +7,7 @@ add_library(grindid_estimator_service STATIC
   src/checkpoint_keeper.cpp
   src/resume_decision.cpp
   src/sample_answerer.cpp
+  src/source_loss_watch.cpp
   src/stream_tracker.cpp)
 target_include_directories(grindid_estimator_service PUBLIC src)
 target_link_libraries(grindid_estimator_service PUBLIC

@@ -11,7 +11,8 @@
 #   68, 69 StartupFailure.* (fail before any DDS traffic)
 #   187 AKilledEstimatorResumesFromItsCheckpointAndMissesNothing
 #   188 ADamagedCheckpointIsReportedAndTheEstimatorStartsFresh
-# Range reserved for these tests: 60-79.
+# Range reserved for these tests: 60-79, and (outside it)
+#   218 SigkillToTheAcquisitionIsNoticedRecordedAndEndsTheEstimator
 set(_pipeline_executables grindid-logger grindid-launch grindid-summary grindid-acquisition
   grindid-estimator grindid-offline)
 grindid_require_targets(tests/pipeline ${_pipeline_executables} grindid_blackbox)
@@ -21,6 +22,7 @@ add_executable(grindid_pipeline_tests
   replay_equality_test.cpp
   late_estimator_test.cpp
   logger_stop_test.cpp
+  source_loss_test.cpp
   launch_test.cpp
   estimator_restart_test.cpp
   startup_failure_test.cpp)
