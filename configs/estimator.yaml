@@ -15,7 +15,7 @@ estimator:
 service:
   source_id: ""                       # follow only this source; empty: the first one seen
   exit_when_finished: false           # exit after the source's FINISHED, every sample answered
-  source_lost_grace_s: 5.0            # with exit_when_finished: give up (exit code 3) on a source
+  source_lost_grace_s: 30.0           # with exit_when_finished: give up (exit code 3) on a source
                                       # that sent nothing this long without FINISHED
   skip_no_contact: false              # answer in_contact=false samples without an update
   status_period_s: 1.0                # EstimatorStatusV2_ period

@@ -21,7 +21,8 @@ GRINDID_PACKAGES=(
 GRINDID_UNIT_TEST_TARGETS=(
   grindid_config_tests grindid_io_tests grindid_netft_tests grindid_preprocess_tests
   grindid_sim_tests grindid_analysis_tests grindid_estimation_tests
-  grindid_estimation_allocation_tests grindid_store_tests grindid_offline_blackbox_tests
+  grindid_estimation_allocation_tests grindid_store_tests grindid_checkpoint_tests
+  grindid_offline_blackbox_tests
 )
 # deploy/fuzz.sh builds with clang and links libFuzzer (Debian 12's LLVM 14).
 GRINDID_FUZZ_PACKAGES=(clang-14 libfuzzer-14-dev)

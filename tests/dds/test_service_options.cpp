@@ -106,7 +106,7 @@ TEST(EstimatorOptions, DefaultsWithoutConfig) {
   EXPECT_EQ(options.estimator.algorithm, "ukf");
   EXPECT_EQ(options.estimator.id, "ukf");
   EXPECT_FALSE(options.exit_when_finished);
-  EXPECT_DOUBLE_EQ(options.source_lost_grace_s, 5.0);
+  EXPECT_DOUBLE_EQ(options.source_lost_grace_s, 30.0);
 }
 
 TEST(EstimatorOptions, UnknownAlgorithmOnTheCommandLine) {

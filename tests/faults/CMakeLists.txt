@@ -4,11 +4,12 @@
 #   170-172 LoggerKilledAndRestarted/seed7, seed42, seed13 (killed 1.69, 2.44, 3.45 s in)
 #   173     SigtermStopsEveryProcessWhileADeadReaderHoldsUnacknowledgedData
 # Range reserved for these tests: 170-179 (domain ids end at 232: Fast DDS's port arithmetic).
-# Known to fail now and then (2 of 33 logger restarts here), from Fast DDS 2.9's SHM transport:
-# a logger SIGKILLed while holding its SHM port's mutex leaves it locked; sends to that port
-# block 1 s each until the writers mark it unhealthy ("Interprocess mutex timeout when locking",
-# "NOT Healthy"), and as they never reopen it, a logger restarted on the dead one's participant
-# id (so that port) receives nothing. A stop then took ~3.9 s. See README "QoS".
+# The suite runs on UDP loopback (GRINDID_SHARED_MEMORY=false in every process it starts). With
+# Fast DDS 2.9's SHM transport a logger restarted after a SIGKILL received nothing at all in 2 of
+# 33 restarts, then 2 of 21 more: the dead logger held its SHM port's mutex, the writers marked
+# that port unhealthy, and the restarted logger, which takes the dead one's participant id and so
+# that port, matched every writer but got no data ("SHM Port ... failure: the port is marked as
+# not ok!"). On UDP: 21 of 21 restarts lost nothing. See README "QoS".
 set(_faults_executables grindid-logger grindid-acquisition grindid-estimator)
 grindid_require_targets(tests/faults ${_faults_executables} grindid_blackbox)
 
@@ -22,4 +23,4 @@ target_compile_definitions(grindid_faults_tests PRIVATE
   GRINDID_FAULTS_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/configs")
 add_dependencies(grindid_faults_tests ${_faults_executables})
 gtest_discover_tests(grindid_faults_tests TEST_PREFIX "faults." PROPERTIES TIMEOUT 120
-  LABELS faults DISCOVERY_TIMEOUT 30)
+  LABELS faults ENVIRONMENT "GRINDID_SHARED_MEMORY=false" DISCOVERY_TIMEOUT 30)

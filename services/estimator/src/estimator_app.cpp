@@ -162,7 +162,8 @@ int EstimatorApp::run() {
     }
     if (options_.exit_when_finished && tracker.complete()) break;
     loss_watch.check(tracker.source_id(), now);
-    if (options_.exit_when_finished && loss_watch.gave_up(tracker.source_id(), now)) {
+    if (options_.exit_when_finished &&
+        loss_watch.gave_up(tracker.source_id(), samples.matched_writers() > 0, now)) {
       source_lost = true;
       spdlog::warn(
           "{}: giving up on source {}: nothing heard for {} s and no FINISHED; exiting "

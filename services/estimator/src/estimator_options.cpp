@@ -51,8 +51,8 @@ void add_command_line(CLI::App& cli, CommandLine& line) {
                "source vanishes without FINISHED, exit with code 3 after --source-lost-grace-s");
   cli.add_option("--source-lost-grace-s", line.source_lost_grace_s,
                  "with --exit-when-finished: seconds the followed source may send nothing (no "
-                 "sample, no status) before the estimator gives up on it (default 5, at least "
-                 "the 2.5 s after which a source counts as lost)")
+                 "sample, no status) and be unmatched before the estimator gives up on it "
+                 "(default 30, at least the 2.5 s after which a source counts as lost)")
       ->check(CLI::PositiveNumber);
   cli.add_flag("--skip-no-contact", line.skip_no_contact,
                "answer samples with in_contact false as skipped without feeding the estimator");

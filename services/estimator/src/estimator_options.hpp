@@ -43,7 +43,7 @@ struct EstimatorOptions {
   double wait_timeout_s = 10.0;
   // With exit_when_finished: how long the followed source may send nothing (it died without
   // FINISHED) before the estimator ends with kExitSourceLost (source_loss_watch.hpp).
-  double source_lost_grace_s = 5.0;
+  double source_lost_grace_s = 30.0;
   double status_period_s = 1.0;
   double progress_period_s = 5.0;
   double ack_timeout_s = 10.0;

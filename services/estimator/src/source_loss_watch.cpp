@@ -32,7 +32,9 @@ void SourceLossWatch::check(const std::string& followed, Clock::time_point now) 
   }
 }
 
-bool SourceLossWatch::gave_up(const std::string& followed, Clock::time_point now) const {
+bool SourceLossWatch::gave_up(const std::string& followed, bool writer_matched,
+                              Clock::time_point now) const {
+  if (writer_matched) return false;
   if (followed.empty() || watchdog_.state(followed) != dds::SourceLiveness::kLost) return false;
   const auto quiet = watchdog_.quiet_for(followed, now);
   return quiet && *quiet >= grace_;

@@ -29,8 +29,12 @@ class SourceLossWatch {
   // Logs the followed source's changes since the last call (other sources are the tracker's
   // business). An empty followed id (no sample yet) logs nothing.
   void check(const std::string& followed, Clock::time_point now);
-  // The followed source is lost and has sent nothing for the grace.
-  bool gave_up(const std::string& followed, Clock::time_point now) const;
+  // The followed source is lost, has sent nothing for the grace, and its participant is gone
+  // (writer_matched false: no samples writer is matched any more, which the participant lease
+  // decides within 2 s of a death). A source whose writer is still matched is stalled, not gone
+  // (a writer busy sending its history to a restarted reader stalled the stream for 5 s), and
+  // is waited for.
+  bool gave_up(const std::string& followed, bool writer_matched, Clock::time_point now) const;
 
   std::chrono::milliseconds grace() const { return grace_; }
 

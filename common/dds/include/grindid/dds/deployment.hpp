@@ -8,7 +8,8 @@
 //   dds.discovery_servers / ROS_DISCOVERY_SERVER           server: "ip:port;ip:port"
 //                                                          (position = server id)
 //   dds.peers / GRINDID_PEERS                              peers: "ip[:port];..."
-//   dds.shared_memory / GRINDID_SHARED_MEMORY              true (default) or false
+//   dds.shared_memory / GRINDID_SHARED_MEMORY              false (default: UDP, see README
+//                                                          "QoS") or true
 //   --security / dds.security / GRINDID_SECURITY           folder made by deploy/security/setup.sh
 //   --statistics / dds.statistics / GRINDID_STATISTICS     Fast DDS statistics topics on
 // ROS_DISCOVERY_SERVER alone (multicast profile) keeps Fast DDS's own behaviour: the participant
@@ -62,7 +63,9 @@ struct Deployment {
   std::vector<std::string> interfaces;
   std::string discovery_servers;
   std::vector<std::string> peers;
-  bool shared_memory = true;
+  // Off by default: with Fast DDS 2.9's SHM transport a reader restarted after a SIGKILL can
+  // receive nothing (README "QoS"); UDP loopback loses nothing across restarts.
+  bool shared_memory = false;
   std::optional<SecurityIdentity> security;
   bool statistics = false;
 };
