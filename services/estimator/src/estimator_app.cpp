@@ -117,8 +117,11 @@ int EstimatorApp::run() {
                            std::chrono::nanoseconds(info.source_timestamp.nanosec());
     return published < started.time_since_epoch();
   };
+  // The arrival time of the batch being taken: one clock read per batch, not per sample (the
+  // watchdog's thresholds are tenths of a second), as in the logger.
+  Clock::time_point taken_at = Clock::now();
   const auto on_sample = [&](const msg::ContactSampleV2_& sample, const auto& info) {
-    loss_watch.on_sample(sample.source_id(), Clock::now());
+    loss_watch.on_sample(sample.source_id(), taken_at);
     if (interrupted) return;
     if (pending && (options_.source_id.empty() || sample.source_id() == options_.source_id)) {
       decide(sample);
@@ -139,8 +142,10 @@ int EstimatorApp::run() {
   while (!stop_requested()) {
     waiter.wait(std::chrono::milliseconds(100));
     sources.take(on_source_status);
+    taken_at = Clock::now();
     while (samples.take(on_sample, kMaxBatch) == kMaxBatch && !stop_requested()) {
-      if (Clock::now() >= next_status) break;
+      taken_at = Clock::now();
+      if (taken_at >= next_status) break;
     }
     const auto now = Clock::now();
     // An interrupted write left an update whose estimate was never published: the checkpoint
