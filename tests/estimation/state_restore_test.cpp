@@ -8,10 +8,12 @@
 #include <cstring>
 #include <string>
 #include <tuple>
+#include <type_traits>
 #include <vector>
 
 #include "contact_signal.hpp"
 #include "grindid/estimation/estimator.hpp"
+#include "grindid/estimation/tuning_fields.hpp"
 
 namespace grindid::estimation::testing {
 namespace {
@@ -241,6 +243,32 @@ TEST(ConfigFingerprint, IgnoresTheIdAndSeesEveryTuningChange) {
   tuned = base;
   tuned.algorithm = "rls-log";
   EXPECT_NE(config_fingerprint(base), config_fingerprint(tuned));
+}
+
+// Each field of the one tuning list, changed alone, changes the fingerprint: so a checkpoint
+// of one tuning is never resumed under another, whichever field differs.
+TEST(ConfigFingerprint, EveryTuningFieldCounts) {
+  const EstimatorConfig base = config_for("ukf", 1.0);
+  std::vector<std::string> names;
+  for_each_tuning_field(base,
+                        [&names](const char* name, const auto&) { names.emplace_back(name); });
+  ASSERT_GE(names.size(), 30u);
+  for (std::size_t index = 0; index < names.size(); ++index) {
+    EstimatorConfig tuned = base;
+    std::size_t visited = 0;
+    for_each_tuning_field(tuned, [&](const char*, auto& value) {
+      if (visited++ != index) return;
+      using Value = std::decay_t<decltype(value)>;
+      if constexpr (std::is_same_v<Value, bool>) {
+        value = !value;
+      } else if constexpr (std::is_same_v<Value, int>) {
+        value += 1;
+      } else {
+        value = std::nextafter(value, 1e300);
+      }
+    });
+    EXPECT_NE(config_fingerprint(base), config_fingerprint(tuned)) << names[index];
+  }
 }
 
 }  // namespace

@@ -3,67 +3,15 @@
 #include <algorithm>
 #include <set>
 #include <stdexcept>
+#include <type_traits>
 
 #include "field_error.hpp"
+#include "grindid/estimation/tuning_fields.hpp"
 
 namespace grindid::config {
 namespace {
 
 using estimation::EstimatorConfig;
-
-struct NumberField {
-  const char* key;
-  double EstimatorConfig::*member;
-};
-
-// Every numeric EstimatorConfig field, by its YAML key (= the field name).
-const std::vector<NumberField>& number_fields() {
-  static const std::vector<NumberField> fields = {
-      {"exponent", &EstimatorConfig::exponent},
-      {"exponent_min", &EstimatorConfig::exponent_min},
-      {"exponent_max", &EstimatorConfig::exponent_max},
-      {"initial_stiffness", &EstimatorConfig::initial_stiffness},
-      {"initial_damping", &EstimatorConfig::initial_damping},
-      {"initial_stiffness_sd", &EstimatorConfig::initial_stiffness_sd},
-      {"initial_damping_sd", &EstimatorConfig::initial_damping_sd},
-      {"initial_exponent_sd", &EstimatorConfig::initial_exponent_sd},
-      {"stiffness_process_rel", &EstimatorConfig::stiffness_process_rel},
-      {"damping_process_rel", &EstimatorConfig::damping_process_rel},
-      {"exponent_process_sd", &EstimatorConfig::exponent_process_sd},
-      {"force_noise_sd", &EstimatorConfig::force_noise_sd},
-      {"alpha", &EstimatorConfig::alpha},
-      {"beta", &EstimatorConfig::beta},
-      {"kappa", &EstimatorConfig::kappa},
-      {"forgetting_factor", &EstimatorConfig::forgetting_factor},
-      {"stiffness_forgetting_factor", &EstimatorConfig::stiffness_forgetting_factor},
-      {"exponent_forgetting_factor", &EstimatorConfig::exponent_forgetting_factor},
-      {"max_covariance_trace", &EstimatorConfig::max_covariance_trace},
-      {"min_penetration_m", &EstimatorConfig::min_penetration_m},
-      {"min_force_n", &EstimatorConfig::min_force_n},
-      {"nis_gate", &EstimatorConfig::nis_gate},
-      {"force_saturation_n", &EstimatorConfig::force_saturation_n},
-      {"nis_alarm_mean", &EstimatorConfig::nis_alarm_mean},
-      {"correlation_alarm", &EstimatorConfig::correlation_alarm},
-      {"huber_threshold", &EstimatorConfig::huber_threshold},
-      {"contact_reopen_rel", &EstimatorConfig::contact_reopen_rel},
-      {"initial_force_offset_sd", &EstimatorConfig::initial_force_offset_sd},
-      {"force_offset_process_sd", &EstimatorConfig::force_offset_process_sd},
-  };
-  return fields;
-}
-
-struct IntegerField {
-  const char* key;
-  int EstimatorConfig::*member;
-};
-
-const std::vector<IntegerField>& integer_fields() {
-  static const std::vector<IntegerField> fields = {
-      {"change_detection_samples", &EstimatorConfig::change_detection_samples},
-      {"innovation_monitor_samples", &EstimatorConfig::innovation_monitor_samples},
-  };
-  return fields;
-}
 
 std::string algorithm_list() {
   std::string list;
@@ -76,9 +24,9 @@ std::string algorithm_list() {
 const std::vector<std::string>& estimator_keys() {
   static const std::vector<std::string> keys = [] {
     std::vector<std::string> k = {"id", "algorithm"};
-    for (const auto& f : number_fields()) k.emplace_back(f.key);
-    for (const auto& f : integer_fields()) k.emplace_back(f.key);
-    k.emplace_back("estimate_force_offset");
+    const EstimatorConfig defaults;
+    estimation::for_each_tuning_field(defaults,
+                                      [&k](const char* key, const auto&) { k.emplace_back(key); });
     return k;
   }();
   return keys;
@@ -94,14 +42,10 @@ EstimatorConfig parse_estimator(const MappingReader& entry) {
   }
   config.id = entry.optional<std::string>("id", config.algorithm);
   if (config.id.empty()) entry.fail("id", "must not be empty");
-  for (const auto& field : number_fields()) {
-    config.*field.member = entry.optional<double>(field.key, config.*field.member);
-  }
-  for (const auto& field : integer_fields()) {
-    config.*field.member = entry.optional<int>(field.key, config.*field.member);
-  }
-  config.estimate_force_offset =
-      entry.optional<bool>("estimate_force_offset", config.estimate_force_offset);
+  // Each tuning field under its own key, of its own type; absent keys keep the default.
+  estimation::for_each_tuning_field(config, [&entry](const char* key, auto& value) {
+    value = entry.optional<std::decay_t<decltype(value)>>(key, value);
+  });
   entry.reject_unknown_keys();
   try {
     estimation::make_estimator(config);
