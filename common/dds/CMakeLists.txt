@@ -1,6 +1,6 @@
-# The source watchdog is plain C++ (no middleware), so DDS-free libraries such as the monitor's
+# The source watchdog and the stream origins are plain C++ (no middleware), so DDS-free libraries such as the monitor's
 # model can use it.
-add_library(grindid_source_watchdog src/source_watchdog.cpp)
+add_library(grindid_source_watchdog src/source_watchdog.cpp src/stream_origin.cpp)
 target_include_directories(grindid_source_watchdog PUBLIC include)
 
 # Fast DDS plumbing shared by every DDS service: participant from the XML profiles, checked

@@ -13,12 +13,18 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <mutex>
+#include <set>
 #include <string>
 
 #include "grindid/dds/matching.hpp"
 #include "grindid/dds/participant.hpp"
+#include "grindid/dds/stream_origin.hpp"
 
 namespace grindid::dds {
+
+// The GUID of the writer that published a sample.
+WriterId writer_of(const fdds::SampleInfo& info);
 
 // Logs and counts the reader events that mean data did not arrive as expected.
 class ReaderEventLog : public fdds::DataReaderListener {
@@ -35,9 +41,14 @@ class ReaderEventLog : public fdds::DataReaderListener {
 
   std::uint64_t lost() const { return lost_.load(); }
   std::uint64_t rejected() const { return rejected_.load(); }
+  // Whether writer is matched now, as the subscription-matched events said (Fast DDS 2.9 does
+  // not implement DataReader::get_matched_publications). Any thread.
+  bool writer_matched(const WriterId& writer) const;
 
  private:
   std::string topic_;
+  mutable std::mutex matched_mutex_;
+  std::set<WriterId> matched_writers_;
   std::atomic<std::uint64_t> lost_{0};
   std::atomic<std::uint64_t> rejected_{0};
 };
@@ -78,6 +89,7 @@ class TypedReader {
   }
   std::uint64_t lost() const { return listener_.lost(); }
   std::uint64_t rejected() const { return listener_.rejected(); }
+  bool writer_matched(const WriterId& writer) const { return listener_.writer_matched(writer); }
 
   fdds::DataReader* get() const { return reader_; }
 
