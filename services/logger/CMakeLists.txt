@@ -1,10 +1,12 @@
 grindid_require_targets(services/logger grindid_config grindid_dds grindid_store)
 # What tests/logger exercises without DDS.
 add_library(grindid_logger_core STATIC
+  origin_filter.cpp
   progress_log.cpp
   storage_alarm.cpp)
 target_include_directories(grindid_logger_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(grindid_logger_core PUBLIC grindid_app grindid_store)
+target_link_libraries(grindid_logger_core PUBLIC grindid_app grindid_store grindid_source_watchdog
+  PRIVATE spdlog::spdlog)
 
 add_executable(grindid-logger
   main.cpp

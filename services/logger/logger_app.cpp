@@ -72,6 +72,12 @@ int LoggerApp::run(const app::StopSignal* signal) {
   commit_before_close();
   writer_->close();
   progress_.log_final(writer_->counters(), lost());
+  if (origin_filter_.foreign() + origin_filter_.implausible() > 0) {
+    spdlog::warn(
+        "refused {} row(s) from writers that do not own their stream and {} with "
+        "implausible seqs: not stored",
+        origin_filter_.foreign(), origin_filter_.implausible());
+  }
   if (lost() > 0) spdlog::warn("the middleware reported {} lost samples", lost());
   spdlog::info("run {} closed in {}", writer_->run_id(), config_.db_path);
   return 0;
@@ -86,16 +92,56 @@ std::size_t LoggerApp::take_all() {
   auto& writer = *writer_;
   std::size_t taken = 0;
   const auto now = dds::SourceWatchdog::Clock::now();
+  const auto sample_writer_matched = [this](const dds::WriterId& w) {
+    return samples_->writer_matched(w);
+  };
+  const auto estimate_writer_matched = [this](const dds::WriterId& w) {
+    return estimates_->writer_matched(w);
+  };
+  const auto status_writer_matched = [this](const dds::WriterId& w) {
+    return estimator_status_->writer_matched(w);
+  };
   taken += samples_->take(
-      [&](const auto& m, const auto&) {
+      [&](const auto& m, const auto& info) {
+        const auto owner = source_owner(m.source_id());
+        if (origin_filter_.admit("sample", owner, owner, m.seq(), dds::writer_of(info),
+                                 sample_writer_matched) != Refusal::kNone) {
+          return;
+        }
         source_watchdog_.on_sample(m.source_id(), now);
         writer.add(to_row(m));
       },
       kTakeBatch);
-  taken += estimates_->take([&](const auto& m, const auto&) { writer.add(to_row(m)); }, kTakeBatch);
-  taken += estimator_status_->take([&](const auto& m, const auto&) { writer.add(to_row(m)); });
-  taken += truth_->take([&](const auto& m, const auto&) { writer.add(to_row(m)); });
-  taken += source_status_->take([&](const auto& m, const auto&) { on_source_status(m); });
+  taken += estimates_->take(
+      [&](const auto& m, const auto& info) {
+        if (origin_filter_.admit("estimate", estimator_owner(m.estimator_id()),
+                                 m.estimator_id() + " of " + source_owner(m.source_id()), m.seq(),
+                                 dds::writer_of(info), estimate_writer_matched) != Refusal::kNone) {
+          return;
+        }
+        writer.add(to_row(m));
+      },
+      kTakeBatch);
+  taken += estimator_status_->take([&](const auto& m, const auto& info) {
+    if (origin_filter_.admit("estimator status", estimator_owner(m.estimator_id()),
+                             dds::writer_of(info), status_writer_matched) != Refusal::kNone) {
+      return;
+    }
+    writer.add(to_row(m));
+  });
+  taken += truth_->take([&](const auto& m, const auto& info) {
+    if (!origin_filter_.speaks_for("truth", source_owner(m.source_id()), dds::writer_of(info))) {
+      return;
+    }
+    writer.add(to_row(m));
+  });
+  taken += source_status_->take([&](const auto& m, const auto& info) {
+    if (!origin_filter_.speaks_for("source status", source_owner(m.source_id()),
+                                   dds::writer_of(info))) {
+      return;
+    }
+    on_source_status(m);
+  });
   return taken;
 }
 

@@ -16,6 +16,7 @@
 #include "grindid/dds/typed_reader.hpp"
 #include "grindid/store/record_writer.hpp"
 #include "logger_config.hpp"
+#include "origin_filter.hpp"
 #include "progress_log.hpp"
 #include "storage_alarm.hpp"
 
@@ -67,6 +68,7 @@ class LoggerApp {
   std::map<std::string, int> source_states_;         // last received state per source
   std::map<std::string, std::string> source_kinds_;  // as their status said
   dds::SourceWatchdog source_watchdog_;
+  OriginFilter origin_filter_;
   std::atomic<bool> stop_requested_{false};
 };
 

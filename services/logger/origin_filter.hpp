@@ -1,0 +1,57 @@
+// What the logger refuses to store: rows of a stream from anyone but the participant that owns
+// it (dds/stream_origin.hpp), and seqs no real stream can have. A refused row is counted and
+// logged now and then (never one line per row), so a forger can neither overwrite a real row
+// (rows are stored once per key: the first would win) nor flood the log.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+
+#include "grindid/dds/stream_origin.hpp"
+
+namespace grindid::logger {
+
+// Seqs beyond this do not fit SQLite's signed INTEGER (a forged UINT64_MAX was stored as -1).
+inline constexpr std::uint64_t kMaxStoredSeq = 0x7fffffffffffffffULL;
+// A seq this far past the stream's last one is no gap (a reader 60 s behind at 512 Hz misses
+// 30 720): 2^32 samples are 97 days at 512 Hz.
+inline constexpr std::uint64_t kMaxSeqJump = 1ULL << 32;
+
+// The owner names: a source's stream, an estimator.
+std::string source_owner(const std::string& source_id);
+std::string estimator_owner(const std::string& estimator_id);
+
+enum class Refusal { kNone, kForeign, kImplausibleSeq };
+
+// Owners are named by the caller: a source's stream ("source cell-1 ...") owns its samples,
+// truth and status; an estimator ("estimator ukf") owns its estimates and its status.
+class OriginFilter {
+ public:
+  // A row of owner from writer; the first admitted row binds owner to the writer's
+  // participant.
+  Refusal admit(const std::string& what, const std::string& owner, const dds::WriterId& writer,
+                const dds::StreamOrigins::StillMatched& matched);
+  // The same for a row with a seq in stream (the seq's own sequence, e.g. one estimator's
+  // answers to one source), refused first when the seq is implausible.
+  Refusal admit(const std::string& what, const std::string& owner, const std::string& stream,
+                std::uint64_t seq, const dds::WriterId& writer,
+                const dds::StreamOrigins::StillMatched& matched);
+  // A row about owner that may not bind it (a source's status or truth: only its samples
+  // decide who the source is): true from the owner's participant, or while owner has none.
+  bool speaks_for(const std::string& what, const std::string& owner, const dds::WriterId& writer);
+
+  std::uint64_t foreign() const { return foreign_; }
+  std::uint64_t implausible() const { return implausible_; }
+
+ private:
+  void warn(const char* reason, const std::string& what, const std::string& stream,
+            const std::string& detail, std::uint64_t count);
+
+  dds::StreamOrigins origins_;
+  std::map<std::string, std::uint64_t> last_seq_;
+  std::uint64_t foreign_ = 0;
+  std::uint64_t implausible_ = 0;
+};
+
+}  // namespace grindid::logger
