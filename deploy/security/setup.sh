@@ -82,7 +82,16 @@ cat >"$dir/governance.xml" <<'XML'
       <enable_join_access_control>true</enable_join_access_control>
       <discovery_protection_kind>ENCRYPT</discovery_protection_kind>
       <liveliness_protection_kind>ENCRYPT</liveliness_protection_kind>
-      <rtps_protection_kind>ENCRYPT</rtps_protection_kind>
+      <!-- Every submessage is protected on its own (metadata_protection_kind below: AES-GCM
+           over each DATA, HEARTBEAT, ACKNACK, ..., payloads encrypted again), and discovery and
+           liveliness are encrypted. Whole-message protection stays off: Fast DDS 2.9 packs
+           submessages into a message without leaving room for the RTPS-level encryption's
+           prefix and postfix, and the Debian build (statistics on) then aborts the sending
+           process on an assertion in add_statistics_submessage. It did in 4 of 11 runs of the
+           secure pipeline test; with this setting in 0 of 8. What whole-message protection
+           would add, the RTPS header and INFO_TS/INFO_DST, grindid does not rely on: sample
+           times travel inside the protected payload. -->
+      <rtps_protection_kind>NONE</rtps_protection_kind>
       <topic_access_rules>
         <topic_rule>
           <topic_expression>*</topic_expression>

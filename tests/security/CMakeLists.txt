@@ -16,12 +16,3 @@ add_test(NAME security.secure_pipeline_and_strangers
     $<TARGET_FILE:grindid_cyclone_subscriber> $<TARGET_FILE:grindid_cyclone_publisher>
     ${CMAKE_SOURCE_DIR}/tests/dds/data/short_sim.yaml 140)
 set_tests_properties(security.secure_pipeline_and_strangers PROPERTIES TIMEOUT 300 LABELS security)
-# Known to fail intermittently (2 of 5 runs on a 2-core machine): a secure sample reader that
-# does not match within 90 s, or the first estimates lost because the estimators' writers and the
-# logger's reader finish their DDS-Security handshake after the stream started (the estimate
-# topic is volatile). Until that is fixed the suite lists the test as disabled instead of
-# failing at random; run it with -DGRINDID_RUN_SECURITY_TEST=ON.
-option(GRINDID_RUN_SECURITY_TEST "run the intermittently failing secure pipeline test" OFF)
-if(NOT GRINDID_RUN_SECURITY_TEST)
-  set_tests_properties(security.secure_pipeline_and_strangers PROPERTIES DISABLED TRUE)
-endif()

@@ -70,11 +70,15 @@ timeout -k 5 20 "$bin/grindid-acquisition" "${common[@]}" --security "$work/sec/
   --config "$sim" --source-id wrong-role --speed 0 >"$work/wrong_role_acquisition.log" 2>&1
 wrong_role_rc=$?
 
-# The secure stream: starts once the two estimators and the logger matched. The acquisition
-# only waits for its own sample readers; the estimators' estimate writers and the logger's
-# reader finish their DDS-Security handshake on their own, sometimes seconds later, and the
-# estimate topic is volatile: give that handshake time, or the first estimates are lost.
-sleep 6
+# The secure stream starts once the logger records both estimators' status: their handshake
+# is done. Waiting for the samples' readers alone is not enough: an estimator deletes its
+# estimate writer once the readers matched at the end acknowledged everything, so a logger
+# whose estimate reader finished its DDS-Security handshake after that gets none of them.
+for _ in $(seq 1 600); do
+  [ "$(sql "$work/secure.db" "SELECT count(DISTINCT estimator_id) FROM status" 2>/dev/null)" = 2 ] \
+    && break
+  sleep 0.1
+done
 timeout -k 5 120 "$bin/grindid-acquisition" "${common[@]}" --security "$work/sec" --config "$sim" \
   --source-id secure --speed 0 --wait-readers 3 --wait-timeout 90 >"$work/acquisition.log" 2>&1
 acquisition_rc=$?
