@@ -50,9 +50,9 @@ Refusal OriginFilter::admit(const std::string& what, const std::string& owner,
                             const dds::WriterId& writer,
                             const dds::StreamOrigins::StillMatched& matched) {
   const auto last = last_seq_.find(stream);
-  const bool implausible = seq > kMaxStoredSeq || (last != last_seq_.end() && seq > last->second &&
-                                                   seq - last->second > kMaxSeqJump);
-  if (implausible) {
+  const auto last_seq =
+      last == last_seq_.end() ? std::nullopt : std::optional<std::uint64_t>(last->second);
+  if (!dds::plausible_seq(last_seq, seq)) {
     warn("implausible seq", what, stream, "seq " + std::to_string(seq), ++implausible_);
     return Refusal::kImplausibleSeq;
   }

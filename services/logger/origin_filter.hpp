@@ -12,12 +12,6 @@
 
 namespace grindid::logger {
 
-// Seqs beyond this do not fit SQLite's signed INTEGER (a forged UINT64_MAX was stored as -1).
-inline constexpr std::uint64_t kMaxStoredSeq = 0x7fffffffffffffffULL;
-// A seq this far past the stream's last one is no gap (a reader 60 s behind at 512 Hz misses
-// 30 720): 2^32 samples are 97 days at 512 Hz.
-inline constexpr std::uint64_t kMaxSeqJump = 1ULL << 32;
-
 // The owner names: a source's stream, an estimator.
 std::string source_owner(const std::string& source_id);
 std::string estimator_owner(const std::string& estimator_id);

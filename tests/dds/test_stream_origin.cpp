@@ -1,6 +1,6 @@
-#include "grindid/dds/stream_origin.hpp"
-
 #include <gtest/gtest.h>
+
+#include "grindid/dds/stream_origin.hpp"
 
 namespace grindid::dds {
 namespace {
@@ -61,6 +61,17 @@ TEST(StreamOrigins, OnlyTheOwnerMaySpeakForAStreamOnceItHasOne) {
   origins.on_sample("cell-1", writer(1, 3), kAlive);
   EXPECT_TRUE(origins.may_speak_for("cell-1", first));
   EXPECT_FALSE(origins.may_speak_for("cell-1", other));
+}
+
+TEST(PlausibleSeq, RefusesSeqsBeyondTheStoreAndJumpsNoOutageExplains) {
+  EXPECT_TRUE(plausible_seq(std::nullopt, 0));
+  EXPECT_TRUE(plausible_seq(std::nullopt, kMaxSeq));
+  EXPECT_FALSE(plausible_seq(std::nullopt, kMaxSeq + 1));
+  EXPECT_FALSE(plausible_seq(std::nullopt, UINT64_MAX));
+  EXPECT_TRUE(plausible_seq(100, 101));
+  EXPECT_TRUE(plausible_seq(100, 100 + kMaxSeqJump));
+  EXPECT_FALSE(plausible_seq(100, 101 + kMaxSeqJump));
+  EXPECT_TRUE(plausible_seq(100, 3));  // resent history
 }
 
 TEST(StreamOrigins, ParticipantsPrintAsShortHex) {

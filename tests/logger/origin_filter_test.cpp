@@ -40,17 +40,17 @@ TEST(OriginFilter, SeqsThatNoStreamCanHaveAreRefused) {
   OriginFilter filter;
   EXPECT_EQ(filter.admit("sample", "source a", "a", UINT64_MAX, writer(1), kAlive),
             Refusal::kImplausibleSeq);
-  EXPECT_EQ(filter.admit("sample", "source a", "a", kMaxStoredSeq + 1, writer(1), kAlive),
+  EXPECT_EQ(filter.admit("sample", "source a", "a", dds::kMaxSeq + 1, writer(1), kAlive),
             Refusal::kImplausibleSeq);
   EXPECT_EQ(filter.admit("sample", "source a", "a", 10, writer(1), kAlive), Refusal::kNone);
-  EXPECT_EQ(filter.admit("sample", "source a", "a", 10 + kMaxSeqJump + 1, writer(1), kAlive),
+  EXPECT_EQ(filter.admit("sample", "source a", "a", 10 + dds::kMaxSeqJump + 1, writer(1), kAlive),
             Refusal::kImplausibleSeq);
   // A real gap and a repeat are the store's business (counted as missing / duplicate there).
   EXPECT_EQ(filter.admit("sample", "source a", "a", 5000, writer(1), kAlive), Refusal::kNone);
   EXPECT_EQ(filter.admit("sample", "source a", "a", 10, writer(1), kAlive), Refusal::kNone);
   EXPECT_EQ(filter.implausible(), 3u);
   // The refused seqs did not move the stream: its last seq is still 5000.
-  EXPECT_EQ(filter.admit("sample", "source a", "a", 5000 + kMaxSeqJump, writer(1), kAlive),
+  EXPECT_EQ(filter.admit("sample", "source a", "a", 5000 + dds::kMaxSeqJump, writer(1), kAlive),
             Refusal::kNone);
 }
 

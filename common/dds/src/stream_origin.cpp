@@ -22,6 +22,11 @@ std::string to_string(const ParticipantId& participant) {
   return text;
 }
 
+bool plausible_seq(std::optional<std::uint64_t> last, std::uint64_t seq) {
+  if (seq > kMaxSeq) return false;
+  return !last || seq <= *last || seq - *last <= kMaxSeqJump;
+}
+
 Origin StreamOrigins::on_sample(const std::string& stream, const WriterId& writer,
                                 const StillMatched& still_matched) {
   const auto [it, first] = owners_.emplace(stream, writer);

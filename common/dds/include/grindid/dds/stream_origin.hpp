@@ -30,6 +30,15 @@ ParticipantId participant_of(const WriterId& writer);
 // "0f.a3.…" short hex of the participant prefix, for logs.
 std::string to_string(const ParticipantId& participant);
 
+// Seqs beyond this do not fit SQLite's signed INTEGER (a forged UINT64_MAX was stored as -1).
+inline constexpr std::uint64_t kMaxSeq = 0x7fffffffffffffffULL;
+// A seq this far past the stream's last one is no gap (a reader 60 s behind at 512 Hz misses
+// 30 720): 2^32 samples are 97 days at 512 Hz.
+inline constexpr std::uint64_t kMaxSeqJump = 1ULL << 32;
+// Whether seq can follow last (nullopt: the stream's first) in a real stream: within kMaxSeq and
+// no further than kMaxSeqJump ahead. Repeats and older seqs are plausible (the history resent).
+bool plausible_seq(std::optional<std::uint64_t> last, std::uint64_t seq);
+
 enum class Origin {
   kOwner,     // the stream's own writer (or the first one: it now owns the stream)
   kTakeover,  // a new writer took over from an owner that is no longer matched
