@@ -109,6 +109,7 @@ std::size_t LoggerApp::take_all() {
           return;
         }
         source_watchdog_.on_sample(m.source_id(), now);
+        follower_watch_.on_source(m.source_id(), now);
         writer.add(to_row(m));
       },
       kTakeBatch);
@@ -127,6 +128,7 @@ std::size_t LoggerApp::take_all() {
                              dds::writer_of(info), status_writer_matched) != Refusal::kNone) {
       return;
     }
+    follower_watch_.on_estimator(m.estimator_id(), m.source_id(), now);
     writer.add(to_row(m));
   });
   taken += truth_->take([&](const auto& m, const auto& info) {
@@ -197,6 +199,7 @@ void LoggerApp::on_source_status(const dds::msg::SourceStatusV2_& status) {
   if (!inserted && it->second == state) return;
   it->second = state;
   if (finished) {
+    follower_watch_.on_source_finished(status.source_id());
     spdlog::info("source {} finished: {} samples published", status.source_id(),
                  status.samples_published());
   } else {
@@ -209,6 +212,13 @@ void LoggerApp::on_source_status(const dds::msg::SourceStatusV2_& status) {
 }
 
 void LoggerApp::check_sources() {
+  for (const auto& change : follower_watch_.check(dds::SourceWatchdog::Clock::now())) {
+    if (change.unfollowed) {
+      spdlog::warn("{}", change.message);
+    } else {
+      spdlog::info("{}", change.message);
+    }
+  }
   for (const auto& change : source_watchdog_.check(dds::SourceWatchdog::Clock::now())) {
     if (dds::is_alarm(change)) {
       spdlog::warn("{}", dds::describe(change));

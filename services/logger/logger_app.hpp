@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 
+#include "follower_watch.hpp"
 #include "grindid/dds/data_waiter.hpp"
 #include "grindid/dds/participant.hpp"
 #include "grindid/dds/source_watchdog.hpp"
@@ -69,6 +70,7 @@ class LoggerApp {
   std::map<std::string, std::string> source_kinds_;  // as their status said
   dds::SourceWatchdog source_watchdog_;
   OriginFilter origin_filter_;
+  FollowerWatch follower_watch_;
   std::atomic<bool> stop_requested_{false};
 };
 
