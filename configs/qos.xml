@@ -6,7 +6,8 @@
 
   Why these values:
   - Every topic is reliable: an estimate row must exist for every sample, and the logger stores
-    every row. Writers block (max_blocking_time) instead of dropping when a reader falls behind.
+    every row. The estimate and truth writers block (max_blocking_time, retried) instead of
+    dropping when a reader falls behind; the samples writer does not (see below).
   - KEEP_ALL writers free a sample only once every reader acknowledged it, and readers acknowledge
     in answer to heartbeats. With the 3 s default heartbeat a full history waits for the next
     heartbeat, throttling the stream to ~3.4 k samples/s; 10 ms keeps the stream flowing.
@@ -18,12 +19,23 @@
     a crash, still receives what was published while it was away (samples: the last 60 s,
     estimates: the last 65536, status: the latest); the logger's INSERT OR IGNORE stores what it
     already had only once. A late estimator answers the samples from the history too.
-  - The samples writer keeps its last N samples (KEEP_ALL bounded by max_samples): Fast DDS drops
-    the oldest once it is full if every live reader acknowledged it, and blocks (max_blocking_time,
-    retried) only while a matched reader still has not. grindid-acquisition sets N in code, from
-    service.history_s (default 60 s) times the stream's rate (service.history_rate_hz, default
-    the simulation's sample_rate_hz), overriding max_samples below; 30720 is 60 s at 512 Hz
-    for other programs using this profile.
+  - The samples writer keeps its last N samples, KEEP_LAST: no reader holds the source hostage.
+    With KEEP_ALL (bounded by max_samples) a full history blocked the writer while any matched
+    reader had not acknowledged its oldest sample: a restarted reader being sent the history
+    stalled the stream 2.5-5.5 s, and a live reader that never acknowledges (a foreign tool with
+    a small KEEP_ALL history it never takes) blocked it for good. KEEP_LAST overwrites the oldest
+    sample whether or not every reader acknowledged it (Fast DDS 2.9
+    DataWriterHistory::prepare_change: remove_min_change), so the writer never waits on a reader;
+    a reader more than N samples behind loses the oldest ones and sees a seq gap, which the
+    estimator and logger count. N is the outage a reader may have and still get everything:
+    grindid-acquisition sets depth and max_samples in code, from service.history_s (default
+    60 s) times the stream's rate (service.history_rate_hz, default the simulation's
+    sample_rate_hz); 30720 is 60 s at 512 Hz for other programs using this profile. Between the
+    sensor loop and this writer the acquisition has a bounded queue (service.queue_s, 10 s)
+    drained by a writer thread, so the sensor loop never blocks on DDS. --speed 0 replay, which
+    has no real time to keep and must lose nothing, is paced explicitly instead: every N/2
+    samples the writer waits for every reader's acknowledgements, at most
+    service.ack_stall_timeout_s (10 s), after which a silent reader no longer holds it back.
   - Writer histories grow on demand (PREALLOCATED_WITH_REALLOC) because the strings in the types
     are unbounded.
 -->
@@ -81,12 +93,15 @@
       </rtps>
     </participant>
 
-    <!-- rt/grindid/contact_samples: reliable, KEEP_ALL of the last 60 s, TRANSIENT_LOCAL, 10 ms
-         heartbeat (max_samples: see above, set in code by grindid-acquisition) -->
+    <!-- rt/grindid/contact_samples: reliable, KEEP_LAST of the last 60 s, TRANSIENT_LOCAL, 10 ms
+         heartbeat (depth and max_samples: see above, set in code by grindid-acquisition).
+         max_blocking_time bounds a write held up by the writer's lock (a KEEP_LAST write never
+         waits for room). -->
     <data_writer profile_name="grindid_samples_writer">
       <topic>
         <historyQos>
-          <kind>KEEP_ALL</kind>
+          <kind>KEEP_LAST</kind>
+          <depth>30720</depth>
         </historyQos>
         <resourceLimitsQos>
           <max_samples>30720</max_samples>

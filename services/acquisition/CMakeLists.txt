@@ -9,6 +9,7 @@ add_library(grindid_acquisition_service STATIC
   src/live_source.cpp
   src/netft_input.cpp
   src/pacer.cpp
+  src/queued_publisher.cpp
   src/replay_source.cpp
   src/sim_source.cpp
   src/socket_util.cpp

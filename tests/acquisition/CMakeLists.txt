@@ -1,7 +1,7 @@
 # Live sources of grindid-acquisition (netft, stream, alignment, bad input).
 # DDS domain ids of this suite: 100-109.
 #   100 NetftBar.StandInSensorThroughAcquisitionIntoTheLogger
-#   101-108 free
+#   101-108 free (200-209: tests/faults QueueAndHostage*, tests/dds flow control)
 #   109 tests/bench/netft_rate.sh (a benchmark run by hand, default -d)
 grindid_require_targets(tests/acquisition grindid_acquisition_service)
 
@@ -10,6 +10,7 @@ add_executable(grindid_fake_netft_sensor fake_netft_sensor.cpp)
 target_link_libraries(grindid_fake_netft_sensor PRIVATE grindid_netft CLI11::CLI11)
 
 add_executable(grindid_acquisition_unit_tests
+  bounded_queue_test.cpp
   input_aligner_test.cpp
   live_options_test.cpp
   rate_limited_log_test.cpp)

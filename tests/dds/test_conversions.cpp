@@ -116,6 +116,17 @@ TEST(Conversions, SourceCountersRoundTripFieldByField) {
   EXPECT_EQ(sum.disconnects, 20u);
 }
 
+// Queue overflows are good samples the acquisition could not hand to its writer: counted and
+// summed, but not bad input.
+TEST(Conversions, QueueOverflowsAreSummedButAreNotBadInput) {
+  SourceCounters c;
+  c.queue_overflows = 7;
+  EXPECT_EQ(c.bad_input(), 0u);
+  SourceCounters sum = c;
+  sum += c;
+  EXPECT_EQ(sum.queue_overflows, 14u);
+}
+
 TEST(Conversions, SourceStateNames) {
   EXPECT_STREQ(to_string(msg::SOURCE_RUNNING), "running");
   EXPECT_STREQ(to_string(msg::SOURCE_FINISHED), "finished");

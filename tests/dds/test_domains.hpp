@@ -17,5 +17,6 @@ inline constexpr int kReplay = 53;
 inline constexpr int kNoReadersProcess = 55;
 inline constexpr int kStatusCounters = 230;
 inline constexpr int kDeadParticipant = 217;
+inline constexpr int kSpeedZeroAckWindow = 201;
 
 }  // namespace grindid::test::domains

@@ -230,6 +230,38 @@ TEST_F(PipelineBlackbox, ReplayPublishesTheCsvRows) {
   }
 }
 
+// --speed 0 is paced by the readers, not by a blocking history: with a 64-sample KEEP_LAST
+// history the acquisition waits for every reader's acknowledgements each 32 samples, so neither
+// the estimator nor this test's reader misses a sample of a stream ~40 times the history.
+TEST_F(PipelineBlackbox, SpeedZeroWaitsForAcknowledgementsInsteadOfOverwriting) {
+  const int domain = domains::kSpeedZeroAckWindow;
+  StreamCollector collector(domain);
+  const std::string d = std::to_string(domain);
+  auto& rls = start(GRINDID_ESTIMATOR_EXE,
+                    {"--domain", d, "--id", "rls-w", "--algorithm", "rls", "--exit-when-finished",
+                     "--wait-readers", "1"},
+                    "window_rls");
+  auto& acquisition = start(GRINDID_ACQUISITION_EXE,
+                            {"--config", kData + "/small_history_sim.yaml", "--domain", d,
+                             "--wait-readers", "2", "--source-id", "window"},
+                            "window_acquisition");
+  expect_clean_exit(acquisition, 60s, "grindid-acquisition");
+  expect_clean_exit(rls, 20s, "grindid-estimator rls-w");
+  EXPECT_NE(acquisition.output().find("readers acknowledge every 32 samples"), std::string::npos)
+      << acquisition.output();
+
+  const auto finished = collector.finished("window");
+  ASSERT_TRUE(finished) << "no FINISHED status";
+  const std::uint64_t n = finished->samples_published();
+  ASSERT_GT(n, 2000u);
+  EXPECT_TRUE(is_contiguous(collector.sample_seqs(), 0, n - 1));
+  EXPECT_TRUE(is_contiguous(collector.estimate_seqs("rls-w"), 0, n - 1));
+  const auto status = collector.last_status("rls-w");
+  ASSERT_TRUE(status);
+  EXPECT_EQ(status->samples_received(), n);
+  EXPECT_EQ(status->samples_missed(), 0u);
+}
+
 // Start-up failures: nonzero exit and a message naming the cause.
 struct FailureCase {
   const char* name;

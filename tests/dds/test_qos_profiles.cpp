@@ -53,10 +53,13 @@ constexpr int kMinKeepAllSamples = 5 * 512;
 // grindid-acquisition sizes it from service.history_s and the stream's rate).
 constexpr int kMinSamplesHistory = 60 * 512;
 
-TEST_F(QosProfiles, SamplesAreReliableKeepAllTransientLocalWithFastHeartbeat) {
+TEST_F(QosProfiles, SamplesAreReliableKeepLastTransientLocalWithFastHeartbeat) {
   const auto w = writer(kSamplesWriterProfile);
   EXPECT_EQ(w.reliability().kind, fdds::RELIABLE_RELIABILITY_QOS);
-  EXPECT_EQ(w.history().kind, fdds::KEEP_ALL_HISTORY_QOS);
+  // KEEP_LAST: a reader that does not acknowledge cannot block the writer (configs/qos.xml).
+  EXPECT_EQ(w.history().kind, fdds::KEEP_LAST_HISTORY_QOS);
+  EXPECT_GE(w.history().depth, kMinSamplesHistory);
+  EXPECT_EQ(w.resource_limits().max_samples, w.history().depth);
   // A restarted logger or a late estimator receives what it missed.
   EXPECT_EQ(w.durability().kind, fdds::TRANSIENT_LOCAL_DURABILITY_QOS);
   // The 3 s default heartbeat throttles KEEP_ALL writers to ~3.4 k/s.

@@ -2,6 +2,7 @@
 // name file, line and key.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 
 #include "acquisition_options.hpp"
@@ -70,6 +71,33 @@ TEST(AcquisitionOptions, UnknownKeyNamesFileLineKey) {
   acquisition::CommandLine line;
   line.common.config_file = file;
   expect_config_error([&] { acquisition::load_options(line); }, file, 2, "service.sped");
+}
+
+TEST(AcquisitionOptions, QueueSizedFromQueueSecondsAtTheStreamRate) {
+  const auto file = write_config("acq_queue.yaml",
+                                 "service:\n  speed: 2\n  queue_s: 3\n  history_rate_hz: 100\n"
+                                 "  ack_stall_timeout_s: 4\n");
+  acquisition::CommandLine line;
+  line.common.config_file = file;
+  const auto options = acquisition::load_options(line);
+  EXPECT_EQ(options.queue_s, 3.0);
+  EXPECT_EQ(options.ack_stall_timeout_s, 4.0);
+  EXPECT_EQ(acquisition::queue_samples(options), 600u);  // 3 s x 100 Hz x speed 2
+  // Defaults: 10 s at the simulation's rate.
+  const acquisition::AcquisitionOptions defaults;
+  EXPECT_EQ(acquisition::queue_samples(defaults),
+            static_cast<std::size_t>(std::ceil(10.0 * defaults.simulation.sample_rate_hz)));
+}
+
+TEST(AcquisitionOptions, BadQueueSecondsNameFileLineKey) {
+  for (const char* value : {"0", "-1", "1e9", ".nan"}) {
+    const auto file = write_config("acq_bad_queue.yaml",
+                                   std::string("service:\n  speed: 1\n  queue_s: ") + value + "\n");
+    acquisition::CommandLine line;
+    line.common.config_file = file;
+    SCOPED_TRACE(value);
+    expect_config_error([&] { acquisition::load_options(line); }, file, 3, "service.queue_s");
+  }
 }
 
 TEST(AcquisitionOptions, ReplayNeedsAnInputFile) {

@@ -3,7 +3,8 @@
 # exactly once; every process must exit within 2 s of SIGTERM. One DDS domain per test:
 #   170-172 LoggerKilledAndRestarted/seed7, seed42, seed13 (killed 1.69, 2.44, 3.45 s in)
 #   173     SigtermStopsEveryProcessWhileADeadReaderHoldsUnacknowledgedData
-# Range reserved for these tests: 170-179 (domain ids end at 232: Fast DDS's port arithmetic).
+#   200     AReaderThatNeverAcknowledgesDoesNotHoldTheSourceHostage
+# Range reserved for these tests: 170-179 and 200-204 (domain ids end at 232: Fast DDS's port arithmetic).
 # The suite runs on UDP loopback (GRINDID_SHARED_MEMORY=false in every process it starts). With
 # Fast DDS 2.9's SHM transport a logger restarted after a SIGKILL received nothing at all in 2 of
 # 33 restarts, then 2 of 21 more: the dead logger held its SHM port's mutex, the writers marked
@@ -15,9 +16,10 @@ grindid_require_targets(tests/faults ${_faults_executables} grindid_blackbox)
 
 add_executable(grindid_faults_tests
   logger_restart_test.cpp
+  reader_hostage_test.cpp
   sigterm_stop_test.cpp
   stop_timing.cpp)
-target_link_libraries(grindid_faults_tests PRIVATE grindid_blackbox grindid_store
+target_link_libraries(grindid_faults_tests PRIVATE grindid_blackbox grindid_dds grindid_store
   GTest::gtest_main)
 target_compile_definitions(grindid_faults_tests PRIVATE
   GRINDID_FAULTS_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/configs")

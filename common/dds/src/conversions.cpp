@@ -90,6 +90,7 @@ SourceCounters& SourceCounters::operator+=(const SourceCounters& other) {
   stale += other.stale;
   silences += other.silences;
   disconnects += other.disconnects;
+  queue_overflows += other.queue_overflows;
   return *this;
 }
 

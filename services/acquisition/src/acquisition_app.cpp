@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -10,6 +11,7 @@
 #include "live_source.hpp"
 #include "netft_input.hpp"
 #include "pacer.hpp"
+#include "queued_publisher.hpp"
 #include "replay_source.hpp"
 #include "sim_source.hpp"
 #ifdef GRINDID_HAS_LINE_DECODER
@@ -109,8 +111,15 @@ int AcquisitionApp::run() {
 
   dds::load_qos_profiles(options_.qos_file);
   const auto history = history_samples(options_);
+  // Real-time streams never wait for a reader; --speed 0 is paced by the readers' acks.
+  const bool real_time = source->live() || options_.speed > 0.0;
+  AckWindow ack_window;
+  if (!real_time) {
+    ack_window.window = std::max<std::size_t>(1, history / 2);
+    ack_window.stall_timeout = config::milliseconds_from_seconds(options_.ack_stall_timeout_s);
+  }
   StreamPublisher publisher(options_.domain_id, options_.participant_profile, identity,
-                            source->has_truth(), history);
+                            source->has_truth(), history, ack_window);
   const auto keep_waiting = [this] { return !stop_requested(); };
   spdlog::info("source {} ({}), domain {}, speed {}, QoS {}", identity.source_id,
                identity.source_kind, options_.domain_id,
@@ -119,6 +128,19 @@ int AcquisitionApp::run() {
                options_.qos_file);
   spdlog::info("samples history: the last {} samples ({:g} s) for late and restarted readers",
                history, options_.history_s);
+  QueuedPublisher queued(publisher, queue_samples(options_),
+                         real_time ? WhenQueueFull::kDrop : WhenQueueFull::kWait);
+  spdlog::info("queue to the writer: {} samples ({:g} s); when full: {}", queued.capacity(),
+               options_.queue_s,
+               real_time ? "drop and count (the sensor loop never waits)"
+                         : fmt::format("wait (readers acknowledge every {} samples, stall timeout "
+                                       "{:g} s)",
+                                       ack_window.window, options_.ack_stall_timeout_s));
+  const auto counters = [&] {
+    auto c = source->counters();
+    c.queue_overflows = queued.overflows();
+    return c;
+  };
 
   if (options_.wait_readers > 0) {
     spdlog::info("waiting up to {} s for {} sample reader(s)", options_.wait_timeout_s,
@@ -142,29 +164,30 @@ int AcquisitionApp::run() {
   auto next_progress = started + config::milliseconds_from_seconds(options_.progress_period_s);
   RateMeter rate(started);
   SourceSample last;
-  publisher.publish_status(false, 0.0, last, source->counters());
+  publisher.publish_status(false, 0.0, last, counters());
   const auto status_if_due = [&] {
     const auto now = Clock::now();
     if (now < next_status) return now;
-    publisher.publish_status(false, rate.sample(publisher.published(), now), last,
-                             source->counters());
+    publisher.publish_status(false, rate.sample(publisher.published(), now), last, counters());
     next_status = now + config::milliseconds_from_seconds(options_.status_period_s);
     return now;
   };
   source->set_idle_callback([&] { status_if_due(); });
   source->start();
 
+  std::uint64_t from_source = 0;  // handed to the queue (published, dropped or left)
   while (auto sample = source->next()) {
     if (!pacer.wait_until_due(sample->time_s)) break;
     // A sample without its own absolute time gets the time it is published.
     if (std::isnan(sample->utc_s)) sample->utc_s = utc_now_s();
-    if (!publisher.publish(*sample, keep_waiting)) break;
+    if (!queued.offer(*sample, keep_waiting)) break;
+    ++from_source;
     last = *sample;
     const auto now = status_if_due();
     if (now >= next_progress) {
-      spdlog::info("{} samples{} at {:.0f}/s, {} W, {}", publisher.published(),
+      spdlog::info("{} samples{} at {:.0f}/s, {} W, {}, queue overflows {}", publisher.published(),
                    total ? fmt::format(" of {}", *total) : std::string(), rate.last(), last.power_w,
-                   last.in_contact ? "in contact" : "no contact");
+                   last.in_contact ? "in contact" : "no contact", queued.overflows());
       next_progress = now + config::milliseconds_from_seconds(options_.progress_period_s);
     }
   }
@@ -172,25 +195,33 @@ int AcquisitionApp::run() {
   source->report_end();
   const std::string failure = source->failure();
   if (!failure.empty()) {
-    spdlog::error("the source stopped: {}; publishing FINISHED with {} samples", failure,
-                  publisher.published());
+    spdlog::error("the source stopped: {}; publishing FINISHED", failure);
   } else if (stop_requested()) {
-    spdlog::warn("stopped after {} samples; publishing FINISHED with that count",
-                 publisher.published());
+    spdlog::warn("stopped after {} samples from the source; publishing FINISHED", from_source);
   }
 
-  const double elapsed = seconds_between(started, Clock::now());
-  const double mean_rate = elapsed > 0.0 ? publisher.published() / elapsed : 0.0;
+  // One deadline for the queue's drain and the acknowledgements: after SIGTERM both together
+  // end within stop_ack_timeout_s.
   dds::AckDeadline deadline(config::milliseconds_from_seconds(options_.ack_timeout_s),
                             config::milliseconds_from_seconds(options_.stop_ack_timeout_s),
                             [this] { return stop_requested(); });
-  const bool acknowledged = publisher.finish(mean_rate, last, deadline, source->counters());
+  queued.drain(deadline);
+  if (queued.unpublished() > 0) {
+    spdlog::warn("{} queued samples were not published: the writer was behind at the deadline",
+                 queued.unpublished());
+  }
+  const double elapsed = seconds_between(started, Clock::now());
+  const double mean_rate = elapsed > 0.0 ? publisher.published() / elapsed : 0.0;
+  const bool acknowledged = publisher.finish(mean_rate, last, deadline, counters());
   // The second figure includes waiting for every reader's acknowledgement: end to end.
   const double until_acknowledged = seconds_between(started, Clock::now());
-  spdlog::info("finished: {} samples in {:.2f} s ({:.0f} samples/s), {} in {:.2f} s ({:.0f}/s)",
-               publisher.published(), elapsed, mean_rate,
-               acknowledged ? "all acknowledged" : "NOT all acknowledged", until_acknowledged,
-               until_acknowledged > 0.0 ? publisher.published() / until_acknowledged : 0.0);
+  spdlog::info(
+      "finished: {} samples in {:.2f} s ({:.0f} samples/s), {} in {:.2f} s ({:.0f}/s); from the "
+      "source {}, queue overflows {}, unpublished at the end {}",
+      publisher.published(), elapsed, mean_rate,
+      acknowledged ? "all acknowledged" : "NOT all acknowledged", until_acknowledged,
+      until_acknowledged > 0.0 ? publisher.published() / until_acknowledged : 0.0, from_source,
+      queued.overflows(), queued.unpublished());
   return failure.empty() ? 0 : 1;
 }
 

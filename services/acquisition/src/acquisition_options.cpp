@@ -15,6 +15,8 @@ namespace grindid::acquisition {
 namespace {
 
 const char* const kSources = "sim, replay, netft, stream or live";
+// Ten minutes at 512 Hz are ~300 k samples (tens of MB); more is a typo, not a plan.
+constexpr double kMaxQueueSeconds = 600.0;
 
 bool known_source(const std::string& source) {
   return source == "sim" || source == "replay" || is_live_source(source);
@@ -37,6 +39,13 @@ void read_service(const config::MappingReader& node, AcquisitionOptions& options
   options.history_s = node.optional_positive<double>("history_s", options.history_s);
   options.history_rate_hz =
       node.optional_non_negative<double>("history_rate_hz", options.history_rate_hz);
+  options.queue_s = node.optional_positive<double>("queue_s", options.queue_s);
+  if (!(options.queue_s <= kMaxQueueSeconds)) {
+    node.fail("queue_s", "must be at most " + std::to_string(static_cast<int>(kMaxQueueSeconds)) +
+                             " s (the queue is held in memory)");
+  }
+  options.ack_stall_timeout_s =
+      node.optional_positive<double>("ack_stall_timeout_s", options.ack_stall_timeout_s);
   options.status_period_s =
       node.optional_positive<double>("status_period_s", options.status_period_s);
   options.progress_period_s =
@@ -102,13 +111,23 @@ void check_live_inputs(const AcquisitionOptions& options) {
   }
 }
 
+// Samples that many seconds of the stream are: at history_rate_hz (or the simulation's rate),
+// times the speed above 1, at least 1.
+std::size_t samples_in(double seconds, const AcquisitionOptions& options) {
+  const double rate =
+      options.history_rate_hz > 0.0 ? options.history_rate_hz : options.simulation.sample_rate_hz;
+  const double samples = std::ceil(seconds * rate * std::max(1.0, options.speed));
+  return static_cast<std::size_t>(std::max(1.0, samples));
+}
+
 }  // namespace
 
 std::size_t history_samples(const AcquisitionOptions& options) {
-  const double rate =
-      options.history_rate_hz > 0.0 ? options.history_rate_hz : options.simulation.sample_rate_hz;
-  const double samples = std::ceil(options.history_s * rate * std::max(1.0, options.speed));
-  return static_cast<std::size_t>(std::max(1.0, samples));
+  return samples_in(options.history_s, options);
+}
+
+std::size_t queue_samples(const AcquisitionOptions& options) {
+  return samples_in(options.queue_s, options);
 }
 
 bool is_live_source(const std::string& source) {

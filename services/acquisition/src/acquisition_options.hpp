@@ -52,6 +52,15 @@ struct AcquisitionOptions {
   // sample_rate_hz; set it for a faster live source) times the speed when above 1.
   double history_s = 60.0;
   double history_rate_hz = 0.0;
+  // Seconds of the stream (at the same rate) the queue between the source and the DDS writer
+  // holds: a writer stall shorter than this loses nothing (a restarted reader was seen to stall
+  // it 2.5-5.5 s). Live and real-time paced sources drop (and count) what does not fit; --speed 0
+  // waits for room instead.
+  double queue_s = 10.0;
+  // --speed 0 only: the writer waits for every reader to acknowledge each half history of
+  // samples (so none is overwritten before a slow reader has it), but at most this long; a
+  // reader that stays silent longer no longer holds the source back (it sees a seq gap).
+  double ack_stall_timeout_s = 10.0;
   double status_period_s = 1.0;
   double progress_period_s = 2.0;
   sim::SimulationConfig simulation;
@@ -61,6 +70,8 @@ struct AcquisitionOptions {
 
 // Samples the writer's history holds (history_s at the stream's rate, at least 1).
 std::size_t history_samples(const AcquisitionOptions& options);
+// Samples the queue to the writer holds (queue_s at the stream's rate, at least 1).
+std::size_t queue_samples(const AcquisitionOptions& options);
 
 // netft, stream and live read live inputs (LiveSource).
 bool is_live_source(const std::string& source);

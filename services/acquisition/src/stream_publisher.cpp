@@ -14,9 +14,13 @@ namespace {
 // it is waited for when the samples used up the deadline.
 constexpr std::chrono::milliseconds kFinishedStatusWait{250};
 
+// Slices of the window wait, so a stop is seen promptly.
+constexpr std::chrono::milliseconds kWindowWaitSlice{50};
+
 dds::WriterQosAdjustment history_of(std::size_t samples) {
   return [samples](dds::fdds::DataWriterQos& qos) {
     const auto depth = static_cast<std::int32_t>(samples);
+    qos.history().depth = depth;  // KEEP_LAST (configs/qos.xml): the oldest is overwritten
     qos.resource_limits().max_samples = depth;
     qos.resource_limits().max_samples_per_instance = depth;
     qos.resource_limits().allocated_samples =
@@ -28,13 +32,14 @@ dds::WriterQosAdjustment history_of(std::size_t samples) {
 
 StreamPublisher::StreamPublisher(int domain_id, const std::string& participant_profile,
                                  StreamIdentity identity, bool with_truth,
-                                 std::size_t history_samples)
+                                 std::size_t history_samples, AckWindow ack_window)
     : identity_(std::move(identity)),
       participant_(dds::ParticipantOptions{domain_id, participant_profile,
                                            "grindid-acquisition/" + identity_.source_id}),
       samples_(participant_, dds::kSamplesWriterProfile,
                dds::MessageTraits<msg::ContactSampleV2_>::topic, history_of(history_samples)),
-      status_(participant_, dds::kSourceStatusWriterProfile) {
+      status_(participant_, dds::kSourceStatusWriterProfile),
+      ack_window_(ack_window) {
   if (with_truth) {
     truth_ = std::make_unique<dds::TypedWriter<msg::SimTruth_>>(participant_,
                                                                 dds::kSimTruthWriterProfile);
@@ -75,7 +80,35 @@ bool StreamPublisher::publish(const SourceSample& sample, const dds::KeepWaiting
   out.utc_s(sample.utc_s);
   if (!samples_.write(out, keep_waiting)) return false;
   ++published_;
+  if (ack_window_.window > 0 && published_ - window_start_ >= ack_window_.window) {
+    wait_for_window(keep_waiting);
+  }
   return true;
+}
+
+void StreamPublisher::wait_for_window(const dds::KeepWaiting& keep_waiting) {
+  const auto started = std::chrono::steady_clock::now();
+  const auto give_up_at = started + ack_window_.stall_timeout;
+  for (;;) {
+    const auto now = std::chrono::steady_clock::now();
+    const auto slice =
+        std::min<std::chrono::steady_clock::duration>(kWindowWaitSlice, give_up_at - now);
+    if (slice.count() > 0 && samples_.wait_for_acknowledgments(
+                                 std::chrono::duration_cast<std::chrono::milliseconds>(slice))) {
+      break;
+    }
+    if (keep_waiting && !keep_waiting()) return;
+    if (std::chrono::steady_clock::now() >= give_up_at) {
+      stall_log_.warn("ack stall",
+                      fmt::format("a sample reader did not acknowledge samples {}-{} within {} ms "
+                                  "({} reader(s) matched): going on without it (it misses the "
+                                  "samples overwritten before it acknowledges)",
+                                  window_start_, published_ - 1, ack_window_.stall_timeout.count(),
+                                  samples_.matched_readers()));
+      break;
+    }
+  }
+  window_start_ = published_;
 }
 
 void StreamPublisher::publish_status(bool finished, double rate_hz, const SourceSample& last,

@@ -1,11 +1,13 @@
 // The DDS side of one acquisition source: participant and the writers of samples, truth and status.
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <memory>
 #include <string>
 
+#include "grindid/app/rate_limited_log.hpp"
 #include "grindid/dds/ack_deadline.hpp"
 #include "grindid/dds/conversions.hpp"
 #include "grindid/dds/participant.hpp"
@@ -19,22 +21,32 @@ struct StreamIdentity {
   std::string source_kind;
 };
 
+// --speed 0 flow control: the samples writer keeps only its last history_samples (KEEP_LAST), so
+// a writer faster than a reader would overwrite samples that reader has not acknowledged yet.
+// Every `window` samples (half the history) it waits for every reader's acknowledgements, at most
+// stall_timeout: a reader that stays silent longer no longer holds the stream back.
+struct AckWindow {
+  std::size_t window = 0;  // 0: no waiting (real-time sources: never block the stream)
+  std::chrono::milliseconds stall_timeout{10000};
+};
+
 class StreamPublisher {
  public:
-  // history_samples: the samples writer keeps the last this many (its resource limits, in place
-  // of the profile's), for readers that join late or come back after an outage.
+  // history_samples: the samples writer keeps the last this many (history depth and resource
+  // limits, in place of the profile's), for readers that join late or come back after an outage.
   // Throws DdsError naming the entity that could not be created.
   StreamPublisher(int domain_id, const std::string& participant_profile, StreamIdentity identity,
-                  bool with_truth, std::size_t history_samples);
+                  bool with_truth, std::size_t history_samples, AckWindow ack_window = {});
 
   // Waits until count sample readers matched; false on timeout or stop.
   bool wait_for_readers(int count, std::chrono::milliseconds timeout,
                         const dds::KeepWaiting& keep_waiting);
   std::size_t matched_readers() const { return samples_.matched_readers(); }
 
-  // Publishes the next sample (seq = samples published so far), blocking while the readers are
-  // behind; false when keep_waiting said stop first. Publishes the segment's truth when a
-  // simulated contact segment begins.
+  // Publishes the next sample (seq = samples published so far); false when keep_waiting said
+  // stop first. Publishes the segment's truth when a simulated contact segment begins. With an
+  // ack window, waits for the readers at each window's end (see AckWindow). Called from one
+  // thread only (the writer thread); the getters below may be called from any.
   bool publish(const SourceSample& sample, const dds::KeepWaiting& keep_waiting);
 
   void publish_status(bool finished, double rate_hz, const SourceSample& last,
@@ -50,13 +62,20 @@ class StreamPublisher {
   const StreamIdentity& identity() const { return identity_; }
 
  private:
+  // At a window's end: waits for the acknowledgements (AckWindow), or until keep_waiting says
+  // stop.
+  void wait_for_window(const dds::KeepWaiting& keep_waiting);
+
   StreamIdentity identity_;
   dds::Participant participant_;
   dds::TypedWriter<dds::msg::ContactSampleV2_> samples_;
   dds::TypedWriter<dds::msg::SourceStatusV2_> status_;
   std::unique_ptr<dds::TypedWriter<dds::msg::SimTruth_>> truth_;
-  std::uint64_t published_ = 0;
+  AckWindow ack_window_;
+  std::atomic<std::uint64_t> published_{0};
+  std::uint64_t window_start_ = 0;  // published_ when the readers last acknowledged everything
   int current_segment_ = -1;
+  app::RateLimitedLog stall_log_{std::chrono::seconds(10), 1};
 };
 
 }  // namespace grindid::acquisition

@@ -43,9 +43,13 @@ struct SourceCounters {
   std::uint64_t stale = 0;
   std::uint64_t silences = 0;
   std::uint64_t disconnects = 0;
+  // Good samples the acquisition dropped because its queue to the DDS writer was full (the
+  // writer stalled longer than the queue holds). Not bad input, and not on the wire yet:
+  // set_counters / counters_of leave it out until SourceStatus carries it.
+  std::uint64_t queue_overflows = 0;
 
   SourceCounters& operator+=(const SourceCounters& other);
-  // Everything counted that was not published as data (received is not bad input).
+  // Everything the inputs got wrong (received and queue_overflows are not bad input).
   std::uint64_t bad_input() const;
 };
 

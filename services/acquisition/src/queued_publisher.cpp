@@ -1,0 +1,78 @@
+#include "queued_publisher.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <utility>
+
+namespace grindid::acquisition {
+namespace {
+
+// How long the writer thread waits for a sample before it looks at the queue's state again.
+constexpr std::chrono::milliseconds kPopWait{50};
+// How often drain() checks its deadline while the thread empties the queue.
+constexpr std::chrono::milliseconds kDrainPoll{5};
+
+}  // namespace
+
+QueuedPublisher::QueuedPublisher(StreamPublisher& publisher, std::size_t capacity,
+                                 WhenQueueFull when_full)
+    : publisher_(publisher), when_full_(when_full), queue_(capacity), writer_([this] { run(); }) {}
+
+QueuedPublisher::~QueuedPublisher() {
+  abandon_ = true;
+  queue_.close();
+  if (writer_.joinable()) writer_.join();
+}
+
+bool QueuedPublisher::offer(SourceSample sample, const dds::KeepWaiting& keep_waiting) {
+  rethrow_writer_error();
+  if (when_full_ == WhenQueueFull::kWait) {
+    if (queue_.push(std::move(sample), keep_waiting)) return true;
+    rethrow_writer_error();  // a failed writer closes the queue
+    return false;
+  }
+  if (!queue_.try_push(std::move(sample))) {
+    const auto dropped = ++overflows_;
+    overflow_log_.warn("queue overflow",
+                       fmt::format("the queue to the DDS writer is full ({} samples, the writer is "
+                                   "stalled): sample dropped, {} so far",
+                                   queue_.capacity(), dropped));
+  }
+  return true;
+}
+
+void QueuedPublisher::drain(dds::AckDeadline& deadline) {
+  queue_.close();
+  while (!writer_ended_ && deadline.remaining().count() > 0) {
+    std::this_thread::sleep_for(kDrainPoll);
+  }
+  abandon_ = true;
+  if (writer_.joinable()) writer_.join();
+  unpublished_ += queue_.clear();
+  rethrow_writer_error();
+}
+
+void QueuedPublisher::run() {
+  const auto keep_going = [this] { return !abandon_; };
+  try {
+    while (!abandon_ && !queue_.done()) {
+      auto sample = queue_.pop(kPopWait);
+      if (!sample) continue;
+      // Abandoned mid-write (the drain's deadline passed): that sample was not published.
+      if (!publisher_.publish(*sample, keep_going)) ++unpublished_;
+    }
+  } catch (...) {
+    std::lock_guard<std::mutex> lock(error_mutex_);
+    writer_error_ = std::current_exception();
+    queue_.close();
+  }
+  writer_ended_ = true;
+}
+
+void QueuedPublisher::rethrow_writer_error() {
+  std::lock_guard<std::mutex> lock(error_mutex_);
+  if (writer_error_) std::rethrow_exception(std::exchange(writer_error_, nullptr));
+}
+
+}  // namespace grindid::acquisition

@@ -1,0 +1,67 @@
+// The writer thread between the sensor loop and StreamPublisher: the loop hands each sample to
+// a bounded queue and goes back to its source; the thread publishes from the queue. A DDS stall
+// (a restarted reader being sent the history, a reader that does not acknowledge) then holds up
+// only this thread: real-time sources drop and count what does not fit in the queue instead of
+// falling behind the sensor; --speed 0 replay waits for room (nothing is lost).
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "grindid/app/bounded_queue.hpp"
+#include "grindid/app/rate_limited_log.hpp"
+#include "grindid/dds/ack_deadline.hpp"
+#include "sample_source.hpp"
+#include "stream_publisher.hpp"
+
+namespace grindid::acquisition {
+
+enum class WhenQueueFull {
+  kDrop,  // live and real-time paced sources: the loop never waits
+  kWait,  // --speed 0: the loop waits for room (back-pressure, nothing lost)
+};
+
+class QueuedPublisher {
+ public:
+  // Starts the writer thread. publisher must outlive this object.
+  QueuedPublisher(StreamPublisher& publisher, std::size_t capacity, WhenQueueFull when_full);
+  // Abandons what is still queued and joins the thread (drain() is the orderly end).
+  ~QueuedPublisher();
+  QueuedPublisher(const QueuedPublisher&) = delete;
+  QueuedPublisher& operator=(const QueuedPublisher&) = delete;
+
+  // Hands one sample to the writer thread. kDrop: returns at once, a full queue drops it (counted
+  // in overflows()). kWait: waits for room while keep_waiting says so; false when it said stop.
+  // Rethrows a DdsError the writer thread hit.
+  bool offer(SourceSample sample, const dds::KeepWaiting& keep_waiting);
+
+  // Ends the stream: the thread publishes what is queued until deadline passes, then gives up
+  // on the rest (counted in unpublished()). Returns once the thread ended; rethrows its error.
+  void drain(dds::AckDeadline& deadline);
+
+  std::uint64_t overflows() const { return overflows_; }
+  // Samples queued but never published (left when the drain's deadline passed).
+  std::uint64_t unpublished() const { return unpublished_; }
+  std::size_t capacity() const { return queue_.capacity(); }
+
+ private:
+  void run();
+  void rethrow_writer_error();
+
+  StreamPublisher& publisher_;
+  const WhenQueueFull when_full_;
+  app::BoundedQueue<SourceSample> queue_;
+  std::atomic<bool> abandon_{false};
+  std::atomic<bool> writer_ended_{false};
+  std::atomic<std::uint64_t> overflows_{0};
+  std::uint64_t unpublished_ = 0;
+  app::RateLimitedLog overflow_log_;  // the sensor loop's only
+  std::mutex error_mutex_;
+  std::exception_ptr writer_error_;
+  std::thread writer_;  // last: started once everything above exists
+};
+
+}  // namespace grindid::acquisition
