@@ -21,9 +21,9 @@
     already had only once. A late estimator answers the samples from the history too.
   - The samples writer keeps its last N samples, KEEP_LAST: no reader holds the source hostage.
     With KEEP_ALL (bounded by max_samples) a full history blocked the writer while any matched
-    reader had not acknowledged its oldest sample: a restarted reader being sent the history
-    stalled the stream 2.5-5.5 s, and a live reader that never acknowledges (a foreign tool with
-    a small KEEP_ALL history it never takes) blocked it for good. KEEP_LAST overwrites the oldest
+    reader had not acknowledged its oldest sample, so a live reader that never acknowledges (a
+    foreign tool with a small KEEP_ALL history it never takes) blocked it for good. KEEP_LAST
+    overwrites the oldest
     sample whether or not every reader acknowledged it (Fast DDS 2.9
     DataWriterHistory::prepare_change: remove_min_change), so the writer never waits on a reader;
     a reader more than N samples behind loses the oldest ones and sees a seq gap, which the
@@ -31,8 +31,11 @@
     grindid-acquisition sets depth and max_samples in code, from service.history_s (default
     60 s) times the stream's rate (service.history_rate_hz, default the simulation's
     sample_rate_hz); 30720 is 60 s at 512 Hz for other programs using this profile. Between the
-    sensor loop and this writer the acquisition has a bounded queue (service.queue_s, 10 s)
-    drained by a writer thread, so the sensor loop never blocks on DDS. --speed 0 replay, which
+    sensor loop and this writer the acquisition has a bounded queue (service.queue_s, 20 s)
+    drained by a writer thread, so the sensor loop never blocks on DDS: sending the history to a
+    restarted reader still holds the writer up for seconds (2.5-5.5 s, up to 7.6 s measured in
+    tests/faults/bar_run.sh; Fast DDS's delivery, not the history's size limit), and the queue
+    absorbs that. --speed 0 replay, which
     has no real time to keep and must lose nothing, is paced explicitly instead: every N/2
     samples the writer waits for every reader's acknowledgements, at most
     service.ack_stall_timeout_s (10 s), after which a silent reader no longer holds it back.
