@@ -13,6 +13,7 @@ add_executable(grindid_acquisition_unit_tests
   bounded_queue_test.cpp
   input_aligner_test.cpp
   live_options_test.cpp
+  queued_publisher_test.cpp
   rate_limited_log_test.cpp)
 target_link_libraries(grindid_acquisition_unit_tests PRIVATE grindid_acquisition_service
   GTest::gtest_main)

@@ -128,8 +128,11 @@ int AcquisitionApp::run() {
                options_.qos_file);
   spdlog::info("samples history: the last {} samples ({:g} s) for late and restarted readers",
                history, options_.history_s);
-  QueuedPublisher queued(publisher, queue_samples(options_),
-                         real_time ? WhenQueueFull::kDrop : WhenQueueFull::kWait);
+  QueuedPublisher queued(
+      [&publisher](const SourceSample& sample, const dds::KeepWaiting& keep_waiting) {
+        return publisher.publish(sample, keep_waiting);
+      },
+      queue_samples(options_), real_time ? WhenQueueFull::kDrop : WhenQueueFull::kWait);
   spdlog::info("queue to the writer: {} samples ({:g} s); when full: {}", queued.capacity(),
                options_.queue_s,
                real_time ? "drop and count (the sensor loop never waits)"

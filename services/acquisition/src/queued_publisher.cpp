@@ -15,9 +15,11 @@ constexpr std::chrono::milliseconds kDrainPoll{5};
 
 }  // namespace
 
-QueuedPublisher::QueuedPublisher(StreamPublisher& publisher, std::size_t capacity,
-                                 WhenQueueFull when_full)
-    : publisher_(publisher), when_full_(when_full), queue_(capacity), writer_([this] { run(); }) {}
+QueuedPublisher::QueuedPublisher(PublishFn publish, std::size_t capacity, WhenQueueFull when_full)
+    : publish_(std::move(publish)),
+      when_full_(when_full),
+      queue_(capacity),
+      writer_([this] { run(); }) {}
 
 QueuedPublisher::~QueuedPublisher() {
   abandon_ = true;
@@ -60,7 +62,7 @@ void QueuedPublisher::run() {
       auto sample = queue_.pop(kPopWait);
       if (!sample) continue;
       // Abandoned mid-write (the drain's deadline passed): that sample was not published.
-      if (!publisher_.publish(*sample, keep_going)) ++unpublished_;
+      if (!publish_(*sample, keep_going)) ++unpublished_;
     }
   } catch (...) {
     std::lock_guard<std::mutex> lock(error_mutex_);

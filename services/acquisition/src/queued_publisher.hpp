@@ -1,4 +1,4 @@
-// The writer thread between the sensor loop and StreamPublisher: the loop hands each sample to
+// The writer thread between the sensor loop and the DDS writer: the loop hands each sample to
 // a bounded queue and goes back to its source; the thread publishes from the queue. A DDS stall
 // (a restarted reader being sent the history, a reader that does not acknowledge) then holds up
 // only this thread: real-time sources drop and count what does not fit in the queue instead of
@@ -8,14 +8,15 @@
 #include <atomic>
 #include <cstdint>
 #include <exception>
+#include <functional>
 #include <mutex>
 #include <thread>
 
 #include "grindid/app/bounded_queue.hpp"
 #include "grindid/app/rate_limited_log.hpp"
 #include "grindid/dds/ack_deadline.hpp"
+#include "grindid/dds/matching.hpp"
 #include "sample_source.hpp"
-#include "stream_publisher.hpp"
 
 namespace grindid::acquisition {
 
@@ -26,8 +27,12 @@ enum class WhenQueueFull {
 
 class QueuedPublisher {
  public:
-  // Starts the writer thread. publisher must outlive this object.
-  QueuedPublisher(StreamPublisher& publisher, std::size_t capacity, WhenQueueFull when_full);
+  // Publishes one sample on the writer thread (StreamPublisher::publish); false when
+  // keep_waiting said stop before it was published.
+  using PublishFn = std::function<bool(const SourceSample&, const dds::KeepWaiting&)>;
+
+  // Starts the writer thread.
+  QueuedPublisher(PublishFn publish, std::size_t capacity, WhenQueueFull when_full);
   // Abandons what is still queued and joins the thread (drain() is the orderly end).
   ~QueuedPublisher();
   QueuedPublisher(const QueuedPublisher&) = delete;
@@ -51,7 +56,7 @@ class QueuedPublisher {
   void run();
   void rethrow_writer_error();
 
-  StreamPublisher& publisher_;
+  PublishFn publish_;
   const WhenQueueFull when_full_;
   app::BoundedQueue<SourceSample> queue_;
   std::atomic<bool> abandon_{false};
