@@ -17,7 +17,7 @@ service:
   stop_ack_timeout_s: 0.5             # ... at most this long after SIGTERM (exit within 2 s)
   history_s: 60.0                     # samples kept for late / restarted readers, in s
   history_rate_hz: 0                  # ... at this rate (0: simulation.sample_rate_hz)
-  queue_s: 20.0                       # queue sensor loop -> DDS writer, in s at the same rate;
+  queue_s: 30.0                       # queue sensor loop -> DDS writer, in s at the same rate;
                                       # full: real time drops and counts, --speed 0 waits
   ack_stall_timeout_s: 10.0           # --speed 0: longest wait for a reader's acknowledgements
   status_period_s: 1.0                # SourceStatusV2_ period

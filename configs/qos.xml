@@ -31,9 +31,9 @@
     grindid-acquisition sets depth and max_samples in code, from service.history_s (default
     60 s) times the stream's rate (service.history_rate_hz, default the simulation's
     sample_rate_hz); 30720 is 60 s at 512 Hz for other programs using this profile. Between the
-    sensor loop and this writer the acquisition has a bounded queue (service.queue_s, 20 s)
+    sensor loop and this writer the acquisition has a bounded queue (service.queue_s, 30 s)
     drained by a writer thread, so the sensor loop never blocks on DDS: sending the history to a
-    restarted reader still holds the writer up for seconds (2.5-5.5 s, up to 7.6 s measured in
+    restarted reader still holds the writer up for seconds (2.5-5.5 s, 7-16 s measured in
     tests/faults/bar_run.sh; Fast DDS's delivery, not the history's size limit), and the queue
     absorbs that. --speed 0 replay, which
     has no real time to keep and must lose nothing, is paced explicitly instead: every N/2

@@ -83,10 +83,10 @@ TEST(AcquisitionOptions, QueueSizedFromQueueSecondsAtTheStreamRate) {
   EXPECT_EQ(options.queue_s, 3.0);
   EXPECT_EQ(options.ack_stall_timeout_s, 4.0);
   EXPECT_EQ(acquisition::queue_samples(options), 600u);  // 3 s x 100 Hz x speed 2
-  // Defaults: 20 s at the simulation's rate.
+  // Defaults: 30 s at the simulation's rate.
   const acquisition::AcquisitionOptions defaults;
   EXPECT_EQ(acquisition::queue_samples(defaults),
-            static_cast<std::size_t>(std::ceil(20.0 * defaults.simulation.sample_rate_hz)));
+            static_cast<std::size_t>(std::ceil(30.0 * defaults.simulation.sample_rate_hz)));
 }
 
 TEST(AcquisitionOptions, BadQueueSecondsNameFileLineKey) {

@@ -12,8 +12,8 @@
 #              second logger joins, finds the stream through the backup alone and must get
 #              every sample from its first to the last
 #   linkcut    multicast, E's link is down for 3 s in the middle of the run (6 s of stream at
-#              speed 2, ~3000 samples: inside the 8192-sample KEEP_ALL history of the sample
-#              writer, i.e. 16 s at the plant's 512 Hz; see deploy/README.md)
+#              speed 2, ~3000 samples: inside the sample writer's KEEP_LAST history of the
+#              last 60 s; see deploy/README.md)
 # Every run: each sample stored exactly once and both estimators answer every in-contact sample.
 # Exit 77 (ctest: skipped) when not root or ip netns is unavailable.
 set -u
