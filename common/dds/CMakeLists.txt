@@ -18,7 +18,8 @@ add_library(grindid_dds
   src/reader_event_log.cpp
   src/security_identity.cpp
   src/settings.cpp
-  src/typed_writer.cpp)
+  src/typed_writer.cpp
+  src/wire_ids.cpp)
 target_include_directories(grindid_dds PUBLIC include)
 target_link_libraries(grindid_dds
   PUBLIC grindid_source_watchdog grindid_msgs grindid_estimation grindid_app fastrtps fastcdr

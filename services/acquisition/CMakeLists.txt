@@ -12,6 +12,7 @@ add_library(grindid_acquisition_service STATIC
   src/replay_source.cpp
   src/sim_source.cpp
   src/socket_util.cpp
+  src/stream_epoch.cpp
   src/stream_publisher.cpp)
 # The stream input parses with io::ContactLineDecoder, which comes with the preprocessing work.
 if(EXISTS ${PROJECT_SOURCE_DIR}/common/io/include/grindid/io/contact_line_decoder.hpp)

@@ -34,15 +34,15 @@ LoggerApp::LoggerApp(const LoggerConfig& config, int domain_id)
           [this](const store::StorageFault& f) { storage_alarm_.on_fault(f); })),
       participant_(participant_options(config, domain_id)),
       progress_(config.progress_interval) {
-  samples_ = std::make_unique<dds::TypedReader<dds::msg::ContactSampleV2_>>(
+  samples_ = std::make_unique<dds::TypedReader<dds::ContactSampleMsg>>(
       participant_, dds::kSamplesReaderProfile);
-  estimates_ = std::make_unique<dds::TypedReader<dds::msg::Estimate_>>(
+  estimates_ = std::make_unique<dds::TypedReader<dds::EstimateMsg>>(
       participant_, dds::kEstimatesReaderProfile);
-  estimator_status_ = std::make_unique<dds::TypedReader<dds::msg::EstimatorStatusV2_>>(
+  estimator_status_ = std::make_unique<dds::TypedReader<dds::EstimatorStatusMsg>>(
       participant_, dds::kEstimatorStatusReaderProfile);
-  source_status_ = std::make_unique<dds::TypedReader<dds::msg::SourceStatusV2_>>(
+  source_status_ = std::make_unique<dds::TypedReader<dds::SourceStatusMsg>>(
       participant_, dds::kSourceStatusReaderProfile);
-  truth_ = std::make_unique<dds::TypedReader<dds::msg::SimTruth_>>(participant_,
+  truth_ = std::make_unique<dds::TypedReader<dds::SimTruthMsg>>(participant_,
                                                                    dds::kSimTruthReaderProfile);
   waiter_.watch(samples_->get());
   waiter_.watch(estimates_->get());
@@ -88,7 +88,9 @@ std::size_t LoggerApp::take_all() {
   const auto now = dds::SourceWatchdog::Clock::now();
   taken += samples_->take(
       [&](const auto& m, const auto&) {
-        source_watchdog_.on_sample(m.source_id(), now);
+        const std::string source_id = m.source_id().to_string();
+        source_watchdog_.on_sample(source_id, now);
+        if (auto& epoch = current_epochs_[source_id]; epoch != m.epoch()) epoch = m.epoch();
         writer.add(to_row(m));
       },
       kTakeBatch);
@@ -141,25 +143,28 @@ void LoggerApp::commit_before_close() {
   }
 }
 
-void LoggerApp::on_source_status(const dds::msg::SourceStatusV2_& status) {
+void LoggerApp::on_source_status(const dds::SourceStatusMsg& status) {
   const bool finished = status.state() == dds::msg::SourceState_::SOURCE_FINISHED;
-  source_watchdog_.on_status(status.source_id(), finished, status.samples_published(),
+  const std::string source_id = status.source_id().to_string();
+  source_watchdog_.on_status(source_id, finished, status.samples_published(),
                              dds::SourceWatchdog::Clock::now());
-  source_kinds_[status.source_id()] = status.source_kind();
+  source_kinds_[source_id] = status.source_kind().to_string();
+  current_epochs_[source_id] = status.epoch();
   const int state = static_cast<int>(status.state());
-  auto [it, inserted] = source_states_.emplace(status.source_id(), state);
+  auto [it, inserted] = source_states_.emplace(std::pair(source_id, status.epoch()), state);
   if (!inserted && it->second == state) return;
   it->second = state;
   if (finished) {
-    spdlog::info("source {} finished: {} samples published", status.source_id(),
+    spdlog::info("source {} epoch {} finished: {} samples published", source_id, status.epoch(),
                  status.samples_published());
   } else {
-    spdlog::info("source {} ({}) running", status.source_id(), status.source_kind());
+    spdlog::info("source {} ({}) epoch {} running", source_id, status.source_kind().c_str(),
+                 status.epoch());
   }
   record_source_state(
-      status.source_id(),
+      source_id, status.epoch(),
       dds::to_string(finished ? dds::SourceLiveness::kFinished : dds::SourceLiveness::kRunning),
-      "status", status.samples_published(), store::kMissing);
+      "status", status.samples_published(), store::kMissing, status.queue_overflows());
 }
 
 void LoggerApp::check_sources() {
@@ -170,17 +175,20 @@ void LoggerApp::check_sources() {
       spdlog::info("{}", dds::describe(change));
     }
     const double quiet_s = std::chrono::duration<double>(change.quiet_for).count();
-    record_source_state(change.source_id, dds::to_string(change.to), "watchdog",
-                        change.samples_published, quiet_s);
+    const auto epoch = current_epochs_.find(change.source_id);
+    record_source_state(change.source_id, epoch == current_epochs_.end() ? 0 : epoch->second,
+                        dds::to_string(change.to), "watchdog", change.samples_published, quiet_s);
   }
 }
 
-void LoggerApp::record_source_state(const std::string& source_id, const std::string& state,
-                                    const char* origin,
-                                    std::optional<std::uint64_t> samples_published,
-                                    double quiet_s) {
+void LoggerApp::record_source_state(const std::string& source_id, std::uint64_t epoch,
+                                    const std::string& state, const char* origin,
+                                    std::optional<std::uint64_t> samples_published, double quiet_s,
+                                    std::optional<std::uint64_t> queue_overflows) {
   store::SourceStatusRow row;
   row.source_id = source_id;
+  row.epoch = epoch;
+  row.queue_overflows = queue_overflows;
   if (const auto kind = source_kinds_.find(source_id); kind != source_kinds_.end()) {
     row.source_kind = kind->second;
   }

@@ -43,12 +43,14 @@ class LoggerApp {
   void drain();
   void on_duplicate(const store::Duplicate& duplicate);
   void commit_before_close();
-  void on_source_status(const dds::msg::SourceStatusV2_& status);
+  void on_source_status(const dds::SourceStatusMsg& status);
   // Logs and records the sources that fell silent, were lost or came back since the last check.
   void check_sources();
-  void record_source_state(const std::string& source_id, const std::string& state,
-                           const char* origin, std::optional<std::uint64_t> samples_published,
-                           double quiet_s);
+  // queue_overflows: as the source's status said (none in the watchdog's rows).
+  void record_source_state(const std::string& source_id, std::uint64_t epoch,
+                           const std::string& state, const char* origin,
+                           std::optional<std::uint64_t> samples_published, double quiet_s,
+                           std::optional<std::uint64_t> queue_overflows = std::nullopt);
   std::uint64_t lost() const;
 
   LoggerConfig config_;
@@ -57,15 +59,20 @@ class LoggerApp {
   dds::Participant participant_;
   // Members die in reverse order: the waiter before the readers it watches, the readers
   // before the participant, and the writer (run row already closed by run()) last.
-  std::unique_ptr<dds::TypedReader<dds::msg::ContactSampleV2_>> samples_;
-  std::unique_ptr<dds::TypedReader<dds::msg::Estimate_>> estimates_;
-  std::unique_ptr<dds::TypedReader<dds::msg::EstimatorStatusV2_>> estimator_status_;
-  std::unique_ptr<dds::TypedReader<dds::msg::SourceStatusV2_>> source_status_;
-  std::unique_ptr<dds::TypedReader<dds::msg::SimTruth_>> truth_;
+  std::unique_ptr<dds::TypedReader<dds::ContactSampleMsg>> samples_;
+  std::unique_ptr<dds::TypedReader<dds::EstimateMsg>> estimates_;
+  std::unique_ptr<dds::TypedReader<dds::EstimatorStatusMsg>> estimator_status_;
+  std::unique_ptr<dds::TypedReader<dds::SourceStatusMsg>> source_status_;
+  std::unique_ptr<dds::TypedReader<dds::SimTruthMsg>> truth_;
   dds::DataWaiter waiter_;
   ProgressLog progress_;
-  std::map<std::string, int> source_states_;         // last received state per source
+  // Last received state per stream (source_id, epoch): a restarted source's new epoch is
+  // recorded running although its previous epoch finished.
+  std::map<std::pair<std::string, std::uint64_t>, int> source_states_;
   std::map<std::string, std::string> source_kinds_;  // as their status said
+  // Per source, the epoch of its latest sample or status: the stream the watchdog's verdicts
+  // (which are per source: is it sending at all) are recorded for.
+  std::map<std::string, std::uint64_t> current_epochs_;
   dds::SourceWatchdog source_watchdog_;
   std::atomic<bool> stop_requested_{false};
 };

@@ -2,9 +2,10 @@
 
 namespace grindid::logger {
 
-store::SampleRow to_row(const dds::msg::ContactSampleV2_& sample) {
+store::SampleRow to_row(const dds::ContactSampleMsg& sample) {
   store::SampleRow row;
-  row.source_id = sample.source_id();
+  row.source_id = sample.source_id().to_string();
+  row.epoch = sample.epoch();
   row.seq = sample.seq();
   row.stamp_s = sample.stamp_s();
   row.penetration_m = sample.penetration_m();
@@ -16,11 +17,12 @@ store::SampleRow to_row(const dds::msg::ContactSampleV2_& sample) {
   return row;
 }
 
-store::EstimateRow to_row(const dds::msg::Estimate_& estimate) {
+store::EstimateRow to_row(const dds::EstimateMsg& estimate) {
   store::EstimateRow row;
-  row.estimator_id = estimate.estimator_id();
-  row.algorithm = estimate.algorithm();
-  row.source_id = estimate.source_id();
+  row.estimator_id = estimate.estimator_id().to_string();
+  row.algorithm = estimate.algorithm().to_string();
+  row.source_id = estimate.source_id().to_string();
+  row.epoch = estimate.epoch();
   row.seq = estimate.seq();
   row.stamp_s = estimate.stamp_s();
   row.stiffness = estimate.stiffness();
@@ -37,24 +39,25 @@ store::EstimateRow to_row(const dds::msg::Estimate_& estimate) {
   return row;
 }
 
-store::StatusRow to_row(const dds::msg::EstimatorStatusV2_& status) {
+store::StatusRow to_row(const dds::EstimatorStatusMsg& status) {
   store::StatusRow row;  // received_utc is left to the writer: the time it is recorded
-  row.estimator_id = status.estimator_id();
-  row.algorithm = status.algorithm();
+  row.estimator_id = status.estimator_id().to_string();
+  row.algorithm = status.algorithm().to_string();
   row.updates = status.updates();
   row.skipped = status.skipped();
   row.rejected = status.rejected();
   row.repaired = status.repaired();
   row.reopened = status.reopened();
   row.samples_received = status.samples_received();
-  row.config_summary = status.config_summary();
+  row.config_summary = status.config_summary().to_string();
   row.finished = status.finished();
   return row;
 }
 
-store::TruthRow to_row(const dds::msg::SimTruth_& truth) {
+store::TruthRow to_row(const dds::SimTruthMsg& truth) {
   store::TruthRow row;
-  row.source_id = truth.source_id();
+  row.source_id = truth.source_id().to_string();
+  row.epoch = truth.epoch();
   row.seq_begin = truth.seq_begin();
   row.stamp_s = truth.stamp_s();
   row.power_setpoint_w = truth.power_setpoint_w();

@@ -6,9 +6,9 @@
 
 namespace grindid::logger {
 
-store::SampleRow to_row(const dds::msg::ContactSampleV2_& sample);
-store::EstimateRow to_row(const dds::msg::Estimate_& estimate);
-store::StatusRow to_row(const dds::msg::EstimatorStatusV2_& status);
-store::TruthRow to_row(const dds::msg::SimTruth_& truth);
+store::SampleRow to_row(const dds::ContactSampleMsg& sample);
+store::EstimateRow to_row(const dds::EstimateMsg& estimate);
+store::StatusRow to_row(const dds::EstimatorStatusMsg& status);
+store::TruthRow to_row(const dds::SimTruthMsg& truth);
 
 }  // namespace grindid::logger

@@ -1,5 +1,6 @@
 #include "db_summary.hpp"
 
+#include <algorithm>
 #include <sstream>
 #include <unordered_map>
 
@@ -74,17 +75,30 @@ std::vector<analysis::SegmentTruth> truth_for(const std::vector<analysis::Segmen
 }  // namespace
 
 std::vector<SourceSummary> summarize(store::Database& db, const SummaryOptions& options) {
-  store::RowFilter filter{options.run_id, options.source_id, std::nullopt};
+  store::RowFilter filter;
+  filter.run_id = options.run_id;
+  filter.source_id = options.source_id;
   std::vector<SourceSummary> summaries;
   const auto truncated = store::truncated_sources(db, filter);
-  for (const auto& source : store::list_sources(db, filter)) {
-    store::RowFilter source_filter{options.run_id, source, std::nullopt};
+  const auto streams = store::list_streams(db, filter);
+  for (const auto& stream : streams) {
+    const auto& source = stream.source_id;
+    store::RowFilter source_filter = filter;
+    source_filter.source_id = source;
+    source_filter.epoch = stream.epoch;
     SourceSummary summary;
     summary.source_id = source;
+    summary.epoch = stream.epoch;
+    const bool several = std::count_if(streams.begin(), streams.end(), [&](const auto& other) {
+                           return other.source_id == source;
+                         }) > 1;
+    summary.name = several ? source + " epoch " + std::to_string(stream.epoch) : source;
     summary.samples = store::count_samples(db, source_filter);
     summary.in_contact_samples = store::count_in_contact_samples(db, source_filter);
     for (const auto& last : truncated) {
-      if (last.source_id == source) summary.cut_off = store::describe_truncation(last);
+      if (last.source_id == source && last.epoch == stream.epoch) {
+        summary.cut_off = store::describe_truncation(last);
+      }
     }
     summary.table.settled_fraction = options.settled_fraction;
     const auto samples = store::read_samples(db, source_filter);
@@ -92,7 +106,8 @@ std::vector<SourceSummary> summarize(store::Database& db, const SummaryOptions& 
       summary.estimators.emplace_back(estimator.estimator_id + " (" + estimator.algorithm + ")",
                                       estimator.estimates);
       const auto series = series_over_samples(
-          samples, store::read_estimate_series(db, estimator.estimator_id, source, options.run_id));
+          samples, store::read_estimate_series(db, estimator.estimator_id, source, options.run_id,
+                                               stream.epoch));
       summary.table.estimators.push_back(
           {estimator.estimator_id, analysis::settled_by_segment(series, options.settled_fraction)});
     }
@@ -108,7 +123,7 @@ std::vector<SourceSummary> summarize(store::Database& db, const SummaryOptions& 
 std::vector<std::string> cut_off_streams(const std::vector<SourceSummary>& summaries) {
   std::vector<std::string> lines;
   for (const auto& summary : summaries) {
-    if (summary.cut_off) lines.push_back("source " + summary.source_id + ": " + *summary.cut_off);
+    if (summary.cut_off) lines.push_back("source " + summary.name + ": " + *summary.cut_off);
   }
   return lines;
 }
@@ -117,7 +132,7 @@ std::string format_summary(const std::vector<SourceSummary>& summaries) {
   std::ostringstream text;
   if (summaries.empty()) text << "no samples recorded\n";
   for (const auto& summary : summaries) {
-    text << "source " << summary.source_id << ": " << summary.samples << " samples, "
+    text << "source " << summary.name << ": " << summary.samples << " samples, "
          << summary.in_contact_samples << " in contact\n";
     if (summary.cut_off) text << "  " << *summary.cut_off << "\n";
     for (const auto& [name, count] : summary.estimators) {
@@ -138,7 +153,7 @@ std::vector<std::string> segments_without_settled_value(
   std::vector<std::string> out;
   for (const auto& summary : summaries) {
     for (auto& line : analysis::segments_without_settled_value(summary.table)) {
-      out.push_back("source " + summary.source_id + ", " + line);
+      out.push_back("source " + summary.name + ", " + line);
     }
   }
   return out;

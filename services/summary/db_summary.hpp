@@ -1,4 +1,4 @@
-// Reads a recorded database and builds, per source, the settled-estimate table of every
+// Reads a recorded database and builds, per stream (source_id, epoch), the settled-estimate table of every
 // estimator next to the simulator's truth (Table-2 style).
 #pragma once
 
@@ -13,6 +13,9 @@ namespace grindid::summary {
 
 struct SourceSummary {
   std::string source_id;
+  std::uint64_t epoch = 0;
+  // The source id, with the epoch when the database holds several streams of the source.
+  std::string name;
   std::int64_t samples = 0;
   std::int64_t in_contact_samples = 0;
   std::vector<std::pair<std::string, std::int64_t>> estimators;  // "id (algorithm)", estimates
@@ -30,7 +33,7 @@ struct SummaryOptions {
 
 std::vector<SourceSummary> summarize(store::Database& db, const SummaryOptions& options);
 
-// The printed form: a header per source, then the table.
+// The printed form: a header per stream, then the table.
 std::string format_summary(const std::vector<SourceSummary>& summaries);
 
 // "source S: stream cut off: ..." for every source whose stream was cut off.

@@ -12,7 +12,8 @@ target_link_libraries(grindid_fake_netft_sensor PRIVATE grindid_netft CLI11::CLI
 add_executable(grindid_acquisition_unit_tests
   input_aligner_test.cpp
   live_options_test.cpp
-  rate_limited_log_test.cpp)
+  rate_limited_log_test.cpp
+  stream_epoch_test.cpp)
 target_link_libraries(grindid_acquisition_unit_tests PRIVATE grindid_acquisition_service
   GTest::gtest_main)
 target_compile_definitions(grindid_acquisition_unit_tests PRIVATE

@@ -2,7 +2,7 @@
 // with the real QoS profiles and deployment settings (--security, GRINDID_SHARED_MEMORY, ...).
 //   --role reader   subscribes as the logger role, prints one-way latency percentiles and the
 //                   receive rate once --count samples arrived (or --timeout passed)
-//   --role writer   publishes --count ContactSampleV2_ as the acquisition role, --rate per second
+//   --role writer   publishes --count ContactSampleV3_ as the acquisition role, --rate per second
 //                   (0: as fast as the reliable reader acknowledges), the send time in stamp_s
 // Both run on one host: stamp_s is CLOCK_MONOTONIC (std::steady_clock), common to every process.
 // Run by tests/bench/security_cost.sh; a benchmark, not a test.
@@ -40,7 +40,7 @@ int run_reader(int domain, std::size_t count, double timeout_s) {
   latencies.reserve(count);
   std::atomic<std::size_t> received{0};
   double first = 0.0, last = 0.0;
-  gdds::TypedReader<gdds::msg::ContactSampleV2_> reader(
+  gdds::TypedReader<gdds::ContactSampleMsg> reader(
       participant, gdds::kSamplesReaderProfile, [&](const auto& sample, const auto&) {
         const double t = now_s();
         const std::lock_guard<std::mutex> lock(mutex);
@@ -71,14 +71,14 @@ int run_reader(int domain, std::size_t count, double timeout_s) {
 
 int run_writer(int domain, std::size_t count, double rate_hz, double wait_s) {
   gdds::Participant participant(gdds::ParticipantOptions{domain});
-  gdds::TypedWriter<gdds::msg::ContactSampleV2_> writer(participant, gdds::kSamplesWriterProfile);
+  gdds::TypedWriter<gdds::ContactSampleMsg> writer(participant, gdds::kSamplesWriterProfile);
   if (!writer.wait_for_readers(1, std::chrono::milliseconds(static_cast<long long>(wait_s * 1000)),
                                [] { return true; })) {
     std::printf("no reader matched\n");
     return 1;
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(500));  // let discovery settle
-  gdds::msg::ContactSampleV2_ sample;
+  gdds::ContactSampleMsg sample;
   sample.source_id("bench");
   const auto start = Clock::now();
   for (std::size_t i = 0; i < count; ++i) {

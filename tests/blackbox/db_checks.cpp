@@ -39,7 +39,7 @@ std::int64_t unanswered_in_contact(store::Database& db, const std::string& estim
   auto query = db.prepare(
       "SELECT COUNT(*) FROM samples s WHERE s.source_id = ?2 AND s.in_contact != 0 AND NOT "
       "EXISTS (SELECT 1 FROM estimates e WHERE e.estimator_id = ?1 AND e.source_id = s.source_id "
-      "AND e.seq = s.seq)");
+      "AND e.epoch = s.epoch AND e.seq = s.seq)");
   query.bind(1, estimator_id).bind(2, source_id);
   query.step();
   return query.column_int64(0);

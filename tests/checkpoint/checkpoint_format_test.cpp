@@ -23,6 +23,7 @@ bool same_bits(double a, double b) {
 void expect_equal(const Checkpoint& a, const Checkpoint& b) {
   EXPECT_EQ(a.estimator_id, b.estimator_id);
   EXPECT_EQ(a.stream.source_id, b.stream.source_id);
+  EXPECT_EQ(a.stream.epoch, b.stream.epoch);
   EXPECT_EQ(a.stream.first_seq, b.stream.first_seq);
   EXPECT_EQ(a.stream.last_seq, b.stream.last_seq);
   EXPECT_TRUE(same_bits(a.stream.last_utc_s, b.stream.last_utc_s));
@@ -65,9 +66,9 @@ TEST(CheckpointFormat, RoundTripsEveryValueBitForBit) {
 
 TEST(CheckpointFormat, IsOneItemPerLineWithTheIdsEncoded) {
   const std::string text = format_checkpoint(sample_checkpoint());
-  EXPECT_EQ(text.rfind("grindid-estimator-checkpoint 1\nestimator_id ukf%201/%25odd%0Aid\n", 0), 0u)
+  EXPECT_EQ(text.rfind("grindid-estimator-checkpoint 2\nestimator_id ukf%201/%25odd%0Aid\n", 0), 0u)
       << text.substr(0, 120);
-  EXPECT_NE(text.find("\nsource_id sim-7\nfirst_seq 0\nlast_seq 299\nlast_utc_s "),
+  EXPECT_NE(text.find("\nsource_id sim-7\nepoch 1766250000123456\nfirst_seq 0\nlast_seq 299\nlast_utc_s "),
             std::string::npos);
   EXPECT_NE(text.find("\nlayout_version 1\nentries "), std::string::npos);
   EXPECT_NE(text.find("\ncounters.updates "), std::string::npos);
@@ -132,9 +133,13 @@ TEST(CheckpointFormat, RefusesWellSealedFilesThatBreakARule) {
     EXPECT_NE(at, std::string::npos) << from;
     return resealed(b.replace(at, from.size(), to));
   };
-  EXPECT_NE(refusal(replaced("checkpoint 1\n", "checkpoint 2\n")).find("format version"),
+  // Version 1, before epochs, is refused like any other: which start of the source it followed
+  // is unknown.
+  EXPECT_NE(refusal(replaced("checkpoint 2\n", "checkpoint 1\n")).find("format version"),
             std::string::npos);
-  EXPECT_NE(refusal(replaced("last_seq 299", "last_seq -1")).find("line 5"), std::string::npos);
+  EXPECT_NE(refusal(replaced("checkpoint 2\n", "checkpoint 3\n")).find("format version"),
+            std::string::npos);
+  EXPECT_NE(refusal(replaced("last_seq 299", "last_seq -1")).find("line 6"), std::string::npos);
   EXPECT_NE(refusal(replaced("last_seq 299", "last_seq 99999999999999999999")), "");
   EXPECT_NE(refusal(replaced("source_id sim-7", "source_id sim%7")).find("percent-encoded"),
             std::string::npos);

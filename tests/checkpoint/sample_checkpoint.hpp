@@ -23,6 +23,7 @@ inline Checkpoint sample_checkpoint() {
   Checkpoint c;
   c.estimator_id = config.id;
   c.stream.source_id = "sim-7";
+  c.stream.epoch = 1766250000123456;
   c.stream.first_seq = 0;
   c.stream.last_seq = 299;
   c.stream.last_utc_s = 1.8e9 + 0.25;

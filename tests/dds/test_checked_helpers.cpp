@@ -49,20 +49,20 @@ TEST_F(CheckedHelpers, DomainOutOfRange) {
 TEST_F(CheckedHelpers, UnknownWriterAndReaderProfiles) {
   Participant participant(ParticipantOptions{test::domains::kCheckedHelpers});
   expect_error_naming(
-      [&] { TypedWriter<msg::ContactSampleV2_> writer(participant, "no_such_writer"); },
+      [&] { TypedWriter<ContactSampleMsg> writer(participant, "no_such_writer"); },
       {"no_such_writer", "rt/grindid/contact_samples"});
-  expect_error_naming([&] { TypedReader<msg::Estimate_> reader(participant, "no_such_reader"); },
+  expect_error_naming([&] { TypedReader<EstimateMsg> reader(participant, "no_such_reader"); },
                       {"no_such_reader", "rt/grindid/estimates"});
 }
 
 TEST_F(CheckedHelpers, TopicClashNamesTheTopic) {
   Participant participant(ParticipantOptions{test::domains::kCheckedHelpers});
   // A topic's type cannot change: creating one under another type's name must fail clearly.
-  participant.topic<msg::ContactSampleV2_>("rt/grindid/test_topic");
+  participant.topic<ContactSampleMsg>("rt/grindid/test_topic");
   expect_error_naming(
       [&] {
         create_topic_checked(participant.get(), "rt/grindid/test_topic",
-                             "grindid::msg::dds_::Estimate_");
+                             "grindid::msg::dds_::EstimateV2_");
       },
       {"create_topic", "rt/grindid/test_topic"});
 }

@@ -5,9 +5,10 @@
 namespace grindid::dds {
 namespace {
 
-msg::ContactSampleV2_ make_sample() {
-  msg::ContactSampleV2_ sample;
+ContactSampleMsg make_sample() {
+  ContactSampleMsg sample;
   sample.source_id("sim-7");
+  sample.epoch(1766250000123456);
   sample.seq(42);
   sample.stamp_s(1.25);
   sample.penetration_m(1.5e-3);
@@ -42,6 +43,7 @@ TEST(Conversions, EstimateRoundTripAnswersItsSample) {
   EXPECT_EQ(message.estimator_id(), "ukf-1");
   EXPECT_EQ(message.algorithm(), "ukf");
   EXPECT_EQ(message.source_id(), "sim-7");
+  EXPECT_EQ(message.epoch(), 1766250000123456u);  // the stream of the sample it answers
   EXPECT_EQ(message.seq(), 42u);
   EXPECT_EQ(message.stamp_s(), 1.25);
   EXPECT_EQ(message.update_ns(), 1234u);
@@ -63,11 +65,12 @@ TEST(Conversions, StatusCountsSkipsOutsideContactWithTheCore) {
   config.id = "rls-1";
   config.algorithm = "rls";
   estimation::EstimatorCounters counters{10, 5, 2, 1, 3};
-  StreamCounts stream{"sim-1", 20, 3, 4};
+  StreamCounts stream{"sim-1", 77, 20, 3, 4};
   const auto status = to_status_message(config, counters, stream, "rls lambda=0.9998", true);
   EXPECT_EQ(status.estimator_id(), "rls-1");
   EXPECT_EQ(status.algorithm(), "rls");
   EXPECT_EQ(status.source_id(), "sim-1");
+  EXPECT_EQ(status.epoch(), 77u);
   EXPECT_EQ(status.updates(), 10u);
   EXPECT_EQ(status.skipped(), 9u);
   EXPECT_EQ(status.rejected(), 2u);
@@ -96,7 +99,8 @@ TEST(Conversions, SourceCountersRoundTripFieldByField) {
   c.stale = 8;
   c.silences = 9;
   c.disconnects = 10;
-  msg::SourceStatusV2_ status;
+  c.queue_overflows = 11;
+  SourceStatusMsg status;
   set_counters(status, c);
   EXPECT_EQ(status.reordered(), 4u);
   const auto back = counters_of(status);
@@ -110,10 +114,12 @@ TEST(Conversions, SourceCountersRoundTripFieldByField) {
   EXPECT_EQ(back.stale, 8u);
   EXPECT_EQ(back.silences, 9u);
   EXPECT_EQ(back.disconnects, 10u);
-  EXPECT_EQ(back.bad_input(), 54u);  // everything but received
+  EXPECT_EQ(back.queue_overflows, 11u);
+  EXPECT_EQ(back.bad_input(), 54u);  // everything but received and the queue's overflows
   SourceCounters sum = back;
   sum += back;
   EXPECT_EQ(sum.disconnects, 20u);
+  EXPECT_EQ(sum.queue_overflows, 22u);
 }
 
 TEST(Conversions, SourceStateNames) {

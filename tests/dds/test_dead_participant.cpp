@@ -26,7 +26,7 @@ TEST(DeadParticipant, AKilledReaderIsUnmatchedWithinTheLease) {
   dds::load_qos_profiles(dds::default_qos_file());
   const int domain = domains::kDeadParticipant;
   dds::Participant participant(dds::ParticipantOptions{domain});
-  dds::TypedWriter<dds::msg::ContactSampleV2_> samples(participant, dds::kSamplesWriterProfile);
+  dds::TypedWriter<dds::ContactSampleMsg> samples(participant, dds::kSamplesWriterProfile);
 
   // The estimator's samples reader is the peer; it never sees a sample, it only has to exist.
   ChildProcess reader(
@@ -34,7 +34,7 @@ TEST(DeadParticipant, AKilledReaderIsUnmatchedWithinTheLease) {
       process_scratch_dir().file("lease_probe.log"));
   ASSERT_TRUE(samples.wait_for_readers(1, 20s)) << reader.output();
   // A little traffic first, so the peer is a live reliable reader, not only discovered.
-  dds::msg::ContactSampleV2_ sample;
+  dds::ContactSampleMsg sample;
   sample.source_id("lease-test");
   for (std::uint64_t seq = 0; seq < 100; ++seq) {
     sample.seq(seq);

@@ -8,11 +8,13 @@
 namespace grindid::estimator {
 namespace {
 
+constexpr std::uint64_t kEpoch = 1766250000123456;
+
 TEST(StreamTracker, FollowsTheFirstSourceAndIgnoresOthers) {
   StreamTracker tracker("");
-  EXPECT_TRUE(tracker.accept("sim-1", 0));
-  EXPECT_FALSE(tracker.accept("sim-2", 0));
-  EXPECT_TRUE(tracker.accept("sim-1", 1));
+  EXPECT_TRUE(tracker.accept("sim-1", kEpoch, 0));
+  EXPECT_FALSE(tracker.accept("sim-2", kEpoch, 0));
+  EXPECT_TRUE(tracker.accept("sim-1", kEpoch, 1));
   EXPECT_EQ(tracker.source_id(), "sim-1");
   EXPECT_EQ(tracker.received(), 2u);
   EXPECT_EQ(tracker.ignored(), 1u);
@@ -20,61 +22,62 @@ TEST(StreamTracker, FollowsTheFirstSourceAndIgnoresOthers) {
 
 TEST(StreamTracker, NamedSourceOnly) {
   StreamTracker tracker("replay-a");
-  EXPECT_FALSE(tracker.accept("sim-1", 0));
-  EXPECT_TRUE(tracker.accept("replay-a", 0));
+  EXPECT_FALSE(tracker.accept("sim-1", kEpoch, 0));
+  EXPECT_TRUE(tracker.accept("replay-a", kEpoch, 0));
 }
 
 TEST(StreamTracker, CountsGaps) {
   StreamTracker tracker("");
-  tracker.accept("s", 0);
-  tracker.accept("s", 1);
-  tracker.accept("s", 5);  // 2, 3, 4 missing
-  tracker.accept("s", 6);
-  tracker.accept("s", 9);  // 7, 8 missing
+  tracker.accept("s", kEpoch, 0);
+  tracker.accept("s", kEpoch, 1);
+  tracker.accept("s", kEpoch, 5);  // 2, 3, 4 missing
+  tracker.accept("s", kEpoch, 6);
+  tracker.accept("s", kEpoch, 9);  // 7, 8 missing
   EXPECT_EQ(tracker.missed(), 5u);
   EXPECT_EQ(tracker.received(), 5u);
 }
 
 TEST(StreamTracker, JoiningMidStreamIsNoGap) {
   StreamTracker tracker("");
-  tracker.accept("s", 700);
-  tracker.accept("s", 701);
+  tracker.accept("s", kEpoch, 700);
+  tracker.accept("s", kEpoch, 701);
   EXPECT_EQ(tracker.missed(), 0u);
   EXPECT_EQ(tracker.first_seq(), 700u);
 }
 
 TEST(StreamTracker, CompleteOnceFinishedAndTheLastSampleArrived) {
   StreamTracker tracker("");
-  tracker.accept("s", 0);
-  tracker.accept("s", 1);
+  tracker.accept("s", kEpoch, 0);
+  tracker.accept("s", kEpoch, 1);
   EXPECT_FALSE(tracker.complete());
-  tracker.on_finished("s", 3);
+  tracker.on_finished("s", kEpoch, 3);
   EXPECT_TRUE(tracker.source_finished());
   EXPECT_FALSE(tracker.complete());  // seq 2 still in flight
-  tracker.accept("s", 2);
+  tracker.accept("s", kEpoch, 2);
   EXPECT_TRUE(tracker.complete());
 }
 
 TEST(StreamTracker, AnotherSourceFinishingDoesNotComplete) {
   StreamTracker tracker("");
-  tracker.accept("s", 0);
-  tracker.on_finished("other", 1);
+  tracker.accept("s", kEpoch, 0);
+  tracker.on_finished("other", kEpoch, 1);
   EXPECT_FALSE(tracker.source_finished());
   EXPECT_FALSE(tracker.complete());
 }
 
 TEST(StreamTracker, FinishedBeforeAnySampleWaitsForTheSamples) {
   StreamTracker tracker("");
-  tracker.on_finished("s", 2);
+  tracker.on_finished("s", kEpoch, 2);
   EXPECT_FALSE(tracker.complete());
-  tracker.accept("s", 0);
-  tracker.accept("s", 1);
+  tracker.accept("s", kEpoch, 0);
+  tracker.accept("s", kEpoch, 1);
   EXPECT_TRUE(tracker.complete());
 }
 
 checkpoint::StreamPosition checkpointed(std::uint64_t last_seq, double last_utc_s = 1000.0) {
   checkpoint::StreamPosition p;
   p.source_id = "s";
+  p.epoch = kEpoch;
   p.first_seq = 10;
   p.last_seq = last_seq;
   p.last_utc_s = last_utc_s;
@@ -86,10 +89,10 @@ checkpoint::StreamPosition checkpointed(std::uint64_t last_seq, double last_utc_
 TEST(StreamTracker, AResumedStreamSkipsTheAnsweredSeqsWithoutCountingThemMissed) {
   StreamTracker tracker("");
   tracker.resume(checkpointed(99));
-  for (std::uint64_t seq = 0; seq <= 99; ++seq) EXPECT_FALSE(tracker.accept("s", seq));
+  for (std::uint64_t seq = 0; seq <= 99; ++seq) EXPECT_FALSE(tracker.accept("s", kEpoch, seq));
   EXPECT_EQ(tracker.already_answered(), 100u);
-  EXPECT_TRUE(tracker.accept("s", 100));
-  EXPECT_TRUE(tracker.accept("s", 101));
+  EXPECT_TRUE(tracker.accept("s", kEpoch, 100));
+  EXPECT_TRUE(tracker.accept("s", kEpoch, 101));
   EXPECT_EQ(tracker.missed(), 2u);     // the checkpointed count, nothing new
   EXPECT_EQ(tracker.received(), 90u);  // 88 before the restart and 2 after
   EXPECT_EQ(tracker.first_seq(), 10u);
@@ -97,36 +100,79 @@ TEST(StreamTracker, AResumedStreamSkipsTheAnsweredSeqsWithoutCountingThemMissed)
   const auto p = tracker.position();
   EXPECT_EQ(p.last_seq, 101u);
   EXPECT_EQ(p.received, 90u);
-  tracker.on_finished("s", 102);
+  tracker.on_finished("s", kEpoch, 102);
   EXPECT_TRUE(tracker.complete());
 }
 
 TEST(StreamTracker, AResumedStreamCountsTheSamplesLostWhileDownAsMissed) {
   StreamTracker tracker("");
   tracker.resume(checkpointed(99));
-  EXPECT_TRUE(tracker.accept("s", 105));
+  EXPECT_TRUE(tracker.accept("s", kEpoch, 105));
   EXPECT_EQ(tracker.missed(), 2u + 5u);
 }
 
 TEST(ResumeDecision, ResumesTheSameStreamAfterOrBeforeTheCheckpointedSeq) {
-  EXPECT_TRUE(decide_resume(checkpointed(99), "s", 100, 1001.0).resume);
-  EXPECT_TRUE(decide_resume(checkpointed(99), "s", 150, 1001.0).resume);  // an outage
-  EXPECT_TRUE(decide_resume(checkpointed(99), "s", 0, 990.0).resume);     // the history
-  EXPECT_TRUE(decide_resume(checkpointed(99), "s", 99, 1000.0).resume);
-  EXPECT_TRUE(decide_resume(checkpointed(99), "s", 5, std::nan("")).resume);
-  EXPECT_TRUE(decide_resume(checkpointed(99, std::nan("")), "s", 5, 2000.0).resume);
+  EXPECT_TRUE(decide_resume(checkpointed(99), "s", kEpoch, 100, 1001.0).resume);
+  EXPECT_TRUE(decide_resume(checkpointed(99), "s", kEpoch, 150, 1001.0).resume);  // an outage
+  EXPECT_TRUE(decide_resume(checkpointed(99), "s", kEpoch, 0, 990.0).resume);     // the history
+  EXPECT_TRUE(decide_resume(checkpointed(99), "s", kEpoch, 99, 1000.0).resume);
+  EXPECT_TRUE(decide_resume(checkpointed(99), "s", kEpoch, 5, std::nan("")).resume);
+  EXPECT_TRUE(decide_resume(checkpointed(99, std::nan("")), "s", kEpoch, 5, 2000.0).resume);
 }
 
 TEST(ResumeDecision, StartsFreshOnAnotherSourceOrANewStream) {
-  const auto other = decide_resume(checkpointed(99), "t", 100, 1001.0);
+  const auto other = decide_resume(checkpointed(99), "t", kEpoch, 100, 1001.0);
   EXPECT_FALSE(other.resume);
   EXPECT_NE(other.reason.find("of source s, the stream is t"), std::string::npos) << other.reason;
-  const auto restarted = decide_resume(checkpointed(99), "s", 0, 1001.0);
+  const auto restarted = decide_resume(checkpointed(99), "s", kEpoch, 0, 1001.0);
   EXPECT_FALSE(restarted.resume);
   EXPECT_NE(restarted.reason.find("restarted"), std::string::npos) << restarted.reason;
-  const auto far = decide_resume(checkpointed(99), "s", 100 + kMaxResumeGap, 1001.0);
+  const auto far = decide_resume(checkpointed(99), "s", kEpoch, 100 + kMaxResumeGap, 1001.0);
   EXPECT_FALSE(far.resume);
   EXPECT_NE(far.reason.find("another stream"), std::string::npos) << far.reason;
+}
+
+TEST(StreamTracker, ANewEpochOfTheSourceIsANewStreamWithItsOwnCountsAndFinish) {
+  StreamTracker tracker("");
+  EXPECT_FALSE(tracker.starts_new_epoch("s", kEpoch));  // the first epoch is no change
+  for (std::uint64_t seq = 0; seq < 3; ++seq) EXPECT_TRUE(tracker.accept("s", kEpoch, seq));
+  tracker.on_finished("s", kEpoch, 3);
+  EXPECT_TRUE(tracker.complete());
+  EXPECT_FALSE(tracker.starts_new_epoch("s", kEpoch));
+  EXPECT_FALSE(tracker.starts_new_epoch("other", kEpoch + 1));  // another source is ignored
+  // The source restarted: seq 0 again, under a new epoch.
+  ASSERT_TRUE(tracker.starts_new_epoch("s", kEpoch + 1));
+  tracker.start_epoch(kEpoch + 1);
+  EXPECT_EQ(tracker.epoch(), kEpoch + 1);
+  EXPECT_EQ(tracker.received(), 0u);
+  EXPECT_FALSE(tracker.complete());  // the old epoch's FINISHED does not finish the new one
+  EXPECT_TRUE(tracker.accept("s", kEpoch + 1, 0));
+  EXPECT_EQ(tracker.missed(), 0u);  // seq 0 is the new stream's first, not a repeat
+  // A late sample of the ended epoch is not fed to the new stream's filters.
+  EXPECT_FALSE(tracker.starts_new_epoch("s", kEpoch));
+  EXPECT_FALSE(tracker.accept("s", kEpoch, 3));
+  EXPECT_EQ(tracker.ignored(), 1u);
+  EXPECT_TRUE(tracker.accept("s", kEpoch + 1, 1));
+  tracker.on_finished("s", kEpoch + 1, 2);
+  EXPECT_TRUE(tracker.complete());
+  EXPECT_EQ(tracker.position().epoch, kEpoch + 1);
+}
+
+TEST(ResumeDecision, StartsFreshOnAnotherEpochOfTheSameSource) {
+  // Same source, a seq just after the checkpoint: without the epoch this would resume.
+  EXPECT_TRUE(decide_resume(checkpointed(99), "s", kEpoch, 100, 1001.0).resume);
+  const auto restarted = decide_resume(checkpointed(99), "s", kEpoch + 1, 100, 1001.0);
+  EXPECT_FALSE(restarted.resume);
+  EXPECT_NE(restarted.reason.find("epoch"), std::string::npos) << restarted.reason;
+  EXPECT_NE(restarted.reason.find("restarted"), std::string::npos) << restarted.reason;
+}
+
+TEST(StreamTracker, AResumeContinuesTheCheckpointedEpoch) {
+  StreamTracker tracker("");
+  tracker.resume(checkpointed(99));
+  EXPECT_EQ(tracker.epoch(), kEpoch);
+  EXPECT_FALSE(tracker.starts_new_epoch("s", kEpoch));
+  EXPECT_TRUE(tracker.starts_new_epoch("s", kEpoch + 7));
 }
 
 }  // namespace

@@ -21,8 +21,8 @@ using namespace std::chrono_literals;
 // More than the samples writer history (8192): the writer must wait for acknowledgements.
 constexpr std::uint64_t kBurst = 20000;
 
-msg::ContactSampleV2_ sample(std::uint64_t seq) {
-  msg::ContactSampleV2_ s;
+ContactSampleMsg sample(std::uint64_t seq) {
+  ContactSampleMsg s;
   s.source_id("test");
   s.seq(seq);
   s.stamp_s(seq / 512.0);
@@ -38,8 +38,8 @@ class TypedPubSub : public ::testing::Test {
 TEST_F(TypedPubSub, PollingReaderGetsEveryReliableSampleInOrder) {
   Participant pub_side(ParticipantOptions{test::domains::kTypedPubSub, kParticipantProfile, "pub"});
   Participant sub_side(ParticipantOptions{test::domains::kTypedPubSub, kParticipantProfile, "sub"});
-  TypedWriter<msg::ContactSampleV2_> writer(pub_side, kSamplesWriterProfile);
-  TypedReader<msg::ContactSampleV2_> reader(sub_side, kSamplesReaderProfile);
+  TypedWriter<ContactSampleMsg> writer(pub_side, kSamplesWriterProfile);
+  TypedReader<ContactSampleMsg> reader(sub_side, kSamplesReaderProfile);
   ASSERT_TRUE(writer.wait_for_readers(1, 5s));
   ASSERT_TRUE(reader.wait_for_writers(1, 5s));
 
@@ -50,7 +50,7 @@ TEST_F(TypedPubSub, PollingReaderGetsEveryReliableSampleInOrder) {
     const auto deadline = std::chrono::steady_clock::now() + 20s;
     while (received.size() < kBurst && std::chrono::steady_clock::now() < deadline) {
       waiter.wait(100ms);
-      reader.take([&](const msg::ContactSampleV2_& s, const fdds::SampleInfo&) {
+      reader.take([&](const ContactSampleMsg& s, const fdds::SampleInfo&) {
         received.push_back(s.seq());
       });
     }
@@ -67,19 +67,19 @@ TEST_F(TypedPubSub, PollingReaderGetsEveryReliableSampleInOrder) {
 TEST_F(TypedPubSub, ListenerReaderAndLateTransientLocalReader) {
   Participant pub_side(ParticipantOptions{test::domains::kListenerReader});
   Participant sub_side(ParticipantOptions{test::domains::kListenerReader});
-  TypedWriter<msg::Estimate_> writer(pub_side, kEstimatesWriterProfile);
+  TypedWriter<EstimateMsg> writer(pub_side, kEstimatesWriterProfile);
 
   std::mutex mutex;
   std::vector<std::uint64_t> live;
-  TypedReader<msg::Estimate_> listener(sub_side, kEstimatesReaderProfile,
-                                       [&](const msg::Estimate_& e, const fdds::SampleInfo&) {
+  TypedReader<EstimateMsg> listener(sub_side, kEstimatesReaderProfile,
+                                       [&](const EstimateMsg& e, const fdds::SampleInfo&) {
                                          std::lock_guard<std::mutex> lock(mutex);
                                          live.push_back(e.seq());
                                        });
   ASSERT_TRUE(writer.wait_for_readers(1, 5s));
   constexpr std::uint64_t kCount = 3000;
   for (std::uint64_t seq = 0; seq < kCount; ++seq) {
-    msg::Estimate_ e;
+    EstimateMsg e;
     e.estimator_id("ukf-1");
     e.seq(seq);
     ASSERT_TRUE(writer.write(e));
@@ -87,12 +87,12 @@ TEST_F(TypedPubSub, ListenerReaderAndLateTransientLocalReader) {
   EXPECT_TRUE(writer.wait_for_acknowledgments(10s));
 
   // TRANSIENT_LOCAL: a reader created after the fact still receives the history.
-  TypedReader<msg::Estimate_> late(sub_side, kEstimatesReaderProfile);
+  TypedReader<EstimateMsg> late(sub_side, kEstimatesReaderProfile);
   std::vector<std::uint64_t> history;
   const auto deadline = std::chrono::steady_clock::now() + 10s;
   while (history.size() < kCount && std::chrono::steady_clock::now() < deadline) {
     late.take(
-        [&](const msg::Estimate_& e, const fdds::SampleInfo&) { history.push_back(e.seq()); });
+        [&](const EstimateMsg& e, const fdds::SampleInfo&) { history.push_back(e.seq()); });
     std::this_thread::sleep_for(10ms);
   }
   ASSERT_EQ(history.size(), kCount);
@@ -104,7 +104,7 @@ TEST_F(TypedPubSub, ListenerReaderAndLateTransientLocalReader) {
 
 TEST_F(TypedPubSub, WaitForReadersTimesOutWithoutReaders) {
   Participant participant(ParticipantOptions{test::domains::kNoReaders});
-  TypedWriter<msg::SourceStatusV2_> writer(participant, kSourceStatusWriterProfile);
+  TypedWriter<SourceStatusMsg> writer(participant, kSourceStatusWriterProfile);
   const auto started = std::chrono::steady_clock::now();
   EXPECT_FALSE(writer.wait_for_readers(1, 200ms));
   EXPECT_GE(std::chrono::steady_clock::now() - started, 200ms);

@@ -25,18 +25,18 @@ TEST(WireNames, TopicNamesFollowTheRos2Convention) {
 }
 
 TEST(WireNames, GeneratedTypesRegisterRos2TypeNames) {
-  EXPECT_EQ(registered_type_name<msg::ContactSampleV2_>(), "grindid::msg::dds_::ContactSampleV2_");
-  EXPECT_EQ(registered_type_name<msg::Estimate_>(), "grindid::msg::dds_::Estimate_");
-  EXPECT_EQ(registered_type_name<msg::EstimatorStatusV2_>(),
-            "grindid::msg::dds_::EstimatorStatusV2_");
-  EXPECT_EQ(registered_type_name<msg::SourceStatusV2_>(), "grindid::msg::dds_::SourceStatusV2_");
-  EXPECT_EQ(registered_type_name<msg::SimTruth_>(), "grindid::msg::dds_::SimTruth_");
+  EXPECT_EQ(registered_type_name<ContactSampleMsg>(), "grindid::msg::dds_::ContactSampleV3_");
+  EXPECT_EQ(registered_type_name<EstimateMsg>(), "grindid::msg::dds_::EstimateV2_");
+  EXPECT_EQ(registered_type_name<EstimatorStatusMsg>(),
+            "grindid::msg::dds_::EstimatorStatusV3_");
+  EXPECT_EQ(registered_type_name<SourceStatusMsg>(), "grindid::msg::dds_::SourceStatusV3_");
+  EXPECT_EQ(registered_type_name<SimTruthMsg>(), "grindid::msg::dds_::SimTruthV2_");
 }
 
 TEST(WireNames, KeylessTypes) {
   // No @key: one instance per topic, so KEEP_ALL limits apply to the whole stream.
-  EXPECT_FALSE(MessageTraits<msg::ContactSampleV2_>::PubSubType().m_isGetKeyDefined);
-  EXPECT_FALSE(MessageTraits<msg::Estimate_>::PubSubType().m_isGetKeyDefined);
+  EXPECT_FALSE(MessageTraits<ContactSampleMsg>::PubSubType().m_isGetKeyDefined);
+  EXPECT_FALSE(MessageTraits<EstimateMsg>::PubSubType().m_isGetKeyDefined);
 }
 
 TEST(WireNames, ParticipantTopicsCarryTheirTypes) {
@@ -46,18 +46,18 @@ TEST(WireNames, ParticipantTopicsCarryTheirTypes) {
     EXPECT_EQ(topic->get_name(), name);
     EXPECT_EQ(topic->get_type_name(), type);
   };
-  check(participant.topic<msg::ContactSampleV2_>(), "rt/grindid/contact_samples",
-        "grindid::msg::dds_::ContactSampleV2_");
-  check(participant.topic<msg::Estimate_>(), "rt/grindid/estimates",
-        "grindid::msg::dds_::Estimate_");
-  check(participant.topic<msg::EstimatorStatusV2_>(), "rt/grindid/estimator_status",
-        "grindid::msg::dds_::EstimatorStatusV2_");
-  check(participant.topic<msg::SourceStatusV2_>(), "rt/grindid/source_status",
-        "grindid::msg::dds_::SourceStatusV2_");
-  check(participant.topic<msg::SimTruth_>(), "rt/grindid/sim_truth",
-        "grindid::msg::dds_::SimTruth_");
+  check(participant.topic<ContactSampleMsg>(), "rt/grindid/contact_samples",
+        "grindid::msg::dds_::ContactSampleV3_");
+  check(participant.topic<EstimateMsg>(), "rt/grindid/estimates",
+        "grindid::msg::dds_::EstimateV2_");
+  check(participant.topic<EstimatorStatusMsg>(), "rt/grindid/estimator_status",
+        "grindid::msg::dds_::EstimatorStatusV3_");
+  check(participant.topic<SourceStatusMsg>(), "rt/grindid/source_status",
+        "grindid::msg::dds_::SourceStatusV3_");
+  check(participant.topic<SimTruthMsg>(), "rt/grindid/sim_truth",
+        "grindid::msg::dds_::SimTruthV2_");
   // Asking again returns the same topic instead of failing on a duplicate.
-  EXPECT_EQ(participant.topic<msg::Estimate_>(), participant.topic<msg::Estimate_>());
+  EXPECT_EQ(participant.topic<EstimateMsg>(), participant.topic<EstimateMsg>());
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "grindid.h"
 
@@ -41,7 +42,13 @@ int main(int argc, char** argv) {
     return 2;
   }
   const dds_domainid_t domain = (dds_domainid_t)atoi(argv[1]);
-  char* source_id = argv[2];
+  const char* source_id = argv[2];
+  if (strlen(source_id) > 64) {
+    fprintf(stderr, "SOURCE_ID is longer than the IDL's 64 characters\n");
+    return 2;
+  }
+  /* A new stream epoch per start, as grindid's live sources choose it: UTC microseconds. */
+  const unsigned long long epoch = (unsigned long long)(dds_time() / 1000);
   const long count = atol(argv[3]);
   const int wait_readers = atoi(argv[4]);
   const dds_time_t deadline = dds_time() + DDS_SECS(atoi(argv[5]));
@@ -51,10 +58,10 @@ int main(int argc, char** argv) {
     fprintf(stderr, "dds_create_participant: %s\n", dds_strretcode(-participant));
     return 1;
   }
-  const dds_entity_t samples = make_writer(participant, &grindid_msg_dds__ContactSampleV2__desc,
+  const dds_entity_t samples = make_writer(participant, &grindid_msg_dds__ContactSampleV3__desc,
                                            "rt/grindid/contact_samples", 1);
   const dds_entity_t status =
-      make_writer(participant, &grindid_msg_dds__SourceStatusV2__desc, "rt/grindid/source_status", 1);
+      make_writer(participant, &grindid_msg_dds__SourceStatusV3__desc, "rt/grindid/source_status", 1);
 
   dds_publication_matched_status_t matched = {0};
   while (dds_time() < deadline) {
@@ -75,8 +82,9 @@ int main(int argc, char** argv) {
     const double w = 2.0 * M_PI * 40.0;
     const double x = 1.0e-3 + 2.0e-4 * sin(w * t);
     const double v = 2.0e-4 * w * cos(w * t);
-    grindid_msg_dds__ContactSampleV2_ s = {0};
-    s.source_id = source_id;
+    grindid_msg_dds__ContactSampleV3_ s = {0};
+    snprintf(s.source_id, sizeof s.source_id, "%s", source_id);
+    s.epoch = epoch;
     s.seq = (unsigned long long)i;
     s.stamp_s = t;
     s.penetration_m = x;
@@ -86,9 +94,10 @@ int main(int argc, char** argv) {
     s.in_contact = true;
     if (dds_write(samples, &s) < 0) ++failures;
   }
-  grindid_msg_dds__SourceStatusV2_ st = {0};
-  st.source_id = source_id;
-  st.source_kind = "cyclone";
+  grindid_msg_dds__SourceStatusV3_ st = {0};
+  snprintf(st.source_id, sizeof st.source_id, "%s", source_id);
+  snprintf(st.source_kind, sizeof st.source_kind, "%s", "cyclone");
+  st.epoch = epoch;
   st.state = grindid_msg_dds__SOURCE_FINISHED;
   st.samples_published = (unsigned long long)count;
   st.rate_hz = rate_hz;

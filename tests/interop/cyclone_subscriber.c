@@ -47,11 +47,11 @@ int main(int argc, char** argv) {
     return 1;
   }
   const dds_entity_t samples_reader = make_reader(
-      participant, &grindid_msg_dds__ContactSampleV2__desc, "rt/grindid/contact_samples", 0);
+      participant, &grindid_msg_dds__ContactSampleV3__desc, "rt/grindid/contact_samples", 0);
   const dds_entity_t status_reader =
-      make_reader(participant, &grindid_msg_dds__SourceStatusV2__desc, "rt/grindid/source_status", 1);
+      make_reader(participant, &grindid_msg_dds__SourceStatusV3__desc, "rt/grindid/source_status", 1);
   printf("cyclone subscriber ready on domain %d, type %s\n", (int)domain,
-         grindid_msg_dds__ContactSampleV2__desc.m_typename);
+         grindid_msg_dds__ContactSampleV3__desc.m_typename);
   fflush(stdout);
 
   void* buffers[MAX_BATCH] = {NULL};
@@ -68,7 +68,7 @@ int main(int argc, char** argv) {
     }
     for (dds_return_t i = 0; i < n; ++i) {
       if (!infos[i].valid_data) continue;
-      const grindid_msg_dds__ContactSampleV2_* s = buffers[i];
+      const grindid_msg_dds__ContactSampleV3_* s = buffers[i];
       if (s->seq != received) in_order = 0;
       if (received == 0) snprintf(source_id, sizeof source_id, "%s", s->source_id);
       ++received;
@@ -79,7 +79,7 @@ int main(int argc, char** argv) {
     n = dds_take(status_reader, buffers, infos, MAX_BATCH, MAX_BATCH);
     for (dds_return_t i = 0; i < n; ++i) {
       if (!infos[i].valid_data) continue;
-      const grindid_msg_dds__SourceStatusV2_* s = buffers[i];
+      const grindid_msg_dds__SourceStatusV3_* s = buffers[i];
       if (s->state == grindid_msg_dds__SOURCE_FINISHED) {
         total = (long long)s->samples_published;
         printf("FINISHED from '%s' (%s): %llu samples\n", s->source_id, s->source_kind,

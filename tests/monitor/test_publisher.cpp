@@ -1,5 +1,5 @@
 // A small stand-in for running estimators and a source, for the grindid-monitor tests: publishes
-// Estimate_ and EstimatorStatusV2_ for a few estimators and SourceStatusV2_ for one source. One
+// EstimateV2_ and EstimatorStatusV3_ for a few estimators and SourceStatusV3_ for one source. One
 // estimator can be made to leave the domain shortly after a reader has seen it.
 #include <CLI/CLI.hpp>
 #include <chrono>
@@ -23,13 +23,13 @@ using Clock = std::chrono::steady_clock;
 struct FakeEstimator {
   std::string id;
   std::string algorithm;
-  std::unique_ptr<gd::TypedWriter<gd::msg::Estimate_>> estimates;
-  std::unique_ptr<gd::TypedWriter<gd::msg::EstimatorStatusV2_>> status;
+  std::unique_ptr<gd::TypedWriter<gd::EstimateMsg>> estimates;
+  std::unique_ptr<gd::TypedWriter<gd::EstimatorStatusMsg>> status;
   std::uint64_t published = 0;
 };
 
 void publish_estimate(FakeEstimator& e, const std::string& source, std::uint64_t seq) {
-  gd::msg::Estimate_ m;
+  gd::EstimateMsg m;
   m.estimator_id(e.id);
   m.algorithm(e.algorithm);
   m.source_id(source);
@@ -46,7 +46,7 @@ void publish_estimate(FakeEstimator& e, const std::string& source, std::uint64_t
 }
 
 void publish_status(FakeEstimator& e) {
-  gd::msg::EstimatorStatusV2_ m;
+  gd::EstimatorStatusMsg m;
   m.estimator_id(e.id);
   m.algorithm(e.algorithm);
   m.updates(e.published);
@@ -88,9 +88,9 @@ int main(int argc, char** argv) {
       const auto colon = spec.find(':');
       e.id = spec.substr(0, colon);
       e.algorithm = colon == std::string::npos ? "ukf" : spec.substr(colon + 1);
-      e.estimates = std::make_unique<gd::TypedWriter<gd::msg::Estimate_>>(
+      e.estimates = std::make_unique<gd::TypedWriter<gd::EstimateMsg>>(
           participant, gd::kEstimatesWriterProfile);
-      e.status = std::make_unique<gd::TypedWriter<gd::msg::EstimatorStatusV2_>>(
+      e.status = std::make_unique<gd::TypedWriter<gd::EstimatorStatusMsg>>(
           participant, gd::kEstimatorStatusWriterProfile);
       return e;
     };
@@ -98,7 +98,7 @@ int main(int argc, char** argv) {
     for (const auto& spec : ids) estimators.push_back(make(spec));
     std::optional<FakeEstimator> leaver;
     if (!vanishing.empty()) leaver = make(vanishing);
-    gd::TypedWriter<gd::msg::SourceStatusV2_> source(participant, gd::kSourceStatusWriterProfile);
+    gd::TypedWriter<gd::SourceStatusMsg> source(participant, gd::kSourceStatusWriterProfile);
 
     const auto start = Clock::now();
     std::optional<Clock::time_point> leaver_seen;
@@ -120,7 +120,7 @@ int main(int argc, char** argv) {
       if (seq % static_cast<std::uint64_t>(rate_hz / 5.0 + 1) == 0) {
         for (auto& e : estimators) publish_status(e);
         if (leaver && leaver->status) publish_status(*leaver);
-        gd::msg::SourceStatusV2_ s;
+        gd::SourceStatusMsg s;
         s.source_id("sim-t");
         s.source_kind("sim");
         s.state(gd::msg::SOURCE_RUNNING);

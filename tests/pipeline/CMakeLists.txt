@@ -13,6 +13,9 @@
 #   188 ADamagedCheckpointIsReportedAndTheEstimatorStartsFresh
 # Range reserved for these tests: 60-79, and (outside it)
 #   218 SigkillToTheAcquisitionIsNoticedRecordedAndEndsTheEstimator
+#   190 ALiveSourceRestartedUnderItsIdIsASecondStreamAndIsAnsweredAfresh
+#   191 TheSameRecordingReplayedTwiceIsStoredOnce
+#   192 StartupFailure.IdsLongerThanTheWireCarriesAreRefusedNamingTheirKey
 set(_pipeline_executables grindid-logger grindid-launch grindid-summary grindid-acquisition
   grindid-estimator grindid-offline)
 grindid_require_targets(tests/pipeline ${_pipeline_executables} grindid_blackbox)
@@ -25,7 +28,8 @@ add_executable(grindid_pipeline_tests
   source_loss_test.cpp
   launch_test.cpp
   estimator_restart_test.cpp
-  startup_failure_test.cpp)
+  startup_failure_test.cpp
+  stream_epoch_test.cpp)
 # The fixture (PipelineTest, Process, db_checks) is tests/blackbox's grindid_blackbox.
 target_link_libraries(grindid_pipeline_tests PRIVATE grindid_blackbox grindid_checkpoint grindid_process grindid_store
   grindid_config grindid_sim grindid_io grindid_estimation GTest::gtest_main)

@@ -159,7 +159,7 @@ TEST_F(EstimatorRestartTest, ADamagedCheckpointIsReportedAndTheEstimatorStartsFr
   const std::string folder = scratch("checkpoints");
   const std::string checkpoint = folder + "/ukf.checkpoint";
   std::filesystem::create_directories(folder);
-  std::ofstream(checkpoint) << "grindid-estimator-checkpoint 1\nestimator_id ukf\nsource_id si";
+  std::ofstream(checkpoint) << "grindid-estimator-checkpoint 2\nestimator_id ukf\nsource_id si";
   auto& logger = start_logger(kDomain, db_path);
   auto& ukf = start_estimator(kDomain, "estimator_ukf.yaml");
   auto& acquisition = start_sim(kDomain, 2);
@@ -183,6 +183,7 @@ TEST_F(EstimatorRestartTest, ADamagedCheckpointIsReportedAndTheEstimatorStartsFr
   const auto rewritten = checkpoint::read_checkpoint_file(checkpoint);
   ASSERT_TRUE(rewritten.has_value());
   EXPECT_EQ(rewritten->stream.source_id, "sim-7");
+  EXPECT_NE(rewritten->stream.epoch, 0u);  // the simulation's epoch
   EXPECT_EQ(rewritten->stream.last_seq, short_sim_samples() - 1);
   EXPECT_EQ(rewritten->stream.received, short_sim_samples());
 }

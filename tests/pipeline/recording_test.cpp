@@ -70,11 +70,13 @@ TEST_F(PipelineTest, AStreamRecordedTwiceIsStoredOnceAndTheDuplicatesCounted) {
   }
   logger.send(SIGTERM);
   ASSERT_EQ(logger.wait_or_kill(30s), 0);
-  EXPECT_NE(logger.log().find("duplicate ignored in samples: source_id=sim-7 seq=0"),
+  // The simulation's epoch comes from its config and seed: the same run is the same stream.
+  EXPECT_NE(logger.log().find("duplicate ignored in samples: source_id=sim-7 epoch="),
             std::string::npos);
 
   store::Database db(db_path, store::Database::Mode::kReadOnly);
   EXPECT_EQ(store::count_samples(db), static_cast<std::int64_t>(expected));
+  EXPECT_EQ(store::list_streams(db).size(), 1u);
   const auto truth_rows = static_cast<std::int64_t>(store::read_truth(db).size());
   const auto runs = store::list_runs(db);
   ASSERT_EQ(runs.size(), 1u);

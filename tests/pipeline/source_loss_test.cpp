@@ -70,7 +70,7 @@ TEST_F(PipelineTest, SigkillToTheAcquisitionIsNoticedRecordedAndEndsTheEstimator
 
   store::Database db(db_path, store::Database::Mode::kReadOnly);
   const auto history =
-      store::read_source_status(db, store::RowFilter{std::nullopt, std::string("sim-7"), {}});
+      store::read_source_status(db, store::RowFilter{std::nullopt, std::string("sim-7"), {}, {}});
   std::vector<std::string> states;
   for (const auto& row : history) states.push_back(row.state + "/" + row.origin);
   EXPECT_EQ(states,

@@ -48,6 +48,30 @@ TEST_F(StartupFailure, LaunchNamesFileLineAndKeyOfABadLaunchFile) {
       << processes_.back()->log();
 }
 
+TEST_F(StartupFailure, IdsLongerThanTheWireCarriesAreRefusedNamingTheirKey) {
+  const std::string long_id(65, 'x');
+  auto& acquisition =
+      start("acquisition", "grindid-acquisition", {"--source", "sim", "--source-id", long_id}, 192);
+  EXPECT_EQ(acquisition.wait_or_kill(30s), 1);
+  EXPECT_NE(acquisition.log().find("service.source_id / --source-id: '" + long_id +
+                                   "' is 65 characters, longer than the 64"),
+            std::string::npos)
+      << acquisition.log();
+  auto& estimator = start("estimator", "grindid-estimator", {"--id", long_id}, 192);
+  EXPECT_EQ(estimator.wait_or_kill(30s), 1);
+  EXPECT_NE(estimator.log().find("estimator.id / --id: '" + long_id + "' is 65 characters"),
+            std::string::npos)
+      << estimator.log();
+  // 64 is the bound, not an error: the id fits the wire exactly.
+  auto& fits = start("acquisition-64", "grindid-acquisition",
+                     {"--source", "sim", "--source-id", std::string(64, 'y'), "--wait-readers", "1",
+                      "--wait-timeout", "0.2"},
+                     192);
+  EXPECT_NE(fits.wait_or_kill(30s), 0);  // nobody reads on the domain: the wait times out
+  EXPECT_EQ(fits.log().find("characters, longer than"), std::string::npos) << fits.log();
+  EXPECT_NE(fits.log().find("sample reader(s) matched within"), std::string::npos) << fits.log();
+}
+
 TEST_F(StartupFailure, SummaryFailsOnAMissingDatabase) {
   EXPECT_EQ(run_to_end("summary", "grindid-summary", {"--db", scratch("missing.db")}, 30s), 1);
   EXPECT_NE(processes_.back()->log().find("missing.db"), std::string::npos);

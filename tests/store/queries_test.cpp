@@ -52,9 +52,9 @@ TEST_F(Queries, CountsSamplesAndContact) {
   Database db(temp_.path(), Database::Mode::kReadOnly);
   EXPECT_EQ(count_samples(db), 20);
   EXPECT_EQ(count_in_contact_samples(db), 15);
-  EXPECT_EQ(count_in_contact_samples(db, RowFilter{run_, "sim-1", {}}), 15);
-  EXPECT_EQ(count_in_contact_samples(db, RowFilter{run_ + 1, {}, {}}), 0);
-  EXPECT_EQ(count_samples(db, RowFilter{{}, "other", {}}), 0);
+  EXPECT_EQ(count_in_contact_samples(db, RowFilter{run_, "sim-1", {}, {}}), 15);
+  EXPECT_EQ(count_in_contact_samples(db, RowFilter{run_ + 1, {}, {}, {}}), 0);
+  EXPECT_EQ(count_samples(db, RowFilter{{}, "other", {}, {}}), 0);
   EXPECT_EQ(list_sources(db), std::vector<std::string>{"sim-1"});
 }
 
@@ -67,12 +67,12 @@ TEST_F(Queries, ListsEstimators) {
   EXPECT_EQ(estimators[1].estimator_id, "ukf-1");
   EXPECT_EQ(estimators[1].algorithm, "ukf");
   EXPECT_EQ(estimators[1].estimates, 21);
-  EXPECT_EQ(count_estimates(db, RowFilter{{}, {}, "rls-1"}), 10);
+  EXPECT_EQ(count_estimates(db, RowFilter{{}, {}, "rls-1", {}}), 10);
 }
 
 TEST_F(Queries, ReadsEstimatesInOrderAndFiltered) {
   Database db(temp_.path(), Database::Mode::kReadOnly);
-  const auto rls = read_estimates(db, RowFilter{{}, {}, "rls-1"});
+  const auto rls = read_estimates(db, RowFilter{{}, {}, "rls-1", {}});
   ASSERT_EQ(rls.size(), 10u);
   for (std::size_t i = 0; i < rls.size(); ++i) EXPECT_EQ(rls[i].seq, 2 * i);
   EXPECT_EQ(read_estimates(db).size(), 31u);

@@ -108,7 +108,7 @@ TEST(RecordWriter, IgnoresAndCountsDuplicates) {
   EXPECT_EQ(writer.counters().duplicates(), 3u);
   ASSERT_EQ(reported.size(), 3u);
   EXPECT_EQ(reported[0].table, "samples");
-  EXPECT_EQ(reported[0].key, "source_id=sim-1 seq=3");
+  EXPECT_EQ(reported[0].key, "source_id=sim-1 epoch=0 seq=3");
   EXPECT_EQ(reported[1].table, "estimates");
   EXPECT_EQ(reported[2].table, "truth");
   EXPECT_EQ(reported[2].total, 3u);
@@ -209,7 +209,7 @@ TEST(RecordWriter, StoresTheSourceStatusHistoryAndTellsATruncatedStream) {
     EXPECT_EQ(writer.counters().source_status_stored, 7u);
   }
   Database db(temp.path(), Database::Mode::kReadOnly);
-  const auto rows = read_source_status(db, RowFilter{std::nullopt, std::string("cut"), {}});
+  const auto rows = read_source_status(db, RowFilter{std::nullopt, std::string("cut"), {}, {}});
   ASSERT_EQ(rows.size(), 3u);
   EXPECT_EQ(rows[0].state, "running");
   EXPECT_EQ(rows[0].origin, "status");
@@ -326,8 +326,8 @@ TEST(RecordWriter, ReopeningAnExistingDatabaseAddsARun) {
   EXPECT_TRUE(runs[0].ended_utc);  // the destructor closed the first run
   EXPECT_EQ(runs[0].samples_stored, 5);
   EXPECT_EQ(runs[1].samples_stored, 3);
-  EXPECT_EQ(count_samples(db, RowFilter{first_run, {}, {}}), 5);
-  EXPECT_EQ(count_samples(db, RowFilter{writer.run_id(), {}, {}}), 3);
+  EXPECT_EQ(count_samples(db, RowFilter{first_run, {}, {}, {}}), 5);
+  EXPECT_EQ(count_samples(db, RowFilter{writer.run_id(), {}, {}, {}}), 3);
 }
 
 TEST(RecordWriter, CommitsWhenABatchIsFull) {

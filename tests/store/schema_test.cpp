@@ -37,16 +37,16 @@ TEST(Schema, CreatesTheContractTablesAndColumns) {
   Database db(temp.path(), Database::Mode::kReadWriteCreate);
   create_schema(db);
   EXPECT_EQ(columns_of(db, "samples"),
-            (std::vector<std::string>{"run_id", "source_id", "seq", "stamp_s", "penetration_m",
-                                      "velocity_mps", "force_n", "power_setpoint_w", "in_contact",
-                                      "utc_s"}));
+            (std::vector<std::string>{"run_id", "source_id", "epoch", "seq", "stamp_s",
+                                      "penetration_m", "velocity_mps", "force_n",
+                                      "power_setpoint_w", "in_contact", "utc_s"}));
   EXPECT_EQ(columns_of(db, "truth"),
-            (std::vector<std::string>{"run_id", "source_id", "seq_begin", "stamp_s",
+            (std::vector<std::string>{"run_id", "source_id", "epoch", "seq_begin", "stamp_s",
                                       "power_setpoint_w", "stiffness", "damping", "exponent"}));
   for (const auto& [table, expected] : schema_columns()) {
     EXPECT_EQ(columns_of(db, table), expected) << table;
   }
-  EXPECT_EQ(columns_of(db, "estimates").size(), 17u);
+  EXPECT_EQ(columns_of(db, "estimates").size(), 18u);
   EXPECT_EQ(columns_of(db, "status").size(), 12u);
   EXPECT_EQ(columns_of(db, "runs").size(), 10u);
 }
@@ -55,10 +55,10 @@ TEST(Schema, HasTheContractUniqueKeys) {
   testing::TempDb temp;
   Database db(temp.path(), Database::Mode::kReadWriteCreate);
   create_schema(db);
-  EXPECT_EQ(unique_keys_of(db, "samples"), std::vector<std::string>{"source_id,seq"});
+  EXPECT_EQ(unique_keys_of(db, "samples"), std::vector<std::string>{"source_id,epoch,seq"});
   EXPECT_EQ(unique_keys_of(db, "estimates"),
-            std::vector<std::string>{"estimator_id,source_id,seq"});
-  EXPECT_EQ(unique_keys_of(db, "truth"), std::vector<std::string>{"source_id,seq_begin"});
+            std::vector<std::string>{"estimator_id,source_id,epoch,seq"});
+  EXPECT_EQ(unique_keys_of(db, "truth"), std::vector<std::string>{"source_id,epoch,seq_begin"});
   EXPECT_TRUE(unique_keys_of(db, "status").empty());
 }
 
@@ -162,7 +162,83 @@ TEST(Schema, ADatabaseWithoutSourceStatusGetsTheTableAndReadsAsEmptyBefore) {
   }
   Database db(temp.path(), Database::Mode::kReadWriteCreate);
   create_schema(db);
-  EXPECT_EQ(columns_of(db, "source_status").size(), 8u);
+  EXPECT_EQ(columns_of(db, "source_status").size(), 10u);
+}
+
+// The tables as grindid wrote them before stream epochs existed (UNIQUE without the epoch).
+void create_tables_before_epochs(Database& db) {
+  db.exec(
+      "CREATE TABLE samples(run_id INTEGER NOT NULL, source_id TEXT NOT NULL, seq INTEGER NOT "
+      "NULL, stamp_s REAL, penetration_m REAL, velocity_mps REAL, force_n REAL, "
+      "power_setpoint_w REAL, in_contact INTEGER, utc_s REAL, UNIQUE(source_id, seq));"
+      "CREATE TABLE estimates(run_id INTEGER NOT NULL, estimator_id TEXT NOT NULL, algorithm "
+      "TEXT, source_id TEXT NOT NULL, seq INTEGER NOT NULL, stamp_s REAL, stiffness REAL, "
+      "damping REAL, exponent REAL, stiffness_sd REAL, damping_sd REAL, exponent_sd REAL, "
+      "predicted_force_n REAL, innovation_n REAL, nis REAL, flags INTEGER, update_ns INTEGER, "
+      "UNIQUE(estimator_id, source_id, seq));"
+      "CREATE TABLE truth(run_id INTEGER NOT NULL, source_id TEXT NOT NULL, seq_begin INTEGER "
+      "NOT NULL, stamp_s REAL, power_setpoint_w REAL, stiffness REAL, damping REAL, exponent "
+      "REAL, UNIQUE(source_id, seq_begin));"
+      "CREATE TABLE source_status(run_id INTEGER NOT NULL, received_utc TEXT, source_id TEXT "
+      "NOT NULL, source_kind TEXT, state TEXT NOT NULL, origin TEXT NOT NULL, samples_published "
+      "INTEGER, quiet_s REAL);");
+  db.exec(
+      "INSERT INTO samples(run_id, source_id, seq, force_n) VALUES(1, 'sim-7', 0, 1.5), "
+      "(1, 'sim-7', 1, 2.5);"
+      "INSERT INTO estimates(run_id, estimator_id, algorithm, source_id, seq, stiffness) "
+      "VALUES(1, 'ukf', 'ukf', 'sim-7', 1, 16400.0);"
+      "INSERT INTO truth(run_id, source_id, seq_begin, stiffness) VALUES(1, 'sim-7', 0, 1.6e4);"
+      "INSERT INTO source_status(run_id, source_id, state, origin, samples_published) "
+      "VALUES(1, 'sim-7', 'finished', 'status', 2);");
+}
+
+TEST(Schema, TablesWrittenBeforeEpochsAreRebuiltWithEpochZeroAndTheEpochInTheirKeys) {
+  testing::TempDb temp;
+  {
+    Database db(temp.path(), Database::Mode::kReadWriteCreate);
+    create_tables_before_epochs(db);
+    // A reader that does not migrate sees every old stream as epoch 0.
+    const auto samples = read_samples(db);
+    ASSERT_EQ(samples.size(), 2u);
+    EXPECT_EQ(samples[1].epoch, 0u);
+    EXPECT_EQ(read_estimate_series(db, "ukf", "sim-7").at(0).has_sample, true);
+  }
+  Database db(temp.path(), Database::Mode::kReadWriteCreate);
+  create_schema(db);
+  for (const auto& [table, expected] : schema_columns()) {
+    EXPECT_EQ(columns_of(db, table), expected) << table;
+  }
+  EXPECT_EQ(unique_keys_of(db, "samples"), std::vector<std::string>{"source_id,epoch,seq"});
+  EXPECT_EQ(unique_keys_of(db, "estimates"),
+            std::vector<std::string>{"estimator_id,source_id,epoch,seq"});
+  EXPECT_EQ(unique_keys_of(db, "truth"), std::vector<std::string>{"source_id,epoch,seq_begin"});
+  // The old rows are kept, value for value, as epoch 0.
+  const auto samples = read_samples(db);
+  ASSERT_EQ(samples.size(), 2u);
+  EXPECT_EQ(samples[0].source_id, "sim-7");
+  EXPECT_EQ(samples[0].epoch, 0u);
+  EXPECT_EQ(samples[1].seq, 1u);
+  EXPECT_EQ(samples[1].force_n, 2.5);
+  const auto series = read_estimate_series(db, "ukf", "sim-7");
+  ASSERT_EQ(series.size(), 1u);
+  EXPECT_TRUE(series[0].has_sample);
+  EXPECT_EQ(series[0].estimate.stiffness, 16400.0);
+  ASSERT_EQ(read_truth(db).size(), 1u);
+  const auto status = read_source_status(db);
+  ASSERT_EQ(status.size(), 1u);
+  EXPECT_EQ(status[0].epoch, 0u);
+  EXPECT_EQ(status[0].samples_published, 2u);
+  EXPECT_FALSE(status[0].queue_overflows.has_value());
+  EXPECT_FALSE(table_has_column(db, "samples_before_epochs", "seq"));  // the old table is gone
+  // The same source's next start (seq again from 0) is now a second stream, not a duplicate.
+  db.exec("INSERT INTO samples(run_id, source_id, epoch, seq) VALUES(2, 'sim-7', 42, 0)");
+  EXPECT_EQ(count_samples(db), 3);
+  EXPECT_THROW(
+      db.exec("INSERT INTO samples(run_id, source_id, epoch, seq) VALUES(2, 'sim-7', 42, 0)"),
+      StoreError);
+  // Opening it again changes nothing.
+  create_schema(db);
+  EXPECT_EQ(count_samples(db), 3);
 }
 
 TEST(Schema, RejectsAForeignDatabase) {

@@ -140,6 +140,7 @@ std::string format_checkpoint(const Checkpoint& c) {
   out += std::string(kMagic) + " " + std::to_string(kFormatVersion) + "\n";
   out += "estimator_id " + percent_encode(c.estimator_id) + "\n";
   out += "source_id " + percent_encode(c.stream.source_id) + "\n";
+  out += "epoch " + std::to_string(c.stream.epoch) + "\n";
   out += "first_seq " + std::to_string(c.stream.first_seq) + "\n";
   out += "last_seq " + std::to_string(c.stream.last_seq) + "\n";
   out += "last_utc_s " + hex_float(c.stream.last_utc_s) + "\n";
@@ -166,6 +167,7 @@ Checkpoint parse_checkpoint(std::string_view text) {
   Checkpoint c;
   c.estimator_id = lines.string_of("estimator_id");
   c.stream.source_id = lines.string_of("source_id");
+  c.stream.epoch = lines.unsigned_of("epoch");
   c.stream.first_seq = lines.unsigned_of("first_seq");
   c.stream.last_seq = lines.unsigned_of("last_seq");
   c.stream.last_utc_s = lines.double_of("last_utc_s");

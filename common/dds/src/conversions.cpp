@@ -2,7 +2,7 @@
 
 namespace grindid::dds {
 
-estimation::ContactMeasurement to_measurement(const msg::ContactSampleV2_& sample) {
+estimation::ContactMeasurement to_measurement(const ContactSampleMsg& sample) {
   estimation::ContactMeasurement measurement;
   measurement.time_s = sample.stamp_s();
   measurement.penetration_m = sample.penetration_m();
@@ -11,13 +11,14 @@ estimation::ContactMeasurement to_measurement(const msg::ContactSampleV2_& sampl
   return measurement;
 }
 
-msg::Estimate_ to_estimate_message(const estimation::Estimate& estimate,
+EstimateMsg to_estimate_message(const estimation::Estimate& estimate,
                                    const std::string& estimator_id, const std::string& algorithm,
-                                   const msg::ContactSampleV2_& sample, std::uint32_t update_ns) {
-  msg::Estimate_ message;
+                                   const ContactSampleMsg& sample, std::uint32_t update_ns) {
+  EstimateMsg message;
   message.estimator_id(estimator_id);
   message.algorithm(algorithm);
   message.source_id(sample.source_id());
+  message.epoch(sample.epoch());
   message.seq(sample.seq());
   message.stamp_s(sample.stamp_s());
   message.stiffness(estimate.stiffness);
@@ -34,7 +35,7 @@ msg::Estimate_ to_estimate_message(const estimation::Estimate& estimate,
   return message;
 }
 
-estimation::Estimate to_estimate(const msg::Estimate_& message) {
+estimation::Estimate to_estimate(const EstimateMsg& message) {
   estimation::Estimate estimate;
   estimate.stiffness = message.stiffness();
   estimate.damping = message.damping();
@@ -49,14 +50,15 @@ estimation::Estimate to_estimate(const msg::Estimate_& message) {
   return estimate;
 }
 
-msg::EstimatorStatusV2_ to_status_message(const estimation::EstimatorConfig& config,
+EstimatorStatusMsg to_status_message(const estimation::EstimatorConfig& config,
                                           const estimation::EstimatorCounters& counters,
                                           const StreamCounts& stream, const std::string& summary,
                                           bool finished) {
-  msg::EstimatorStatusV2_ message;
+  EstimatorStatusMsg message;
   message.estimator_id(config.id);
   message.algorithm(config.algorithm);
   message.source_id(stream.source_id);
+  message.epoch(stream.epoch);
   message.updates(counters.updates);
   message.skipped(counters.skipped + stream.skipped_outside_contact);
   message.rejected(counters.rejected);
@@ -64,12 +66,15 @@ msg::EstimatorStatusV2_ to_status_message(const estimation::EstimatorConfig& con
   message.reopened(counters.reopened);
   message.samples_received(stream.samples_received);
   message.samples_missed(stream.samples_missed);
-  message.config_summary(summary);
+  // The wire bounds the summary: a longer one is cut visibly ("...") rather than silently.
+  message.config_summary(summary.size() <= kMaxConfigSummaryLength
+                             ? summary
+                             : summary.substr(0, kMaxConfigSummaryLength - 3) + "...");
   message.finished(finished);
   return message;
 }
 
-estimation::EstimatorCounters to_counters(const msg::EstimatorStatusV2_& message) {
+estimation::EstimatorCounters to_counters(const EstimatorStatusMsg& message) {
   estimation::EstimatorCounters counters;
   counters.updates = message.updates();
   counters.skipped = message.skipped();
@@ -90,6 +95,7 @@ SourceCounters& SourceCounters::operator+=(const SourceCounters& other) {
   stale += other.stale;
   silences += other.silences;
   disconnects += other.disconnects;
+  queue_overflows += other.queue_overflows;
   return *this;
 }
 
@@ -98,7 +104,7 @@ std::uint64_t SourceCounters::bad_input() const {
          silences + disconnects;
 }
 
-void set_counters(msg::SourceStatusV2_& status, const SourceCounters& c) {
+void set_counters(SourceStatusMsg& status, const SourceCounters& c) {
   status.received(c.received);
   status.lost(c.lost);
   status.duplicated(c.duplicated);
@@ -109,9 +115,10 @@ void set_counters(msg::SourceStatusV2_& status, const SourceCounters& c) {
   status.stale(c.stale);
   status.silences(c.silences);
   status.disconnects(c.disconnects);
+  status.queue_overflows(c.queue_overflows);
 }
 
-SourceCounters counters_of(const msg::SourceStatusV2_& status) {
+SourceCounters counters_of(const SourceStatusMsg& status) {
   SourceCounters c;
   c.received = status.received();
   c.lost = status.lost();
@@ -123,6 +130,7 @@ SourceCounters counters_of(const msg::SourceStatusV2_& status) {
   c.stale = status.stale();
   c.silences = status.silences();
   c.disconnects = status.disconnects();
+  c.queue_overflows = status.queue_overflows();
   return c;
 }
 

@@ -154,7 +154,7 @@ std::optional<PlotFile> time_plot(const SourceAnalysis& a, const ParameterPlot& 
   const auto [lo, hi] = robust_range(a, p);
   std::ostringstream script;
   const fs::path png = out_dir / (name + ".png");
-  script << header(gnuplot, o, png, capitalised(p.title) + " over time, " + a.source->source_id)
+  script << header(gnuplot, o, png, capitalised(p.title) + " over time, " + a.source->name)
          << "set xlabel 'time (s)'\nset ylabel " << gnuplot_quote(p.axis) << "\n"
          << segment_shading(a);
   if (std::isfinite(lo) && hi > lo) script << "set yrange [" << num(lo) << ":" << num(hi) << "]\n";
@@ -229,7 +229,7 @@ std::optional<PlotFile> settled_plot(const SourceAnalysis& a, const ParameterPlo
                                           : "Settled " + p.title + " against power";
   std::ostringstream script;
   const fs::path png = out_dir / (name + ".png");
-  script << header(gnuplot, o, png, title + ", " + a.source->source_id)
+  script << header(gnuplot, o, png, title + ", " + a.source->name)
          << "set xlabel 'power set point (W)'\nset ylabel "
          << gnuplot_quote(against_truth ? "settled / truth - 1 (%)" : p.axis) << "\n"
          << "set xrange [" << num(pmin - 0.08 * spread) << ":" << num(pmax + 0.08 * spread) << "]\n"
@@ -296,7 +296,7 @@ std::optional<PlotFile> innovation_plot(const SourceAnalysis& a, const Gnuplot& 
   const fs::path png = out_dir / (name + ".png");
   script << header(gnuplot, tall, png, "") << "set key outside right top vertical\n"
          << "set multiplot layout 2,1 title "
-         << gnuplot_quote("Innovation and NIS, " + a.source->source_id) << " noenhanced\n"
+         << gnuplot_quote("Innovation and NIS, " + a.source->name) << " noenhanced\n"
          << segment_shading(a) << "set title 'innovation F - F_{pred} (N)'\nset xlabel ''\n"
          << "set ylabel 'N'\n"
          << innovation_plot.str() << "\n"
@@ -330,7 +330,7 @@ std::vector<PlotFile> draw_source_plots(const SourceAnalysis& a, const Gnuplot& 
   auto keep = [&](std::optional<PlotFile> plot) {
     if (plot) plots.push_back(std::move(*plot));
   };
-  const std::string stem = safe_name(a.source->source_id);
+  const std::string stem = safe_name(a.source->name);
   const bool with_exponent = a.any_estimates_exponent();
   for (const auto& p : parameter_plots()) {
     if (p.key == "exponent" && !with_exponent) continue;

@@ -81,7 +81,7 @@ std::vector<Column> segment_columns() {
 }
 
 std::vector<Cell> segment_cells(const SourceAnalysis& a, int segment) {
-  return {text(a.source->source_id), static_cast<std::int64_t>(segment),
+  return {text(a.source->name), static_cast<std::int64_t>(segment),
           number(segment_of(a, segment).power_w)};
 }
 
@@ -102,7 +102,7 @@ void add_interval_cells(std::vector<Cell>& row, const MeanInterval& m, double sc
 Table table2_table(const SourceAnalysis& a) {
   Table t;
   t.name = "table2";
-  t.title = "Settled contact parameters per power level, source " + a.source->source_id;
+  t.title = "Settled contact parameters per power level, source " + a.source->name;
   t.note =
       "Mean of each estimate over the settled window. batch: the batch least-squares fit of all of "
       "the segment's in-contact samples, with its sd. b in N s/m^(n+1), h in N/m^n. "
@@ -150,7 +150,7 @@ Table settled_table(const SourceAnalysis& a, double confidence) {
   Table t;
   t.name = "settled";
   t.title = "Settled estimates with " + level_text(confidence) + " intervals, source " +
-            a.source->source_id;
+            a.source->name;
   t.note =
       "Settled window = last part of each contact segment. sd = spread of the estimate in the "
       "window; the interval is mean +- t * sd / sqrt(n_eff), n_eff = n / tau with tau the "
@@ -201,7 +201,7 @@ Table settled_table(const SourceAnalysis& a, double confidence) {
 Table dynamics_table(const SourceAnalysis& a) {
   Table t;
   t.name = "dynamics";
-  t.title = "Settling, jitter, force prediction and cost, source " + a.source->source_id;
+  t.title = "Settling, jitter, force prediction and cost, source " + a.source->name;
   t.note =
       "settle = time from engagement until the estimate stays within the band around its settled "
       "value (empty: never); settle range recomputes it with the settled value at both interval "
@@ -259,7 +259,7 @@ Table pairwise_table(const SourceAnalysis& a, double confidence) {
   Table t;
   t.name = "pairwise";
   t.title = "Paired differences (first - second) with " + level_text(confidence) +
-            " intervals, source " + a.source->source_id;
+            " intervals, source " + a.source->name;
   t.note =
       "Differences are taken sample by sample (same seq) so shared noise cancels; intervals use "
       "the effective sample size of the difference series. jitter^2 = mean of (hp_h/h)^2 + "
@@ -308,7 +308,7 @@ Table pairwise_table(const SourceAnalysis& a, double confidence) {
 Table verdict_table(const SourceAnalysis& a) {
   Table t;
   t.name = "verdicts";
-  t.title = "Verdict per power level, source " + a.source->source_id;
+  t.title = "Verdict per power level, source " + a.source->name;
   t.columns = segment_columns();
   t.columns.push_back({"verdict", "verdict"});
   for (std::size_t i = 0; i < a.segments.size(); ++i) {
@@ -322,7 +322,7 @@ Table verdict_table(const SourceAnalysis& a) {
 Table estimator_table(const SourceAnalysis& a, const std::vector<store::StatusRow>& status) {
   Table t;
   t.name = "estimators";
-  t.title = "Estimators, source " + a.source->source_id;
+  t.title = "Estimators, source " + a.source->name;
   t.note = "Totals over the whole run; updates..finished from the estimator's last status message.";
   t.columns = {{"source_id", "source"},         {"estimator_id", "estimator"},
                {"algorithm", "algorithm"},      {"estimates", "estimates"},
@@ -335,7 +335,7 @@ Table estimator_table(const SourceAnalysis& a, const std::vector<store::StatusRo
     for (const auto& s : status) {
       if (s.estimator_id == series.estimator_id) last = &s;
     }
-    std::vector<Cell> row = {text(a.source->source_id), text(series.estimator_id),
+    std::vector<Cell> row = {text(a.source->name), text(series.estimator_id),
                              text(series.algorithm), integer(series.rows.size())};
     if (last) {
       for (std::uint64_t v : {last->updates, last->skipped, last->rejected, last->repaired}) {

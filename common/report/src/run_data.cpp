@@ -16,30 +16,37 @@ RunData load_run(store::Database& db, std::int64_t run_id) {
 
   store::RowFilter filter;
   filter.run_id = run_id;
-  std::map<std::string, SourceData> by_source;
-  auto source = [&](const std::string& id) -> SourceData& {
-    SourceData& s = by_source[id];
+  // Per stream: a source restarted within the run is two streams, analysed apart.
+  std::map<std::pair<std::string, std::uint64_t>, SourceData> by_source;
+  auto source = [&](const std::string& id, std::uint64_t epoch) -> SourceData& {
+    SourceData& s = by_source[{id, epoch}];
     s.source_id = id;
+    s.epoch = epoch;
     return s;
   };
   for (auto& row : store::read_samples(db, filter))
-    source(row.source_id).samples.push_back(std::move(row));
+    source(row.source_id, row.epoch).samples.push_back(std::move(row));
   for (auto& row : store::read_truth(db, filter))
-    source(row.source_id).truth.push_back(std::move(row));
-  // Estimates arrive ordered by (estimator_id, source_id, seq): consecutive rows form a series.
+    source(row.source_id, row.epoch).truth.push_back(std::move(row));
+  // Estimates arrive ordered by (estimator_id, source_id, epoch, seq): consecutive rows of one
+  // estimator form a series.
   for (auto& row : store::read_estimates(db, filter)) {
-    auto& series_list = source(row.source_id).estimators;
+    auto& series_list = source(row.source_id, row.epoch).estimators;
     if (series_list.empty() || series_list.back().estimator_id != row.estimator_id) {
       series_list.push_back(EstimatorSeries{row.estimator_id, row.algorithm, {}});
     }
     series_list.back().rows.push_back(std::move(row));
   }
   for (const auto& last : store::truncated_sources(db, filter)) {
-    if (const auto it = by_source.find(last.source_id); it != by_source.end()) {
+    if (const auto it = by_source.find({last.source_id, last.epoch}); it != by_source.end()) {
       it->second.cut_off = store::describe_truncation(last);
     }
   }
-  for (auto& [id, s] : by_source) {
+  std::map<std::string, int> streams_of;
+  for (const auto& [key, s] : by_source) ++streams_of[key.first];
+  for (auto& [key, s] : by_source) {
+    s.name = streams_of[key.first] > 1 ? s.source_id + " epoch " + std::to_string(s.epoch)
+                                       : s.source_id;
     auto by_seq = [](const auto& a, const auto& b) { return a.seq < b.seq; };
     std::stable_sort(s.samples.begin(), s.samples.end(), by_seq);
     for (auto& series : s.estimators)

@@ -57,7 +57,7 @@ std::string run_json(const RunReport& report) {
       << (run.ended_utc ? "\"" + json_escape(*run.ended_utc) + "\"" : std::string("null"))
       << ",\"host\":\"" << json_escape(run.host) << "\",\"sources\":[";
   for (std::size_t i = 0; i < report.analyses.size(); ++i) {
-    out << (i ? "," : "") << "\"" << json_escape(report.analyses[i].source->source_id) << "\"";
+    out << (i ? "," : "") << "\"" << json_escape(report.analyses[i].source->name) << "\"";
   }
   out << "]},\n\"tables\":[\n";
   bool first = true;
@@ -106,11 +106,11 @@ WrittenFiles write_run_report(const RunReport& report, const ReportOptions& opti
        << report.data->run.started_utc << ")\n\n";
   for (const auto& analysis : report.analyses) {
     if (!analysis.source->cut_off.empty()) {
-      text << "Source " << analysis.source->source_id << ": " << analysis.source->cut_off << "\n\n";
+      text << "Source " << analysis.source->name << ": " << analysis.source->cut_off << "\n\n";
     }
   }
   for (std::size_t s = 0; s < report.analyses.size(); ++s) {
-    const std::string stem = safe_name(report.analyses[s].source->source_id);
+    const std::string stem = safe_name(report.analyses[s].source->name);
     for (const auto& table : report.tables[s]) {
       text << render_text(table) << "\n";
       const fs::path base = files.folder / "tables" / (stem + "_" + table.name);
@@ -138,7 +138,7 @@ WrittenFiles write_run_report(const RunReport& report, const ReportOptions& opti
   for (std::size_t s = 0; s < report.analyses.size(); ++s) {
     const SourceAnalysis& analysis = report.analyses[s];
     HtmlSection section;
-    section.heading = "Source " + analysis.source->source_id;
+    section.heading = "Source " + analysis.source->name;
     if (!analysis.source->cut_off.empty()) section.heading += " (" + analysis.source->cut_off + ")";
     for (std::size_t t = 0; t < report.tables[s].size(); ++t) {
       // table2 and the verdicts lead; the detailed tables follow the figures.
@@ -156,7 +156,7 @@ WrittenFiles write_run_report(const RunReport& report, const ReportOptions& opti
       }
       for (const auto& plot : section.plots) files.png.push_back(plot.path);
       say(std::to_string(section.plots.size()) + " plots drawn for source " +
-          analysis.source->source_id + " with gnuplot terminal " + gnuplot->terminal());
+          analysis.source->name + " with gnuplot terminal " + gnuplot->terminal());
     }
     sections.push_back(std::move(section));
   }
@@ -188,7 +188,7 @@ std::string summary_text(const RunReport& report) {
   if (report.analyses.empty()) out << "  no samples or estimates recorded\n";
   for (const auto& analysis : report.analyses) {
     if (analysis.segments.empty()) {
-      out << "source " << analysis.source->source_id << ": no contact segments\n\n";
+      out << "source " << analysis.source->name << ": no contact segments\n\n";
       continue;
     }
     out << render_text(table2_table(analysis));

@@ -7,22 +7,39 @@
 namespace grindid::store {
 namespace {
 
+std::uint64_t as_uint(std::int64_t value) {
+  return static_cast<std::uint64_t>(value);
+}
+
+std::int64_t as_int(std::uint64_t value) {
+  return static_cast<std::int64_t>(value);
+}
+
 // Builds "WHERE ..." for the filter members that apply to a table, binding by name.
 struct Where {
   std::string sql;
   void add(const std::string& condition) { sql += (sql.empty() ? " WHERE " : " AND ") + condition; }
 };
 
+// A table's epoch column, or 0 for a file written before epochs existed and not yet migrated
+// (read-only readers do not migrate; every stream then had one epoch, stored as 0 since).
+std::string epoch_of(Database& db, const std::string& table, const std::string& prefix = "") {
+  // Not the literal 0: in ORDER BY that would mean the first column.
+  return table_has_column(db, table, "epoch") ? prefix + "epoch" : std::string("CAST(0 AS INTEGER)");
+}
+
+// epoch_column: the table's epoch expression (epoch_of), empty for a table without streams.
 Where where_for(const RowFilter& filter, bool with_estimator, bool with_source = true,
-                const std::string& prefix = "") {
+                const std::string& prefix = "", const std::string& epoch_column = "") {
   Where where;
   if (filter.run_id) where.add(prefix + "run_id = :run");
   if (with_source && filter.source_id) where.add(prefix + "source_id = :source");
+  if (!epoch_column.empty() && filter.epoch) where.add(epoch_column + " = :epoch");
   if (with_estimator && filter.estimator_id) where.add(prefix + "estimator_id = :estimator");
   return where;
 }
 
-// Binds the filter members that the SQL names (:run, :source, :estimator).
+// Binds the filter members that the SQL names (:run, :source, :epoch, :estimator).
 Statement prepare_filtered(Database& db, const std::string& sql, const RowFilter& filter) {
   Statement statement = db.prepare(sql);
   auto bind_if_named = [&statement](const char* name, const auto& value) {
@@ -30,6 +47,7 @@ Statement prepare_filtered(Database& db, const std::string& sql, const RowFilter
   };
   if (filter.run_id) bind_if_named(":run", *filter.run_id);
   if (filter.source_id) bind_if_named(":source", *filter.source_id);
+  if (filter.epoch) bind_if_named(":epoch", as_int(*filter.epoch));
   if (filter.estimator_id) bind_if_named(":estimator", *filter.estimator_id);
   return statement;
 }
@@ -39,9 +57,6 @@ std::optional<std::int64_t> optional_int(const Statement& row, int column) {
   return row.column_int64(column);
 }
 
-std::uint64_t as_uint(std::int64_t value) {
-  return static_cast<std::uint64_t>(value);
-}
 
 std::int64_t count(Database& db, const std::string& sql, const RowFilter& filter) {
   auto statement = prepare_filtered(db, sql, filter);
@@ -72,10 +87,14 @@ std::string select_runs(Database& db) {
          (table_has_column(db, "runs", "end_state") ? "end_state" : "NULL") + " FROM runs";
 }
 
-constexpr const char* kEstimateColumns =
-    "e.run_id, e.estimator_id, e.algorithm, e.source_id, e.seq, e.stamp_s, e.stiffness, "
-    "e.damping, e.exponent, e.stiffness_sd, e.damping_sd, e.exponent_sd, e.predicted_force_n, "
-    "e.innovation_n, e.nis, e.flags, e.update_ns";
+// The estimate columns of `e`, the epoch (epoch_of) last.
+std::string estimate_columns(Database& db) {
+  return "e.run_id, e.estimator_id, e.algorithm, e.source_id, e.seq, e.stamp_s, e.stiffness, "
+         "e.damping, e.exponent, e.stiffness_sd, e.damping_sd, e.exponent_sd, "
+         "e.predicted_force_n, e.innovation_n, e.nis, e.flags, e.update_ns, " +
+         epoch_of(db, "estimates", "e.");
+}
+constexpr int kEstimateColumnCount = 18;
 
 EstimateRow estimate_from(const Statement& row) {
   EstimateRow e;
@@ -96,6 +115,7 @@ EstimateRow estimate_from(const Statement& row) {
   e.nis = row.column_double(14);
   e.flags = static_cast<std::uint32_t>(row.column_int64(15));
   e.update_ns = static_cast<std::uint32_t>(row.column_int64(16));
+  e.epoch = as_uint(row.column_int64(17));
   return e;
 }
 
@@ -116,14 +136,16 @@ std::optional<RunRow> find_run(Database& db, std::int64_t run_id) {
 }
 
 std::vector<SampleRow> read_samples(Database& db, const RowFilter& filter) {
-  const auto where = where_for(filter, false);
+  const auto epoch = epoch_of(db, "samples");
+  const auto where = where_for(filter, false, true, "", epoch);
   // A file written before samples.utc_s existed is read with that column as NULL (NaN).
   const char* utc_column = table_has_column(db, "samples", "utc_s") ? "utc_s" : "NULL";
   auto statement = prepare_filtered(
       db,
       std::string("SELECT run_id, source_id, seq, stamp_s, penetration_m, velocity_mps, force_n, "
                   "power_setpoint_w, in_contact, ") +
-          utc_column + " FROM samples" + where.sql + " ORDER BY source_id, seq",
+          utc_column + ", " + epoch + " FROM samples" + where.sql + " ORDER BY source_id, " +
+          epoch + ", seq",
       filter);
   std::vector<SampleRow> rows;
   while (statement.step()) {
@@ -138,18 +160,20 @@ std::vector<SampleRow> read_samples(Database& db, const RowFilter& filter) {
     s.power_setpoint_w = statement.column_double(7);
     s.in_contact = statement.column_int64(8) != 0;
     s.utc_s = statement.column_double(9);
+    s.epoch = as_uint(statement.column_int64(10));
     rows.push_back(std::move(s));
   }
   return rows;
 }
 
 std::vector<EstimateRow> read_estimates(Database& db, const RowFilter& filter) {
-  const auto where = where_for(filter, true, true, "e.");
-  auto statement =
-      prepare_filtered(db,
-                       std::string("SELECT ") + kEstimateColumns + " FROM estimates e" + where.sql +
-                           " ORDER BY e.estimator_id, e.source_id, e.seq",
-                       filter);
+  const auto epoch = epoch_of(db, "estimates", "e.");
+  const auto where = where_for(filter, true, true, "e.", epoch);
+  auto statement = prepare_filtered(db,
+                                    "SELECT " + estimate_columns(db) + " FROM estimates e" +
+                                        where.sql + " ORDER BY e.estimator_id, e.source_id, " +
+                                        epoch + ", e.seq",
+                                    filter);
   std::vector<EstimateRow> rows;
   while (statement.step()) rows.push_back(estimate_from(statement));
   return rows;
@@ -187,11 +211,13 @@ std::vector<StatusRow> read_status(Database& db, const RowFilter& filter) {
 }
 
 std::vector<TruthRow> read_truth(Database& db, const RowFilter& filter) {
-  const auto where = where_for(filter, false);
+  const auto epoch = epoch_of(db, "truth");
+  const auto where = where_for(filter, false, true, "", epoch);
   auto statement = prepare_filtered(db,
                                     "SELECT run_id, source_id, seq_begin, stamp_s, "
-                                    "power_setpoint_w, stiffness, damping, exponent FROM truth" +
-                                        where.sql + " ORDER BY source_id, seq_begin",
+                                    "power_setpoint_w, stiffness, damping, exponent, " +
+                                        epoch + " FROM truth" + where.sql +
+                                        " ORDER BY source_id, " + epoch + ", seq_begin",
                                     filter);
   std::vector<TruthRow> rows;
   while (statement.step()) {
@@ -204,6 +230,7 @@ std::vector<TruthRow> read_truth(Database& db, const RowFilter& filter) {
     t.stiffness = statement.column_double(5);
     t.damping = statement.column_double(6);
     t.exponent = statement.column_double(7);
+    t.epoch = as_uint(statement.column_int64(8));
     rows.push_back(std::move(t));
   }
   return rows;
@@ -211,12 +238,15 @@ std::vector<TruthRow> read_truth(Database& db, const RowFilter& filter) {
 
 std::vector<SourceStatusRow> read_source_status(Database& db, const RowFilter& filter) {
   if (!table_has_column(db, "source_status", "state")) return {};
-  const auto where = where_for(filter, false);
+  const auto epoch = epoch_of(db, "source_status");
+  const auto where = where_for(filter, false, true, "", epoch);
+  const std::string overflows =
+      table_has_column(db, "source_status", "queue_overflows") ? "queue_overflows" : "NULL";
   auto statement = prepare_filtered(
       db,
       "SELECT run_id, received_utc, source_id, source_kind, state, origin, samples_published, "
-      "quiet_s FROM source_status" +
-          where.sql + " ORDER BY rowid",
+      "quiet_s, " +
+          epoch + ", " + overflows + " FROM source_status" + where.sql + " ORDER BY rowid",
       filter);
   std::vector<SourceStatusRow> rows;
   while (statement.step()) {
@@ -229,14 +259,19 @@ std::vector<SourceStatusRow> read_source_status(Database& db, const RowFilter& f
     s.origin = statement.column_text(5);
     if (!statement.is_null(6)) s.samples_published = as_uint(statement.column_int64(6));
     s.quiet_s = statement.column_double(7);
+    s.epoch = as_uint(statement.column_int64(8));
+    if (!statement.is_null(9)) s.queue_overflows = as_uint(statement.column_int64(9));
     rows.push_back(std::move(s));
   }
   return rows;
 }
 
 std::vector<SourceStatusRow> truncated_sources(Database& db, const RowFilter& filter) {
-  std::map<std::string, SourceStatusRow> last;
-  for (auto& row : read_source_status(db, filter)) last[row.source_id] = std::move(row);
+  // Per stream: an epoch cut off stays cut off when its source restarts as a new epoch.
+  std::map<std::pair<std::string, std::uint64_t>, SourceStatusRow> last;
+  for (auto& row : read_source_status(db, filter)) {
+    last[{row.source_id, row.epoch}] = std::move(row);
+  }
   std::vector<SourceStatusRow> truncated;
   for (auto& [source, row] : last) {
     if (row.state == "silent" || row.state == "lost") truncated.push_back(std::move(row));
@@ -253,63 +288,90 @@ std::string describe_truncation(const SourceStatusRow& last) {
 }
 
 std::int64_t count_samples(Database& db, const RowFilter& filter) {
-  return count(db, "SELECT COUNT(*) FROM samples" + where_for(filter, false).sql, filter);
+  return count(db,
+               "SELECT COUNT(*) FROM samples" +
+                   where_for(filter, false, true, "", epoch_of(db, "samples")).sql,
+               filter);
 }
 
 std::int64_t count_in_contact_samples(Database& db, const RowFilter& filter) {
-  auto where = where_for(filter, false);
+  auto where = where_for(filter, false, true, "", epoch_of(db, "samples"));
   where.add("in_contact != 0");
   return count(db, "SELECT COUNT(*) FROM samples" + where.sql, filter);
 }
 
 std::int64_t count_estimates(Database& db, const RowFilter& filter) {
-  return count(db, "SELECT COUNT(*) FROM estimates" + where_for(filter, true).sql, filter);
+  return count(db,
+               "SELECT COUNT(*) FROM estimates" +
+                   where_for(filter, true, true, "", epoch_of(db, "estimates")).sql,
+               filter);
 }
 
 std::vector<std::string> list_sources(Database& db, const RowFilter& filter) {
-  auto statement = prepare_filtered(db,
-                                    "SELECT DISTINCT source_id FROM samples" +
-                                        where_for(filter, false).sql + " ORDER BY source_id",
-                                    filter);
+  auto statement = prepare_filtered(
+      db,
+      "SELECT DISTINCT source_id FROM samples" +
+          where_for(filter, false, true, "", epoch_of(db, "samples")).sql + " ORDER BY source_id",
+      filter);
   std::vector<std::string> sources;
   while (statement.step()) sources.push_back(statement.column_text(0));
   return sources;
 }
 
+std::vector<StreamKey> list_streams(Database& db, const RowFilter& filter) {
+  const auto epoch = epoch_of(db, "samples");
+  auto statement = prepare_filtered(db,
+                                    "SELECT DISTINCT source_id, " + epoch + " FROM samples" +
+                                        where_for(filter, false, true, "", epoch).sql +
+                                        " ORDER BY source_id, " + epoch,
+                                    filter);
+  std::vector<StreamKey> streams;
+  while (statement.step()) {
+    streams.push_back({statement.column_text(0), as_uint(statement.column_int64(1))});
+  }
+  return streams;
+}
+
 std::vector<EstimatorInfo> list_estimators(Database& db, const RowFilter& filter) {
-  auto statement =
-      prepare_filtered(db,
-                       "SELECT estimator_id, MAX(algorithm), source_id, COUNT(*) FROM estimates" +
-                           where_for(filter, true).sql + " GROUP BY estimator_id, source_id" +
-                           " ORDER BY estimator_id, source_id",
-                       filter);
+  const auto epoch = epoch_of(db, "estimates");
+  auto statement = prepare_filtered(
+      db,
+      "SELECT estimator_id, MAX(algorithm), source_id, COUNT(*), " + epoch + " FROM estimates" +
+          where_for(filter, true, true, "", epoch).sql + " GROUP BY estimator_id, source_id, " +
+          epoch + " ORDER BY estimator_id, source_id, " + epoch,
+      filter);
   std::vector<EstimatorInfo> estimators;
   while (statement.step()) {
     estimators.push_back({statement.column_text(0), statement.column_text(1),
-                          statement.column_text(2), statement.column_int64(3)});
+                          statement.column_text(2), statement.column_int64(3),
+                          as_uint(statement.column_int64(4))});
   }
   return estimators;
 }
 
 std::vector<EstimateWithSample> read_estimate_series(Database& db, const std::string& estimator_id,
                                                      const std::string& source_id,
-                                                     std::optional<std::int64_t> run_id) {
-  RowFilter filter{run_id, source_id, estimator_id};
-  const auto where = where_for(filter, true, true, "e.");
-  auto statement =
-      prepare_filtered(db,
-                       std::string("SELECT ") + kEstimateColumns +
-                           ", s.power_setpoint_w, s.in_contact, s.seq IS NOT NULL FROM estimates e"
-                           " LEFT JOIN samples s ON s.source_id = e.source_id AND s.seq = e.seq" +
-                           where.sql + " ORDER BY e.seq",
-                       filter);
+                                                     std::optional<std::int64_t> run_id,
+                                                     std::optional<std::uint64_t> epoch) {
+  RowFilter filter{run_id, source_id, estimator_id, epoch};
+  const auto estimate_epoch = epoch_of(db, "estimates", "e.");
+  const auto where = where_for(filter, true, true, "e.", estimate_epoch);
+  // An estimate answers the sample of its stream: (source_id, epoch, seq).
+  auto statement = prepare_filtered(
+      db,
+      "SELECT " + estimate_columns(db) +
+          ", s.power_setpoint_w, s.in_contact, s.seq IS NOT NULL FROM estimates e"
+          " LEFT JOIN samples s ON s.source_id = e.source_id AND " +
+          epoch_of(db, "samples", "s.") + " = " + estimate_epoch + " AND s.seq = e.seq" +
+          where.sql + " ORDER BY " + estimate_epoch + ", e.seq",
+      filter);
   std::vector<EstimateWithSample> series;
   while (statement.step()) {
     EstimateWithSample point;
     point.estimate = estimate_from(statement);
-    point.power_setpoint_w = statement.column_double(17);
-    point.in_contact = statement.column_int64(18) != 0;
-    point.has_sample = statement.column_int64(19) != 0;
+    point.power_setpoint_w = statement.column_double(kEstimateColumnCount);
+    point.in_contact = statement.column_int64(kEstimateColumnCount + 1) != 0;
+    point.has_sample = statement.column_int64(kEstimateColumnCount + 2) != 0;
     series.push_back(std::move(point));
   }
   return series;

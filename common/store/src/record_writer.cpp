@@ -13,23 +13,25 @@ namespace {
 
 constexpr const char* kInsertSample =
     "INSERT OR IGNORE INTO samples(run_id, source_id, seq, stamp_s, penetration_m, velocity_mps, "
-    "force_n, power_setpoint_w, in_contact, utc_s) VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10)";
+    "force_n, power_setpoint_w, in_contact, utc_s, epoch) "
+    "VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11)";
 constexpr const char* kInsertEstimate =
     "INSERT OR IGNORE INTO estimates(run_id, estimator_id, algorithm, source_id, seq, stamp_s, "
     "stiffness, damping, exponent, stiffness_sd, damping_sd, exponent_sd, predicted_force_n, "
-    "innovation_n, nis, flags, update_ns) "
-    "VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17)";
+    "innovation_n, nis, flags, update_ns, epoch) "
+    "VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18)";
 constexpr const char* kInsertStatus =
     "INSERT INTO status(run_id, received_utc, estimator_id, algorithm, updates, skipped, "
     "rejected, repaired, samples_received, config_summary, finished, reopened) "
     "VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12)";
 constexpr const char* kInsertTruth =
     "INSERT OR IGNORE INTO truth(run_id, source_id, seq_begin, stamp_s, power_setpoint_w, "
-    "stiffness, damping, exponent) VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)";
+    "stiffness, damping, exponent, epoch) VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9)";
 
 constexpr const char* kInsertSourceStatus =
     "INSERT INTO source_status(run_id, received_utc, source_id, source_kind, state, origin, "
-    "samples_published, quiet_s) VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)";
+    "samples_published, quiet_s, epoch, queue_overflows) "
+    "VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10)";
 
 std::int64_t as_int(std::uint64_t value) {
   return static_cast<std::int64_t>(value);
@@ -218,7 +220,7 @@ bool RecordWriter::insert(const SampleRow& row, BatchTally& tally) {
   s.bind(1, run_id_).bind(2, row.source_id).bind(3, as_int(row.seq)).bind(4, row.stamp_s);
   s.bind(5, row.penetration_m).bind(6, row.velocity_mps).bind(7, row.force_n);
   s.bind(8, row.power_setpoint_w).bind(9, std::int64_t{row.in_contact ? 1 : 0});
-  s.bind(10, row.utc_s);
+  s.bind(10, row.utc_s).bind(11, as_int(row.epoch));
   s.step();
   s.reset();
   if (db_.changes() > 0) {
@@ -227,7 +229,8 @@ bool RecordWriter::insert(const SampleRow& row, BatchTally& tally) {
   }
   ++tally.counted.sample_duplicates;
   tally.duplicates.emplace_back("samples",
-                                "source_id=" + row.source_id + " seq=" + std::to_string(row.seq));
+                                "source_id=" + row.source_id + " epoch=" +
+                                    std::to_string(row.epoch) + " seq=" + std::to_string(row.seq));
   return false;
 }
 
@@ -238,6 +241,7 @@ bool RecordWriter::insert(const EstimateRow& row, BatchTally& tally) {
   s.bind(9, row.exponent).bind(10, row.stiffness_sd).bind(11, row.damping_sd);
   s.bind(12, row.exponent_sd).bind(13, row.predicted_force_n).bind(14, row.innovation_n);
   s.bind(15, row.nis).bind(16, std::int64_t{row.flags}).bind(17, std::int64_t{row.update_ns});
+  s.bind(18, as_int(row.epoch));
   s.step();
   s.reset();
   if (db_.changes() > 0) {
@@ -246,7 +250,9 @@ bool RecordWriter::insert(const EstimateRow& row, BatchTally& tally) {
   }
   ++tally.counted.estimate_duplicates;
   tally.duplicates.emplace_back("estimates", "estimator_id=" + row.estimator_id + " source_id=" +
-                                                 row.source_id + " seq=" + std::to_string(row.seq));
+                                                 row.source_id + " epoch=" +
+                                                 std::to_string(row.epoch) +
+                                                 " seq=" + std::to_string(row.seq));
   return false;
 }
 
@@ -272,7 +278,7 @@ bool RecordWriter::insert(const TruthRow& row, BatchTally& tally) {
   auto& s = insert_truth_;
   s.bind(1, run_id_).bind(2, row.source_id).bind(3, as_int(row.seq_begin)).bind(4, row.stamp_s);
   s.bind(5, row.power_setpoint_w).bind(6, row.stiffness).bind(7, row.damping);
-  s.bind(8, row.exponent);
+  s.bind(8, row.exponent).bind(9, as_int(row.epoch));
   s.step();
   s.reset();
   if (db_.changes() > 0) {
@@ -281,7 +287,8 @@ bool RecordWriter::insert(const TruthRow& row, BatchTally& tally) {
   }
   ++tally.counted.truth_duplicates;
   tally.duplicates.emplace_back(
-      "truth", "source_id=" + row.source_id + " seq_begin=" + std::to_string(row.seq_begin));
+      "truth", "source_id=" + row.source_id + " epoch=" + std::to_string(row.epoch) +
+                   " seq_begin=" + std::to_string(row.seq_begin));
   return false;
 }
 
@@ -294,7 +301,12 @@ bool RecordWriter::insert(const SourceStatusRow& row, BatchTally& tally) {
   } else {
     s.bind_null(7);
   }
-  s.bind(8, row.quiet_s);
+  s.bind(8, row.quiet_s).bind(9, as_int(row.epoch));
+  if (row.queue_overflows) {
+    s.bind(10, as_int(*row.queue_overflows));
+  } else {
+    s.bind_null(10);
+  }
   s.step();
   s.reset();
   ++tally.counted.source_status_stored;

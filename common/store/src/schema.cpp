@@ -3,29 +3,56 @@
 namespace grindid::store {
 namespace {
 
-// The contract's DDL, verbatim in meaning. IF NOT EXISTS so a second run appends.
-constexpr const char* kCreateTables = R"sql(
+// The contract's DDL, verbatim in meaning, one table each. IF NOT EXISTS so a second run appends.
+// A stream is (source_id, epoch) (idl/grindid.idl): a source restarted under its id is a new
+// epoch, stored beside the first, not ignored as its duplicate.
+constexpr const char* kCreateRuns = R"sql(
 CREATE TABLE IF NOT EXISTS runs(run_id INTEGER PRIMARY KEY AUTOINCREMENT, started_utc TEXT NOT NULL,
   ended_utc TEXT, domain_id INTEGER, host TEXT, logger_config TEXT, samples_stored INTEGER,
   estimates_stored INTEGER, duplicates_ignored INTEGER, end_state TEXT);
+)sql";
+constexpr const char* kCreateSamples = R"sql(
 CREATE TABLE IF NOT EXISTS samples(run_id INTEGER NOT NULL, source_id TEXT NOT NULL,
-  seq INTEGER NOT NULL, stamp_s REAL, penetration_m REAL, velocity_mps REAL, force_n REAL,
-  power_setpoint_w REAL, in_contact INTEGER, utc_s REAL, UNIQUE(source_id, seq));
+  epoch INTEGER NOT NULL DEFAULT 0, seq INTEGER NOT NULL, stamp_s REAL, penetration_m REAL,
+  velocity_mps REAL, force_n REAL, power_setpoint_w REAL, in_contact INTEGER, utc_s REAL,
+  UNIQUE(source_id, epoch, seq));
+)sql";
+constexpr const char* kCreateEstimates = R"sql(
 CREATE TABLE IF NOT EXISTS estimates(run_id INTEGER NOT NULL, estimator_id TEXT NOT NULL,
-  algorithm TEXT, source_id TEXT NOT NULL, seq INTEGER NOT NULL, stamp_s REAL, stiffness REAL,
-  damping REAL, exponent REAL, stiffness_sd REAL, damping_sd REAL, exponent_sd REAL,
-  predicted_force_n REAL, innovation_n REAL, nis REAL, flags INTEGER, update_ns INTEGER,
-  UNIQUE(estimator_id, source_id, seq));
+  algorithm TEXT, source_id TEXT NOT NULL, epoch INTEGER NOT NULL DEFAULT 0,
+  seq INTEGER NOT NULL, stamp_s REAL, stiffness REAL, damping REAL, exponent REAL,
+  stiffness_sd REAL, damping_sd REAL, exponent_sd REAL, predicted_force_n REAL, innovation_n REAL, nis REAL, flags INTEGER,
+  update_ns INTEGER, UNIQUE(estimator_id, source_id, epoch, seq));
+)sql";
+constexpr const char* kCreateStatus = R"sql(
 CREATE TABLE IF NOT EXISTS status(run_id INTEGER NOT NULL, received_utc TEXT, estimator_id TEXT,
   algorithm TEXT, updates INTEGER, skipped INTEGER, rejected INTEGER, repaired INTEGER,
   samples_received INTEGER, config_summary TEXT, finished INTEGER, reopened INTEGER);
-CREATE TABLE IF NOT EXISTS truth(run_id INTEGER NOT NULL, source_id TEXT NOT NULL,
-  seq_begin INTEGER NOT NULL, stamp_s REAL, power_setpoint_w REAL, stiffness REAL, damping REAL,
-  exponent REAL, UNIQUE(source_id, seq_begin));
-CREATE TABLE IF NOT EXISTS source_status(run_id INTEGER NOT NULL, received_utc TEXT,
-  source_id TEXT NOT NULL, source_kind TEXT, state TEXT NOT NULL, origin TEXT NOT NULL,
-  samples_published INTEGER, quiet_s REAL);
 )sql";
+constexpr const char* kCreateTruth = R"sql(
+CREATE TABLE IF NOT EXISTS truth(run_id INTEGER NOT NULL, source_id TEXT NOT NULL,
+  epoch INTEGER NOT NULL DEFAULT 0, seq_begin INTEGER NOT NULL, stamp_s REAL,
+  power_setpoint_w REAL, stiffness REAL, damping REAL, exponent REAL,
+  UNIQUE(source_id, epoch, seq_begin));
+)sql";
+constexpr const char* kCreateSourceStatus = R"sql(
+CREATE TABLE IF NOT EXISTS source_status(run_id INTEGER NOT NULL, received_utc TEXT,
+  source_id TEXT NOT NULL, epoch INTEGER NOT NULL DEFAULT 0, source_kind TEXT,
+  state TEXT NOT NULL, origin TEXT NOT NULL, samples_published INTEGER, quiet_s REAL,
+  queue_overflows INTEGER);
+)sql";
+
+struct TableDdl {
+  const char* table;
+  const char* create;
+  bool of_streams;  // keyed by (source_id, epoch)
+};
+constexpr TableDdl kTables[] = {{"runs", kCreateRuns, false},
+                                {"samples", kCreateSamples, true},
+                                {"estimates", kCreateEstimates, true},
+                                {"status", kCreateStatus, false},
+                                {"truth", kCreateTruth, true},
+                                {"source_status", kCreateSourceStatus, true}};
 
 std::vector<std::string> table_columns(Database& db, const std::string& table) {
   auto info = db.prepare("PRAGMA table_info(" + table + ")");
@@ -51,6 +78,31 @@ void add_columns_of_later_versions(Database& db) {
   }
 }
 
+// A table written before stream epochs existed is rebuilt in the current layout: the epoch
+// joins its UNIQUE key, which SQLite cannot change in place. Its rows are copied with epoch 0
+// (every stream then had one epoch; it is the columns' default too) and columns added since
+// (source_status.queue_overflows) NULL. One transaction, so a failure leaves the old table as it was.
+void add_epochs(Database& db, const TableDdl& ddl) {
+  const auto old_columns = table_columns(db, ddl.table);
+  if (!ddl.of_streams || old_columns.empty() || table_has_column(db, ddl.table, "epoch")) return;
+  const std::string table = ddl.table;
+  const std::string old_table = table + "_before_epochs";
+  std::string copied;
+  for (const auto& column : old_columns) copied += (copied.empty() ? "" : ", ") + column;
+  db.exec("BEGIN IMMEDIATE");
+  try {
+    db.exec("ALTER TABLE " + table + " RENAME TO " + old_table);
+    db.exec(ddl.create);
+    db.exec("INSERT INTO " + table + "(" + copied + ", epoch) SELECT " + copied + ", 0 FROM " +
+            old_table + " ORDER BY rowid");
+    db.exec("DROP TABLE " + old_table);
+    db.exec("COMMIT");
+  } catch (...) {
+    db.exec("ROLLBACK");
+    throw;
+  }
+}
+
 }  // namespace
 
 bool table_has_column(Database& db, const std::string& table, const std::string& column) {
@@ -66,21 +118,21 @@ const std::vector<std::pair<std::string, std::vector<std::string>>>& schema_colu
        {"run_id", "started_utc", "ended_utc", "domain_id", "host", "logger_config",
         "samples_stored", "estimates_stored", "duplicates_ignored", "end_state"}},
       {"samples",
-       {"run_id", "source_id", "seq", "stamp_s", "penetration_m", "velocity_mps", "force_n",
-        "power_setpoint_w", "in_contact", "utc_s"}},
+       {"run_id", "source_id", "epoch", "seq", "stamp_s", "penetration_m", "velocity_mps",
+        "force_n", "power_setpoint_w", "in_contact", "utc_s"}},
       {"estimates",
-       {"run_id", "estimator_id", "algorithm", "source_id", "seq", "stamp_s", "stiffness",
+       {"run_id", "estimator_id", "algorithm", "source_id", "epoch", "seq", "stamp_s", "stiffness",
         "damping", "exponent", "stiffness_sd", "damping_sd", "exponent_sd", "predicted_force_n",
         "innovation_n", "nis", "flags", "update_ns"}},
       {"status",
        {"run_id", "received_utc", "estimator_id", "algorithm", "updates", "skipped", "rejected",
         "repaired", "samples_received", "config_summary", "finished", "reopened"}},
       {"truth",
-       {"run_id", "source_id", "seq_begin", "stamp_s", "power_setpoint_w", "stiffness", "damping",
-        "exponent"}},
+       {"run_id", "source_id", "epoch", "seq_begin", "stamp_s", "power_setpoint_w", "stiffness",
+        "damping", "exponent"}},
       {"source_status",
-       {"run_id", "received_utc", "source_id", "source_kind", "state", "origin",
-        "samples_published", "quiet_s"}},
+       {"run_id", "received_utc", "source_id", "epoch", "source_kind", "state", "origin",
+        "samples_published", "quiet_s", "queue_overflows"}},
   };
   return kColumns;
 }
@@ -90,8 +142,11 @@ void create_schema(Database& db) {
   // committed batches intact if the recorder is killed. NORMAL sync is safe with WAL.
   db.exec("PRAGMA journal_mode=WAL");
   db.exec("PRAGMA synchronous=NORMAL");
-  db.exec(kCreateTables);
   add_columns_of_later_versions(db);
+  for (const auto& ddl : kTables) {
+    add_epochs(db, ddl);
+    db.exec(ddl.create);
+  }
   check_schema(db);
 }
 

@@ -7,11 +7,13 @@
 
 #include "grindid/config/duration.hpp"
 #include "grindid/dds/qos_profiles.hpp"
+#include "grindid/dds/wire_ids.hpp"
 #include "live_source.hpp"
 #include "netft_input.hpp"
 #include "pacer.hpp"
 #include "replay_source.hpp"
 #include "sim_source.hpp"
+#include "stream_epoch.hpp"
 #ifdef GRINDID_HAS_LINE_DECODER
 #include "stream_input.hpp"
 #endif
@@ -102,18 +104,21 @@ AcquisitionApp::AcquisitionApp(AcquisitionOptions options, const app::StopSignal
     : options_(std::move(options)), signal_(signal) {}
 
 int AcquisitionApp::run() {
+  const auto started_utc = std::chrono::system_clock::now();
   auto source = make_source(options_, [this] { return stop_requested(); });
   StreamIdentity identity{
       options_.source_id.empty() ? source->default_source_id() : options_.source_id,
-      source->kind()};
+      source->kind(), stream_epoch(options_, started_utc)};
+  // A default id (replay-<file stem>) can be too long as well: the key that sets it is named.
+  dds::check_wire_id("service.source_id / --source-id", identity.source_id);
 
   dds::load_qos_profiles(options_.qos_file);
   const auto history = history_samples(options_);
   StreamPublisher publisher(options_.domain_id, options_.participant_profile, identity,
                             source->has_truth(), history);
   const auto keep_waiting = [this] { return !stop_requested(); };
-  spdlog::info("source {} ({}), domain {}, speed {}, QoS {}", identity.source_id,
-               identity.source_kind, options_.domain_id,
+  spdlog::info("source {} ({}) epoch {}, domain {}, speed {}, QoS {}", identity.source_id,
+               identity.source_kind, identity.epoch, options_.domain_id,
                options_.speed > 0.0 ? fmt::format("x{:g}", options_.speed)
                                     : std::string("0 (as fast as readers allow)"),
                options_.qos_file);

@@ -32,7 +32,7 @@ class SampleSource {
   virtual ~SampleSource() = default;
   // The next sample in time order, or nullopt at the end.
   virtual std::optional<SourceSample> next() = 0;
-  // "sim" or "replay", as published in SourceStatusV2_.source_kind.
+  // "sim" or "replay", as published in SourceStatusV3_.source_kind.
   virtual std::string kind() const = 0;
   // sim-<seed> / replay-<file stem>.
   virtual std::string default_source_id() const = 0;
@@ -47,7 +47,7 @@ class SampleSource {
   virtual void start() {}
   // Live sources deliver in real time: no pacing, and the stream ends on its own or on stop.
   virtual bool live() const { return false; }
-  // Bad input counted so far (published in SourceStatusV2_).
+  // Bad input counted so far (published in SourceStatusV3_).
   virtual dds::SourceCounters counters() const { return {}; }
   // Live sources call it about every 20 ms while they wait for data (status stays current).
   virtual void set_idle_callback(std::function<void()> /*on_idle*/) {}

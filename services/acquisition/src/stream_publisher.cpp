@@ -7,6 +7,9 @@
 namespace grindid::acquisition {
 
 namespace msg = dds::msg;
+using dds::ContactSampleMsg;
+using dds::SimTruthMsg;
+using dds::SourceStatusMsg;
 
 namespace {
 
@@ -33,10 +36,10 @@ StreamPublisher::StreamPublisher(int domain_id, const std::string& participant_p
       participant_(dds::ParticipantOptions{domain_id, participant_profile,
                                            "grindid-acquisition/" + identity_.source_id}),
       samples_(participant_, dds::kSamplesWriterProfile,
-               dds::MessageTraits<msg::ContactSampleV2_>::topic, history_of(history_samples)),
+               dds::MessageTraits<ContactSampleMsg>::topic, history_of(history_samples)),
       status_(participant_, dds::kSourceStatusWriterProfile) {
   if (with_truth) {
-    truth_ = std::make_unique<dds::TypedWriter<msg::SimTruth_>>(participant_,
+    truth_ = std::make_unique<dds::TypedWriter<SimTruthMsg>>(participant_,
                                                                 dds::kSimTruthWriterProfile);
   }
 }
@@ -48,8 +51,9 @@ bool StreamPublisher::wait_for_readers(int count, std::chrono::milliseconds time
 
 bool StreamPublisher::publish(const SourceSample& sample, const dds::KeepWaiting& keep_waiting) {
   if (truth_ && sample.segment >= 0 && sample.segment != current_segment_) {
-    msg::SimTruth_ truth;
+    SimTruthMsg truth;
     truth.source_id(identity_.source_id);
+    truth.epoch(identity_.epoch);
     truth.seq_begin(published_);
     truth.stamp_s(sample.time_s);
     truth.power_setpoint_w(sample.power_w);
@@ -63,8 +67,9 @@ bool StreamPublisher::publish(const SourceSample& sample, const dds::KeepWaiting
   }
   current_segment_ = sample.segment;
 
-  msg::ContactSampleV2_ out;
+  ContactSampleMsg out;
   out.source_id(identity_.source_id);
+  out.epoch(identity_.epoch);
   out.seq(published_);
   out.stamp_s(sample.time_s);
   out.penetration_m(sample.penetration_m);
@@ -80,9 +85,10 @@ bool StreamPublisher::publish(const SourceSample& sample, const dds::KeepWaiting
 
 void StreamPublisher::publish_status(bool finished, double rate_hz, const SourceSample& last,
                                      const dds::SourceCounters& counters) {
-  msg::SourceStatusV2_ status;
+  SourceStatusMsg status;
   status.source_id(identity_.source_id);
   status.source_kind(identity_.source_kind);
+  status.epoch(identity_.epoch);
   status.state(finished ? msg::SOURCE_FINISHED : msg::SOURCE_RUNNING);
   status.samples_published(published_);
   status.rate_hz(rate_hz);

@@ -17,6 +17,7 @@ namespace grindid::acquisition {
 struct StreamIdentity {
   std::string source_id;
   std::string source_kind;
+  std::uint64_t epoch = 0;  // stream_epoch.hpp
 };
 
 class StreamPublisher {
@@ -52,9 +53,9 @@ class StreamPublisher {
  private:
   StreamIdentity identity_;
   dds::Participant participant_;
-  dds::TypedWriter<dds::msg::ContactSampleV2_> samples_;
-  dds::TypedWriter<dds::msg::SourceStatusV2_> status_;
-  std::unique_ptr<dds::TypedWriter<dds::msg::SimTruth_>> truth_;
+  dds::TypedWriter<dds::ContactSampleMsg> samples_;
+  dds::TypedWriter<dds::SourceStatusMsg> status_;
+  std::unique_ptr<dds::TypedWriter<dds::SimTruthMsg>> truth_;
   std::uint64_t published_ = 0;
   int current_segment_ = -1;
 };

@@ -24,6 +24,10 @@ namespace grindid::estimator {
 namespace {
 
 namespace msg = dds::msg;
+using dds::ContactSampleMsg;
+using dds::EstimateMsg;
+using dds::EstimatorStatusMsg;
+using dds::SourceStatusMsg;
 using Clock = std::chrono::steady_clock;
 
 // Bounds one batch so status and stop requests are handled even under a continuous stream.
@@ -36,11 +40,14 @@ EstimatorApp::EstimatorApp(EstimatorOptions options, const app::StopSignal& sign
 
 int EstimatorApp::run() {
   const auto& config = options_.estimator;
-  SampleAnswerer answerer(estimation::make_estimator(config,
+  const auto fresh_answerer = [&] {
+    return SampleAnswerer(estimation::make_estimator(config,
                                                      [&config](std::string_view warning) {
                                                        spdlog::warn("{}: {}", config.id, warning);
                                                      }),
                           options_.skip_no_contact);
+  };
+  SampleAnswerer answerer = fresh_answerer();
   StreamTracker tracker(options_.source_id);
   CheckpointKeeper keeper(options_.checkpoint_dir, config.id, options_.checkpoint_period_s);
   std::optional<checkpoint::Checkpoint> pending = keeper.load(config);
@@ -52,9 +59,9 @@ int EstimatorApp::run() {
     return p;
   };
   // The first sample of the followed stream decides (resume_decision.hpp).
-  const auto decide = [&](const msg::ContactSampleV2_& sample) {
-    const auto decision =
-        decide_resume(pending->stream, sample.source_id(), sample.seq(), sample.utc_s());
+  const auto decide = [&](const ContactSampleMsg& sample) {
+    const auto decision = decide_resume(pending->stream, sample.source_id().to_string(),
+                                        sample.epoch(), sample.seq(), sample.utc_s());
     if (decision.resume) {
       answerer.resume(pending->state);
       tracker.resume(pending->stream);
@@ -74,10 +81,10 @@ int EstimatorApp::run() {
   dds::load_qos_profiles(options_.qos_file);
   dds::Participant participant(dds::ParticipantOptions{
       options_.domain_id, options_.participant_profile, "grindid-estimator/" + config.id});
-  dds::TypedWriter<msg::Estimate_> estimates(participant, dds::kEstimatesWriterProfile);
-  dds::TypedWriter<msg::EstimatorStatusV2_> status(participant, dds::kEstimatorStatusWriterProfile);
-  dds::TypedReader<msg::SourceStatusV2_> sources(participant, dds::kSourceStatusReaderProfile);
-  dds::TypedReader<msg::ContactSampleV2_> samples(participant, dds::kSamplesReaderProfile);
+  dds::TypedWriter<EstimateMsg> estimates(participant, dds::kEstimatesWriterProfile);
+  dds::TypedWriter<EstimatorStatusMsg> status(participant, dds::kEstimatorStatusWriterProfile);
+  dds::TypedReader<SourceStatusMsg> sources(participant, dds::kSourceStatusReaderProfile);
+  dds::TypedReader<ContactSampleMsg> samples(participant, dds::kSamplesReaderProfile);
   dds::DataWaiter waiter;
   waiter.watch(samples.get());
   waiter.watch(sources.get());
@@ -99,15 +106,16 @@ int EstimatorApp::run() {
     }
   }
   const auto publish_status = [&](bool finished) {
-    dds::StreamCounts counts{tracker.source_id(), tracker.received(), tracker.missed(),
-                             answerer.skipped_outside_contact()};
+    dds::StreamCounts counts{tracker.source_id(), tracker.epoch(), tracker.received(),
+                             tracker.missed(), answerer.skipped_outside_contact()};
     status.write(dds::to_status_message(config, answerer.estimator().counters(), counts,
                                         answerer.estimator().summary() + resume_note, finished));
   };
-  const auto on_source_status = [&](const msg::SourceStatusV2_& s, const auto&) {
+  const auto on_source_status = [&](const SourceStatusMsg& s, const auto&) {
     const bool finished = s.state() == msg::SOURCE_FINISHED;
-    loss_watch.on_status(s.source_id(), finished, s.samples_published(), Clock::now());
-    if (finished) tracker.on_finished(s.source_id(), s.samples_published());
+    const std::string source_id = s.source_id().to_string();
+    loss_watch.on_status(source_id, finished, s.samples_published(), Clock::now());
+    if (finished) tracker.on_finished(source_id, s.epoch(), s.samples_published());
   };
   bool interrupted = false;
   const auto started = std::chrono::system_clock::now();
@@ -120,13 +128,29 @@ int EstimatorApp::run() {
   // The arrival time of the batch being taken: one clock read per batch, not per sample (the
   // watchdog's thresholds are tenths of a second), as in the logger.
   Clock::time_point taken_at = Clock::now();
-  const auto on_sample = [&](const msg::ContactSampleV2_& sample, const auto& info) {
-    loss_watch.on_sample(sample.source_id(), taken_at);
+  // A new epoch of the followed source: its previous stream ends here (its last status says
+  // whether it was complete) and the new one gets fresh filters, never the old stream's state.
+  const auto end_stream_for = [&](std::uint64_t epoch) {
+    spdlog::info("{}: source {} started again (epoch {} after {}): ending that stream after {} "
+                 "samples ({}), fresh filters for the new one",
+                 config.id, tracker.source_id(), epoch, tracker.epoch(), tracker.received(),
+                 tracker.complete() ? "complete" : "incomplete");
+    if (!interrupted) keeper.save_final(answerer.estimator(), position());
+    publish_status(tracker.complete());
+    tracker.start_epoch(epoch);
+    answerer = fresh_answerer();
+    resume_note.clear();
+    last_utc_s = std::numeric_limits<double>::quiet_NaN();
+  };
+  const auto on_sample = [&](const ContactSampleMsg& sample, const auto& info) {
+    const std::string source_id = sample.source_id().to_string();
+    loss_watch.on_sample(source_id, taken_at);
     if (interrupted) return;
-    if (pending && (options_.source_id.empty() || sample.source_id() == options_.source_id)) {
+    if (pending && (options_.source_id.empty() || source_id == options_.source_id)) {
       decide(sample);
     }
-    if (!tracker.accept(sample.source_id(), sample.seq())) return;
+    if (tracker.starts_new_epoch(source_id, sample.epoch())) end_stream_for(sample.epoch());
+    if (!tracker.accept(source_id, sample.epoch(), sample.seq())) return;
     if (!estimates.write(answerer.answer(sample, from_history(info)), keep_waiting)) {
       interrupted = true;
     }

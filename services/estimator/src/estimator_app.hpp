@@ -1,6 +1,6 @@
 // grindid-estimator: one estimator instance on the sample stream. Answers every sample received
-// with an Estimate_ (flags say whether it was fused, skipped or rejected) and reports an
-// EstimatorStatusV2_ ~1 Hz. Samples are processed on the run() thread, not in a middleware
+// with an EstimateV2_ (flags say whether it was fused, skipped or rejected) and reports an
+// EstimatorStatusV3_ ~1 Hz. Samples are processed on the run() thread, not in a middleware
 // listener, because a KEEP_ALL estimate write may block until the estimate readers catch up.
 #pragma once
 

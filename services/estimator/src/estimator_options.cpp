@@ -5,6 +5,7 @@
 #include "grindid/config/yaml_document.hpp"
 #include "grindid/dds/qos_profiles.hpp"
 #include "grindid/dds/settings.hpp"
+#include "grindid/dds/wire_ids.hpp"
 #include "grindid/estimation/estimator.hpp"
 
 namespace grindid::estimator {
@@ -103,6 +104,8 @@ EstimatorOptions load_options(const CommandLine& line) {
   if (line.source_lost_grace_s) options.source_lost_grace_s = *line.source_lost_grace_s;
   // Validates the (possibly overridden) algorithm and tuning before any DDS entity exists.
   estimation::make_estimator(options.estimator);
+  dds::check_wire_id("estimator.id / --id", options.estimator.id);
+  dds::check_wire_id("service.source_id / --source-id", options.source_id);
   return options;
 }
 

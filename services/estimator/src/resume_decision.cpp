@@ -5,9 +5,15 @@
 namespace grindid::estimator {
 
 ResumeDecision decide_resume(const checkpoint::StreamPosition& checkpointed,
-                             const std::string& source_id, std::uint64_t seq, double utc_s) {
+                             const std::string& source_id, std::uint64_t epoch, std::uint64_t seq,
+                             double utc_s) {
   if (source_id != checkpointed.source_id) {
     return {false, "it is of source " + checkpointed.source_id + ", the stream is " + source_id};
+  }
+  if (epoch != checkpointed.epoch) {
+    return {false, "it is of epoch " + std::to_string(checkpointed.epoch) + " of " + source_id +
+                       ", the stream is epoch " + std::to_string(epoch) +
+                       ": the source restarted"};
   }
   const std::uint64_t last = checkpointed.last_seq;
   if (seq > last) {

@@ -1,6 +1,7 @@
 // Whether a restarted estimator resumes from its checkpoint, decided on the first sample it
 // receives of the stream it follows:
-//  * another source than the checkpoint's: start fresh;
+//  * another source than the checkpoint's, or another epoch of it (the source restarted): start
+//    fresh;
 //  * a seq after the checkpointed one, by at most kMaxResumeGap: resume (the samples in between
 //    were missed while it was down and are counted missing);
 //  * a seq at or before the checkpointed one: resume if the sample is older than the last one
@@ -26,6 +27,7 @@ struct ResumeDecision {
 };
 
 ResumeDecision decide_resume(const checkpoint::StreamPosition& checkpointed,
-                             const std::string& source_id, std::uint64_t seq, double utc_s);
+                             const std::string& source_id, std::uint64_t epoch, std::uint64_t seq,
+                             double utc_s);
 
 }  // namespace grindid::estimator

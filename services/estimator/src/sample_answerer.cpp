@@ -19,7 +19,7 @@ void SampleAnswerer::resume(const estimation::EstimatorState& state) {
   mark_next_ = true;
 }
 
-dds::msg::Estimate_ SampleAnswerer::answer(const dds::msg::ContactSampleV2_& sample,
+dds::EstimateMsg SampleAnswerer::answer(const dds::ContactSampleMsg& sample,
                                            bool from_history) {
   const auto started = std::chrono::steady_clock::now();
   if (skip_no_contact_ && !sample.in_contact()) {

@@ -1,4 +1,4 @@
-// Turns one received sample into the Estimate_ that answers it, running the core estimator.
+// Turns one received sample into the EstimateV2_ that answers it, running the core estimator.
 #pragma once
 
 #include <memory>
@@ -14,7 +14,7 @@ class SampleAnswerer {
   SampleAnswerer(std::unique_ptr<estimation::Estimator> estimator, bool skip_no_contact);
 
   // from_history: the sample was published before this process started (the durable history).
-  dds::msg::Estimate_ answer(const dds::msg::ContactSampleV2_& sample, bool from_history = false);
+  dds::EstimateMsg answer(const dds::ContactSampleMsg& sample, bool from_history = false);
   // Continues from a checkpointed state (throws estimation::StateMismatch, then nothing
   // changed). kResumed then marks the next estimate and every one answered from the history:
   // the samples after the checkpoint that the previous process may already have answered are

@@ -6,17 +6,46 @@ namespace grindid::estimator {
 
 StreamTracker::StreamTracker(std::string source_id) : source_id_(std::move(source_id)) {}
 
-bool StreamTracker::accept(const std::string& source_id, std::uint64_t seq) {
+bool StreamTracker::starts_new_epoch(const std::string& source_id, std::uint64_t epoch) const {
+  return epoch_ && source_id == source_id_ && epoch != *epoch_ && !ended_epochs_.count(epoch);
+}
+
+void StreamTracker::start_epoch(std::uint64_t epoch) {
+  if (epoch_) ended_epochs_.insert(*epoch_);
+  epoch_ = epoch;
+  first_seq_.reset();
+  next_seq_ = 0;
+  received_ = 0;
+  missed_ = 0;
+  out_of_order_ = 0;
+  resumed_through_.reset();
+  already_answered_ = 0;
+}
+
+void StreamTracker::ignore(const std::string& source_id, std::uint64_t epoch, const char* why) {
+  // One estimator state per stream: mixing two streams would corrupt it.
+  if (ignored_++ % 1000 == 0) {
+    spdlog::warn("ignoring samples of source {} epoch {} ({}; following {} epoch {}; {} ignored "
+                 "so far)",
+                 source_id, epoch, why, source_id_, this->epoch(), ignored_);
+  }
+}
+
+bool StreamTracker::accept(const std::string& source_id, std::uint64_t epoch, std::uint64_t seq) {
   if (source_id_.empty()) {
     source_id_ = source_id;
     spdlog::info("following source {}", source_id_);
   }
   if (source_id != source_id_) {
-    // One estimator state per stream: mixing two sources would corrupt it.
-    if (ignored_++ % 1000 == 0) {
-      spdlog::warn("ignoring samples of source {} (following {}; {} ignored so far)", source_id,
-                   source_id_, ignored_);
-    }
+    ignore(source_id, epoch, "another source");
+    return false;
+  }
+  if (!epoch_) {
+    epoch_ = epoch;
+    spdlog::info("following source {} epoch {}", source_id_, epoch);
+  }
+  if (epoch != *epoch_) {
+    ignore(source_id, epoch, "an epoch that ended");
     return false;
   }
   if (resumed_through_ && seq <= *resumed_through_) {
@@ -48,6 +77,7 @@ bool StreamTracker::accept(const std::string& source_id, std::uint64_t seq) {
 
 void StreamTracker::resume(const checkpoint::StreamPosition& position) {
   source_id_ = position.source_id;
+  epoch_ = position.epoch;
   first_seq_ = position.first_seq;
   next_seq_ = position.last_seq + 1;
   received_ = position.received;
@@ -58,6 +88,7 @@ void StreamTracker::resume(const checkpoint::StreamPosition& position) {
 checkpoint::StreamPosition StreamTracker::position() const {
   checkpoint::StreamPosition p;
   p.source_id = source_id_;
+  p.epoch = epoch();
   p.first_seq = first_seq_.value_or(0);
   p.last_seq = next_seq_ > 0 ? next_seq_ - 1 : 0;
   p.received = received_;
@@ -65,17 +96,20 @@ checkpoint::StreamPosition StreamTracker::position() const {
   return p;
 }
 
-void StreamTracker::on_finished(const std::string& source_id, std::uint64_t samples_published) {
-  const auto [it, inserted] = finished_totals_.emplace(source_id, samples_published);
+void StreamTracker::on_finished(const std::string& source_id, std::uint64_t epoch,
+                                std::uint64_t samples_published) {
+  const auto [it, inserted] =
+      finished_totals_.emplace(std::pair(source_id, epoch), samples_published);
   if (inserted || it->second != samples_published) {
     it->second = samples_published;
-    spdlog::info("source {} finished with {} samples", source_id, samples_published);
+    spdlog::info("source {} epoch {} finished with {} samples", source_id, epoch,
+                 samples_published);
   }
 }
 
 std::optional<std::uint64_t> StreamTracker::total() const {
-  if (source_id_.empty()) return std::nullopt;
-  const auto found = finished_totals_.find(source_id_);
+  if (source_id_.empty() || !epoch_) return std::nullopt;
+  const auto found = finished_totals_.find(std::pair(source_id_, *epoch_));
   if (found == finished_totals_.end()) return std::nullopt;
   return found->second;
 }

@@ -1,13 +1,18 @@
-// Follows one source's sample stream: which source (the first seen, unless one was named), seq
-// gaps (logged and counted, never silent), and whether the stream is complete (FINISHED seen and
-// every sample up to seq N-1 answered). After a resume from a checkpoint it continues the
-// checkpointed counts, and samples up to the checkpointed seq (the durable history of what was
-// answered before the restart) are already answered: not accepted again, counted, not missed.
+// Follows one source's sample stream: which source (the first seen, unless one was named), which
+// epoch of it (a stream is (source_id, epoch): a restarted source is a new epoch), seq gaps
+// (logged and counted, never silent), and whether the stream is complete (FINISHED of that epoch
+// seen and every sample up to seq N-1 answered). After a resume from a checkpoint it continues
+// the checkpointed counts, and samples up to the checkpointed seq (the durable history of what
+// was answered before the restart) are already answered: not accepted again, counted, not
+// missed. A new epoch of the followed source ends the current stream: the caller asks
+// starts_new_epoch() before accept(), ends the old stream (status, fresh filters) and calls
+// start_epoch(); samples of an epoch already ended are ignored, counted.
 #pragma once
 
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 
 #include "grindid/checkpoint/checkpoint.hpp"
@@ -19,23 +24,30 @@ class StreamTracker {
   // An empty source_id follows the first source a sample arrives from.
   explicit StreamTracker(std::string source_id);
 
-  // False for a sample of another source (ignored, counted, logged now and then) and for one
-  // answered before a resume.
-  bool accept(const std::string& source_id, std::uint64_t seq);
+  // Whether the sample begins an epoch of the followed source other than the current one (and
+  // not one already ended): the current stream then ends. False before the first epoch.
+  bool starts_new_epoch(const std::string& source_id, std::uint64_t epoch) const;
+  // Ends the current epoch's stream and follows `epoch` from its first sample, counts from 0.
+  void start_epoch(std::uint64_t epoch);
+  // False for a sample of another source or of an ended epoch (ignored, counted, logged now and
+  // then) and for one answered before a resume.
+  bool accept(const std::string& source_id, std::uint64_t epoch, std::uint64_t seq);
   // Continues the checkpointed stream: its source, first seq and counts; seqs up to last_seq
   // are already answered.
   void resume(const checkpoint::StreamPosition& position);
   // Where the stream stands, for a checkpoint; last_seq is the last seq accepted, and
   // last_utc_s is the caller's (the tracker does not see the samples' times).
   checkpoint::StreamPosition position() const;
-  // Records a FINISHED status with the source's total sample count.
-  void on_finished(const std::string& source_id, std::uint64_t samples_published);
+  // Records a FINISHED status with the stream's total sample count.
+  void on_finished(const std::string& source_id, std::uint64_t epoch,
+                   std::uint64_t samples_published);
 
-  // The followed source finished and its last sample (seq N-1) was accepted.
+  // The followed stream finished and its last sample (seq N-1) was accepted.
   bool complete() const;
   bool source_finished() const;
 
   const std::string& source_id() const { return source_id_; }
+  std::uint64_t epoch() const { return epoch_.value_or(0); }
   std::uint64_t received() const { return received_; }
   std::uint64_t missed() const { return missed_; }
   std::uint64_t ignored() const { return ignored_; }
@@ -44,7 +56,11 @@ class StreamTracker {
   std::optional<std::uint64_t> total() const;
 
  private:
+  void ignore(const std::string& source_id, std::uint64_t epoch, const char* why);
+
   std::string source_id_;
+  std::optional<std::uint64_t> epoch_;
+  std::set<std::uint64_t> ended_epochs_;
   std::optional<std::uint64_t> first_seq_;
   std::uint64_t next_seq_ = 0;
   std::uint64_t received_ = 0;
@@ -53,7 +69,7 @@ class StreamTracker {
   std::uint64_t ignored_ = 0;
   std::optional<std::uint64_t> resumed_through_;  // last seq answered before the resume
   std::uint64_t already_answered_ = 0;
-  std::map<std::string, std::uint64_t> finished_totals_;
+  std::map<std::pair<std::string, std::uint64_t>, std::uint64_t> finished_totals_;
 };
 
 }  // namespace grindid::estimator

@@ -25,11 +25,12 @@ std::string writer_key(const fdds::InstanceHandle_t& handle) {
   return key.str();
 }
 
-EstimateUpdate to_update(const dds::msg::Estimate_& m) {
+EstimateUpdate to_update(const dds::EstimateMsg& m) {
   EstimateUpdate u;
-  u.estimator_id = m.estimator_id();
-  u.algorithm = m.algorithm();
-  u.source_id = m.source_id();
+  u.estimator_id = m.estimator_id().to_string();
+  u.algorithm = m.algorithm().to_string();
+  u.source_id = m.source_id().to_string();
+  u.epoch = m.epoch();
   u.seq = m.seq();
   u.stiffness = m.stiffness();
   u.damping = m.damping();
@@ -42,25 +43,26 @@ EstimateUpdate to_update(const dds::msg::Estimate_& m) {
   return u;
 }
 
-EstimatorStatusUpdate to_update(const dds::msg::EstimatorStatusV2_& m) {
+EstimatorStatusUpdate to_update(const dds::EstimatorStatusMsg& m) {
   EstimatorStatusUpdate u;
-  u.estimator_id = m.estimator_id();
-  u.algorithm = m.algorithm();
+  u.estimator_id = m.estimator_id().to_string();
+  u.algorithm = m.algorithm().to_string();
   u.updates = m.updates();
   u.skipped = m.skipped();
   u.rejected = m.rejected();
   u.repaired = m.repaired();
   u.reopened = m.reopened();
   u.samples_received = m.samples_received();
-  u.config_summary = m.config_summary();
+  u.config_summary = m.config_summary().to_string();
   u.finished = m.finished();
   return u;
 }
 
-SourceStatusUpdate to_update(const dds::msg::SourceStatusV2_& m) {
+SourceStatusUpdate to_update(const dds::SourceStatusMsg& m) {
   SourceStatusUpdate u;
-  u.source_id = m.source_id();
-  u.source_kind = m.source_kind();
+  u.source_id = m.source_id().to_string();
+  u.epoch = m.epoch();
+  u.source_kind = m.source_kind().to_string();
   u.finished = m.state() == dds::msg::SOURCE_FINISHED;
   u.samples_published = m.samples_published();
   u.rate_hz = m.rate_hz();
@@ -125,10 +127,10 @@ class SampleListener : public fdds::DataReaderListener {
   explicit SampleListener(MonitorModel& model) : model_(model) {}
 
   void on_data_available(fdds::DataReader* reader) override {
-    dds::msg::ContactSampleV2_ sample;
+    dds::ContactSampleMsg sample;
     fdds::SampleInfo info;
     while (reader->take_next_sample(&sample, &info) == ReturnCode::RETCODE_OK) {
-      if (info.valid_data) model_.on_source_sample(sample.source_id(), Clock::now());
+      if (info.valid_data) model_.on_source_sample(sample.source_id().to_string(), Clock::now());
     }
   }
 
@@ -174,13 +176,13 @@ class DdsFeed::Readers {
     estimates.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
     // Status topics keep the profile (TRANSIENT_LOCAL, KEEP_LAST 1): the latest shows at once.
     try {
-      estimates_ = create_reader(subscriber, participant.topic<dds::msg::Estimate_>(), estimates,
+      estimates_ = create_reader(subscriber, participant.topic<dds::EstimateMsg>(), estimates,
                                  &estimates_listener_);
-      status_ = create_reader(subscriber, participant.topic<dds::msg::EstimatorStatusV2_>(),
+      status_ = create_reader(subscriber, participant.topic<dds::EstimatorStatusMsg>(),
                               reader_qos(subscriber, dds::kEstimatorStatusReaderProfile),
                               &status_listener_);
       source_ =
-          create_reader(subscriber, participant.topic<dds::msg::SourceStatusV2_>(),
+          create_reader(subscriber, participant.topic<dds::SourceStatusMsg>(),
                         reader_qos(subscriber, dds::kSourceStatusReaderProfile), &source_listener_);
     } catch (...) {
       remove_readers();
@@ -203,7 +205,7 @@ class DdsFeed::Readers {
     samples.history().depth = 1;
     samples.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
     samples_ =
-        subscriber->create_datareader(participant_.topic<dds::msg::ContactSampleV2_>(), samples,
+        subscriber->create_datareader(participant_.topic<dds::ContactSampleMsg>(), samples,
                                       &samples_listener_, fdds::StatusMask::data_available());
     if (!samples_) {
       spdlog::warn(
@@ -224,9 +226,9 @@ class DdsFeed::Readers {
   }
 
   dds::Participant& participant_;
-  FeedListener<dds::msg::Estimate_> estimates_listener_;
-  FeedListener<dds::msg::EstimatorStatusV2_> status_listener_;
-  FeedListener<dds::msg::SourceStatusV2_> source_listener_;
+  FeedListener<dds::EstimateMsg> estimates_listener_;
+  FeedListener<dds::EstimatorStatusMsg> status_listener_;
+  FeedListener<dds::SourceStatusMsg> source_listener_;
   SampleListener samples_listener_;
   fdds::DataReader* samples_ = nullptr;
   fdds::DataReader* estimates_ = nullptr;

@@ -58,6 +58,14 @@ std::string value_with_sd(double value, double sd) {
   return buffer;
 }
 
+std::string stream_name(const std::string& source_id, std::uint64_t epoch) {
+  if (epoch == 0) return source_id;
+  char buffer[16];
+  std::snprintf(buffer, sizeof buffer, "@%06llx",
+                static_cast<unsigned long long>(epoch & 0xffffffULL));
+  return source_id + buffer;
+}
+
 std::string render(const Snapshot& snapshot, const ViewOptions& options) {
   std::ostringstream out;
   if (options.ansi) out << "\x1b[H\x1b[2J";
@@ -70,7 +78,7 @@ std::string render(const Snapshot& snapshot, const ViewOptions& options) {
     std::vector<Row> rows = {
         {"source", "kind", "state", "rate Hz", "contact", "power W", "published", "age s"}};
     for (const auto& s : snapshot.sources) {
-      rows.push_back({s.status.source_id, s.status.source_kind.empty() ? "-" : s.status.source_kind,
+      rows.push_back({stream_name(s.status.source_id, s.status.epoch), s.status.source_kind.empty() ? "-" : s.status.source_kind,
                       state_text(s.presence, s.is_new), fixed(s.status.rate_hz, 1),
                       s.status.in_contact ? "yes" : "no", fixed(s.status.power_setpoint_w, 0),
                       count(s.status.samples_published), fixed(s.age_s, 1)});
@@ -87,7 +95,8 @@ std::string render(const Snapshot& snapshot, const ViewOptions& options) {
     for (const auto& e : snapshot.estimators) {
       const auto& l = e.latest;
       rows.push_back({e.estimator_id, e.algorithm.empty() ? "-" : e.algorithm,
-                      state_text(e.presence, e.is_new), l ? l->source_id : "-",
+                      state_text(e.presence, e.is_new),
+                      l ? stream_name(l->source_id, l->epoch) : "-",
                       l ? value_with_sd(l->stiffness, l->stiffness_sd) : "-",
                       l ? value_with_sd(l->damping, l->damping_sd) : "-",
                       l ? value_with_sd(l->exponent, l->exponent_sd) : "-", fixed(e.rate_hz, 1),

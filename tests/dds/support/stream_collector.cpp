@@ -10,36 +10,36 @@ using Info = eprosima::fastdds::dds::SampleInfo;
 StreamCollector::StreamCollector(int domain_id)
     : participant_(dds::ParticipantOptions{domain_id, dds::kParticipantProfile, "test-collector"}),
       sample_reader_(participant_, dds::kSamplesReaderProfile,
-                     [this](const msg::ContactSampleV2_& s, const Info&) {
+                     [this](const ContactSampleMsg& s, const Info&) {
                        std::lock_guard<std::mutex> lock(mutex_);
                        samples_.push_back(s);
                      }),
       estimate_reader_(participant_, dds::kEstimatesReaderProfile,
-                       [this](const msg::Estimate_& e, const Info&) {
+                       [this](const EstimateMsg& e, const Info&) {
                          std::lock_guard<std::mutex> lock(mutex_);
-                         estimates_[e.estimator_id()].push_back(e);
+                         estimates_[e.estimator_id().to_string()].push_back(e);
                        }),
       source_reader_(participant_, dds::kSourceStatusReaderProfile,
-                     [this](const msg::SourceStatusV2_& s, const Info&) {
+                     [this](const SourceStatusMsg& s, const Info&) {
                        if (s.state() != msg::SOURCE_FINISHED) return;
                        std::lock_guard<std::mutex> lock(mutex_);
-                       finished_[s.source_id()] = s;
+                       finished_[s.source_id().to_string()] = s;
                      }),
       status_reader_(participant_, dds::kEstimatorStatusReaderProfile,
-                     [this](const msg::EstimatorStatusV2_& s, const Info&) {
+                     [this](const EstimatorStatusMsg& s, const Info&) {
                        std::lock_guard<std::mutex> lock(mutex_);
-                       status_[s.estimator_id()] = s;
+                       status_[s.estimator_id().to_string()] = s;
                      }),
       truth_reader_(participant_, dds::kSimTruthReaderProfile,
-                    [this](const msg::SimTruth_& t, const Info&) {
+                    [this](const SimTruthMsg& t, const Info&) {
                       std::lock_guard<std::mutex> lock(mutex_);
                       truths_.push_back(t);
                     }) {}
 
-std::vector<msg::Estimate_> StreamCollector::estimates(const std::string& estimator_id) const {
+std::vector<EstimateMsg> StreamCollector::estimates(const std::string& estimator_id) const {
   std::lock_guard<std::mutex> lock(mutex_);
   const auto found = estimates_.find(estimator_id);
-  return found == estimates_.end() ? std::vector<msg::Estimate_>{} : found->second;
+  return found == estimates_.end() ? std::vector<EstimateMsg>{} : found->second;
 }
 
 std::vector<std::uint64_t> StreamCollector::estimate_seqs(const std::string& estimator_id) const {
@@ -48,7 +48,7 @@ std::vector<std::uint64_t> StreamCollector::estimate_seqs(const std::string& est
   return seqs;
 }
 
-std::vector<msg::ContactSampleV2_> StreamCollector::samples() const {
+std::vector<ContactSampleMsg> StreamCollector::samples() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return samples_;
 }
@@ -59,14 +59,14 @@ std::vector<std::uint64_t> StreamCollector::sample_seqs() const {
   return seqs;
 }
 
-std::optional<msg::SourceStatusV2_> StreamCollector::finished(const std::string& source_id) const {
+std::optional<SourceStatusMsg> StreamCollector::finished(const std::string& source_id) const {
   std::lock_guard<std::mutex> lock(mutex_);
   const auto found = finished_.find(source_id);
   if (found == finished_.end()) return std::nullopt;
   return found->second;
 }
 
-std::optional<msg::EstimatorStatusV2_> StreamCollector::last_status(
+std::optional<EstimatorStatusMsg> StreamCollector::last_status(
     const std::string& estimator_id) const {
   std::lock_guard<std::mutex> lock(mutex_);
   const auto found = status_.find(estimator_id);
@@ -74,7 +74,7 @@ std::optional<msg::EstimatorStatusV2_> StreamCollector::last_status(
   return found->second;
 }
 
-std::vector<msg::SimTruth_> StreamCollector::truths() const {
+std::vector<SimTruthMsg> StreamCollector::truths() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return truths_;
 }

@@ -14,35 +14,41 @@
 
 namespace grindid::test {
 
+using dds::ContactSampleMsg;
+using dds::EstimateMsg;
+using dds::EstimatorStatusMsg;
+using dds::SimTruthMsg;
+using dds::SourceStatusMsg;
+
 class StreamCollector {
  public:
   explicit StreamCollector(int domain_id);
 
   // Seqs of the estimates of one estimator, in arrival order.
   std::vector<std::uint64_t> estimate_seqs(const std::string& estimator_id) const;
-  std::vector<dds::msg::Estimate_> estimates(const std::string& estimator_id) const;
+  std::vector<dds::EstimateMsg> estimates(const std::string& estimator_id) const;
   std::vector<std::uint64_t> sample_seqs() const;
-  std::vector<dds::msg::ContactSampleV2_> samples() const;
+  std::vector<dds::ContactSampleMsg> samples() const;
   // The FINISHED status of a source, once seen.
-  std::optional<dds::msg::SourceStatusV2_> finished(const std::string& source_id) const;
-  std::optional<dds::msg::EstimatorStatusV2_> last_status(const std::string& estimator_id) const;
-  std::vector<dds::msg::SimTruth_> truths() const;
+  std::optional<dds::SourceStatusMsg> finished(const std::string& source_id) const;
+  std::optional<dds::EstimatorStatusMsg> last_status(const std::string& estimator_id) const;
+  std::vector<dds::SimTruthMsg> truths() const;
 
  private:
   mutable std::mutex mutex_;
-  std::map<std::string, std::vector<dds::msg::Estimate_>> estimates_;
-  std::vector<dds::msg::ContactSampleV2_> samples_;
-  std::map<std::string, dds::msg::SourceStatusV2_> finished_;
-  std::map<std::string, dds::msg::EstimatorStatusV2_> status_;
-  std::vector<dds::msg::SimTruth_> truths_;
+  std::map<std::string, std::vector<dds::EstimateMsg>> estimates_;
+  std::vector<dds::ContactSampleMsg> samples_;
+  std::map<std::string, dds::SourceStatusMsg> finished_;
+  std::map<std::string, dds::EstimatorStatusMsg> status_;
+  std::vector<dds::SimTruthMsg> truths_;
 
   // Declared last: destroyed first, so no callback runs into a destroyed container.
   dds::Participant participant_;
-  dds::TypedReader<dds::msg::ContactSampleV2_> sample_reader_;
-  dds::TypedReader<dds::msg::Estimate_> estimate_reader_;
-  dds::TypedReader<dds::msg::SourceStatusV2_> source_reader_;
-  dds::TypedReader<dds::msg::EstimatorStatusV2_> status_reader_;
-  dds::TypedReader<dds::msg::SimTruth_> truth_reader_;
+  dds::TypedReader<dds::ContactSampleMsg> sample_reader_;
+  dds::TypedReader<dds::EstimateMsg> estimate_reader_;
+  dds::TypedReader<dds::SourceStatusMsg> source_reader_;
+  dds::TypedReader<dds::EstimatorStatusMsg> status_reader_;
+  dds::TypedReader<dds::SimTruthMsg> truth_reader_;
 };
 
 // True when seqs is exactly first, first+1, ..., last (each once, in order).

@@ -147,8 +147,9 @@ def fnv1a64(data):
 def checkpoint(entries, estimator_id="ukf-1", last_seq=299):
     """A checkpoint file as common/checkpoint/include/grindid/checkpoint/checkpoint.hpp says."""
     body = (
-        "grindid-estimator-checkpoint 1\n"
-        f"estimator_id {estimator_id}\nsource_id sim-7\nfirst_seq 0\nlast_seq {last_seq}\n"
+        "grindid-estimator-checkpoint 2\n"
+        f"estimator_id {estimator_id}\nsource_id sim-7\nepoch 1766250000123456\nfirst_seq 0\n"
+        f"last_seq {last_seq}\n"
         f"last_utc_s {float(1.8e9).hex()[2:]}\nreceived {last_seq + 1}\nmissed 0\n"
         "algorithm ukf\nconfig_fingerprint 0123456789abcdef\nlayout_version 1\n"
         f"entries {len(entries)}\n"

@@ -2,9 +2,10 @@
 // estimator's complete state (grindid/estimation/estimator_state.hpp).
 //
 // The file is text, one item per line, so that it can be read and compared by eye:
-//   grindid-estimator-checkpoint 1          the format and its version
+//   grindid-estimator-checkpoint 2          the format and its version (2: with the epoch)
 //   estimator_id ukf-1                      strings percent-encoded: bytes outside '!'..'~'
 //   source_id sim-7                         and '%' itself are written %XX
+//   epoch 1766250000123456                  the stream's epoch: (source_id, epoch) is the stream
 //   first_seq 0                             the first sample of the stream it answered
 //   last_seq 5119                           the last sample answered with this state
 //   last_utc_s 1.a7b3c4d5e6f7p+30           that sample's utc_s (hexadecimal float, may be nan)
@@ -33,7 +34,9 @@
 
 namespace grindid::checkpoint {
 
-inline constexpr int kFormatVersion = 1;
+// Version 1 had no epoch: such a checkpoint is refused (the estimator starts fresh), since which
+// start of its source it followed is unknown.
+inline constexpr int kFormatVersion = 2;
 // Limits that keep a hostile or damaged file from costing much: the largest estimator saves
 // fewer than 100 entries.
 inline constexpr std::size_t kMaxFileBytes = 1u << 20;
@@ -43,6 +46,7 @@ inline constexpr std::size_t kMaxStringBytes = 1024;
 // How far the estimator had followed its stream.
 struct StreamPosition {
   std::string source_id;
+  std::uint64_t epoch = 0;  // (source_id, epoch) is the stream
   std::uint64_t first_seq = 0;
   std::uint64_t last_seq = 0;
   double last_utc_s = 0.0;

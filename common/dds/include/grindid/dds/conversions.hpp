@@ -9,29 +9,30 @@
 
 namespace grindid::dds {
 
-estimation::ContactMeasurement to_measurement(const msg::ContactSampleV2_& sample);
+estimation::ContactMeasurement to_measurement(const ContactSampleMsg& sample);
 
-// The Estimate_ answering sample, from the estimator named estimator_id.
-msg::Estimate_ to_estimate_message(const estimation::Estimate& estimate,
+// The EstimateV2_ answering sample, from the estimator named estimator_id.
+EstimateMsg to_estimate_message(const estimation::Estimate& estimate,
                                    const std::string& estimator_id, const std::string& algorithm,
-                                   const msg::ContactSampleV2_& sample, std::uint32_t update_ns);
-estimation::Estimate to_estimate(const msg::Estimate_& message);
+                                   const ContactSampleMsg& sample, std::uint32_t update_ns);
+estimation::Estimate to_estimate(const EstimateMsg& message);
 
 // What an estimator reports about itself besides its core counters.
 struct StreamCounts {
   std::string source_id;
+  std::uint64_t epoch = 0;  // of the followed stream (0 before its first sample)
   std::uint64_t samples_received = 0;
   std::uint64_t samples_missed = 0;           // seq gaps
   std::uint64_t skipped_outside_contact = 0;  // not fed to the core (--skip-no-contact)
 };
 
-msg::EstimatorStatusV2_ to_status_message(const estimation::EstimatorConfig& config,
+EstimatorStatusMsg to_status_message(const estimation::EstimatorConfig& config,
                                           const estimation::EstimatorCounters& counters,
                                           const StreamCounts& stream, const std::string& summary,
                                           bool finished);
-estimation::EstimatorCounters to_counters(const msg::EstimatorStatusV2_& message);
+estimation::EstimatorCounters to_counters(const EstimatorStatusMsg& message);
 
-// Bad input an acquisition source counted (SourceStatusV2_ documents each field).
+// Bad input an acquisition source counted (SourceStatusV3_ documents each field).
 struct SourceCounters {
   std::uint64_t received = 0;
   std::uint64_t lost = 0;
@@ -43,14 +44,17 @@ struct SourceCounters {
   std::uint64_t stale = 0;
   std::uint64_t silences = 0;
   std::uint64_t disconnects = 0;
+  // Samples the source produced that the DDS writer could not take in time (dropped): not bad
+  // input, so not part of bad_input().
+  std::uint64_t queue_overflows = 0;
 
   SourceCounters& operator+=(const SourceCounters& other);
-  // Everything counted that was not published as data (received is not bad input).
+  // Every bad input counted, none of which was published as data (received is not bad input).
   std::uint64_t bad_input() const;
 };
 
-void set_counters(msg::SourceStatusV2_& status, const SourceCounters& counters);
-SourceCounters counters_of(const msg::SourceStatusV2_& status);
+void set_counters(SourceStatusMsg& status, const SourceCounters& counters);
+SourceCounters counters_of(const SourceStatusMsg& status);
 
 // "running" / "finished", for logs.
 const char* to_string(msg::SourceState_ state);

@@ -1,5 +1,5 @@
 // Whether each acquisition source is still sending, judged on this process's steady clock from
-// when its samples and SourceStatusV2_ messages arrive. A source that died (SIGKILL, power cut)
+// when its samples and SourceStatusV3_ messages arrive. A source that died (SIGKILL, power cut)
 // sends no FINISHED; this is how its readers notice it and tell a cut-off stream from a finished
 // one. Chosen over DDS deadline/liveliness QoS because those are requested/offered: a reader
 // asking for them matches only writers offering as much, so every writer (ours and foreign tools)

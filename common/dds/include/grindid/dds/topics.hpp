@@ -18,28 +18,28 @@ template <class Msg>
 struct MessageTraits;
 
 template <>
-struct MessageTraits<msg::ContactSampleV2_> {
-  using PubSubType = msg::ContactSampleV2_PubSubType;
+struct MessageTraits<ContactSampleMsg> {
+  using PubSubType = msg::ContactSampleV3_PubSubType;
   static constexpr const char* topic = kContactSamplesTopic;
 };
 template <>
-struct MessageTraits<msg::Estimate_> {
-  using PubSubType = msg::Estimate_PubSubType;
+struct MessageTraits<EstimateMsg> {
+  using PubSubType = msg::EstimateV2_PubSubType;
   static constexpr const char* topic = kEstimatesTopic;
 };
 template <>
-struct MessageTraits<msg::EstimatorStatusV2_> {
-  using PubSubType = msg::EstimatorStatusV2_PubSubType;
+struct MessageTraits<EstimatorStatusMsg> {
+  using PubSubType = msg::EstimatorStatusV3_PubSubType;
   static constexpr const char* topic = kEstimatorStatusTopic;
 };
 template <>
-struct MessageTraits<msg::SourceStatusV2_> {
-  using PubSubType = msg::SourceStatusV2_PubSubType;
+struct MessageTraits<SourceStatusMsg> {
+  using PubSubType = msg::SourceStatusV3_PubSubType;
   static constexpr const char* topic = kSourceStatusTopic;
 };
 template <>
-struct MessageTraits<msg::SimTruth_> {
-  using PubSubType = msg::SimTruth_PubSubType;
+struct MessageTraits<SimTruthMsg> {
+  using PubSubType = msg::SimTruthV2_PubSubType;
   static constexpr const char* topic = kSimTruthTopic;
 };
 

@@ -17,9 +17,13 @@ struct EstimatorSeries {
   std::vector<store::EstimateRow> rows;
 };
 
-// One acquisition stream of a run with everything that answered it.
+// One acquisition stream of a run, (source_id, epoch), with everything that answered it.
 struct SourceData {
   std::string source_id;
+  std::uint64_t epoch = 0;
+  // What the report calls it: the source id, with the epoch when the run holds several streams
+  // of that source ("sim-7 epoch 1766250000123456").
+  std::string name;
   std::vector<store::SampleRow> samples;    // ordered by seq
   std::vector<EstimatorSeries> estimators;  // ordered by estimator_id
   std::vector<store::TruthRow> truth;       // ordered by seq_begin; empty unless simulated
@@ -29,7 +33,7 @@ struct SourceData {
 
 struct RunData {
   store::RunRow run;
-  std::vector<SourceData> sources;       // ordered by source_id
+  std::vector<SourceData> sources;       // ordered by source_id, then epoch
   std::vector<store::StatusRow> status;  // as received
 };
 

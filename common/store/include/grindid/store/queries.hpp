@@ -1,6 +1,7 @@
 // Read queries over a recorded database (reports, the demo summary, the tests).
-// All results are ordered: samples/truth by (source_id, seq), estimates by
-// (estimator_id, source_id, seq), runs by run_id, status by insertion.
+// All results are ordered: samples/truth by (source_id, epoch, seq), estimates by
+// (estimator_id, source_id, epoch, seq), runs by run_id, status by insertion. A stream is
+// (source_id, epoch); a file written before epochs existed reads as epoch 0 throughout.
 #pragma once
 
 #include <cstdint>
@@ -13,11 +14,22 @@
 
 namespace grindid::store {
 
-// Empty members match everything. estimator_id only applies to estimates and status.
+// Empty members match everything. estimator_id only applies to estimates and status, epoch to
+// the tables of streams (samples, estimates, truth, source_status).
 struct RowFilter {
   std::optional<std::int64_t> run_id;
   std::optional<std::string> source_id;
   std::optional<std::string> estimator_id;
+  std::optional<std::uint64_t> epoch;
+};
+
+// One stream: a source's samples from one start.
+struct StreamKey {
+  std::string source_id;
+  std::uint64_t epoch = 0;
+  bool operator==(const StreamKey& other) const {
+    return source_id == other.source_id && epoch == other.epoch;
+  }
 };
 
 std::vector<RunRow> list_runs(Database& db);
@@ -36,14 +48,17 @@ std::int64_t count_estimates(Database& db, const RowFilter& filter = {});
 
 // Distinct source ids of the samples table, sorted.
 std::vector<std::string> list_sources(Database& db, const RowFilter& filter = {});
+// Distinct streams of the samples table, sorted by source id, then epoch.
+std::vector<StreamKey> list_streams(Database& db, const RowFilter& filter = {});
 
 struct EstimatorInfo {
   std::string estimator_id;
   std::string algorithm;
   std::string source_id;
   std::int64_t estimates = 0;
+  std::uint64_t epoch = 0;
 };
-// One entry per (estimator_id, source_id) in the estimates table, sorted.
+// One entry per (estimator_id, source_id, epoch) in the estimates table, sorted.
 std::vector<EstimatorInfo> list_estimators(Database& db, const RowFilter& filter = {});
 
 // One estimate with the sample it answers: what settled-estimate and Table-2 comparisons need.
@@ -53,12 +68,14 @@ struct EstimateWithSample {
   bool in_contact = false;             // from the sample
   bool has_sample = false;
 };
-// The estimates of one estimator on one source, joined with their samples, ordered by seq.
+// The estimates of one estimator on one source (one epoch of it, when given), joined with the
+// samples of their stream, ordered by epoch, then seq.
 std::vector<EstimateWithSample> read_estimate_series(Database& db, const std::string& estimator_id,
                                                      const std::string& source_id,
-                                                     std::optional<std::int64_t> run_id = {});
+                                                     std::optional<std::int64_t> run_id = {},
+                                                     std::optional<std::uint64_t> epoch = {});
 
-// Sources whose last recorded state is silent or lost: their stream was cut off, not finished.
+// Streams whose last recorded state is silent or lost: cut off, not finished.
 std::vector<SourceStatusRow> truncated_sources(Database& db, const RowFilter& filter = {});
 // "stream cut off: the source went lost without FINISHED (514 published by its last status)".
 std::string describe_truncation(const SourceStatusRow& last);

@@ -1,5 +1,6 @@
 // One struct per table, mirroring the schema column for column (see schema.hpp).
-// Doubles that are NaN are stored as NULL and read back as NaN.
+// Doubles that are NaN are stored as NULL and read back as NaN. A stream is (source_id, epoch):
+// a source restarted under its id is a new epoch (rows recorded before epochs existed have 0).
 #pragma once
 
 #include <cstdint>
@@ -14,6 +15,7 @@ inline constexpr double kMissing = std::numeric_limits<double>::quiet_NaN();
 struct SampleRow {
   std::int64_t run_id = 0;  // filled on read; the writer uses its own run
   std::string source_id;
+  std::uint64_t epoch = 0;
   std::uint64_t seq = 0;
   double stamp_s = kMissing;
   double penetration_m = kMissing;
@@ -29,6 +31,7 @@ struct EstimateRow {
   std::string estimator_id;
   std::string algorithm;
   std::string source_id;
+  std::uint64_t epoch = 0;
   std::uint64_t seq = 0;
   double stamp_s = kMissing;
   double stiffness = kMissing;
@@ -64,6 +67,7 @@ struct StatusRow {
 struct TruthRow {
   std::int64_t run_id = 0;
   std::string source_id;
+  std::uint64_t epoch = 0;
   std::uint64_t seq_begin = 0;
   double stamp_s = kMissing;
   double power_setpoint_w = kMissing;
@@ -72,7 +76,7 @@ struct TruthRow {
   double exponent = kMissing;
 };
 
-// One change of a source's state as the logger saw it: a received SourceStatusV2_ state change
+// One change of a source's state as the logger saw it: a received SourceStatusV3_ state change
 // (origin "status": running, finished) or the logger's own verdict when the source stopped
 // sending (origin "watchdog": silent, lost, and running again when it resumed). A stream whose
 // last row is silent or lost was truncated; one ending in finished was complete.
@@ -80,11 +84,15 @@ struct SourceStatusRow {
   std::int64_t run_id = 0;
   std::string received_utc;  // the writer fills it when empty
   std::string source_id;
+  std::uint64_t epoch = 0;  // the stream the state is about
   std::string source_kind;
   std::string state;                               // running, finished, silent, lost
   std::string origin;                              // status, watchdog
   std::optional<std::uint64_t> samples_published;  // as the last status said (none before one)
   double quiet_s = kMissing;  // watchdog rows: seconds since the source's last sample
+  // Samples the source's writer could not take in time, as its last status said (none before
+  // one, and in rows recorded before the status carried it).
+  std::optional<std::uint64_t> queue_overflows;
 };
 
 struct RunRow {

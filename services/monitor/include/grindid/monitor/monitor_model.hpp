@@ -28,6 +28,7 @@ struct EstimateUpdate {
   std::string estimator_id;
   std::string algorithm;
   std::string source_id;
+  std::uint64_t epoch = 0;  // with source_id, the stream the estimate answers
   std::uint64_t seq = 0;
   double stiffness = kNoValue, damping = kNoValue, exponent = kNoValue;
   double stiffness_sd = kNoValue, damping_sd = kNoValue, exponent_sd = kNoValue;
@@ -46,6 +47,7 @@ struct EstimatorStatusUpdate {
 
 struct SourceStatusUpdate {
   std::string source_id;
+  std::uint64_t epoch = 0;  // of the stream the status is about
   std::string source_kind;
   bool finished = false;
   std::uint64_t samples_published = 0;

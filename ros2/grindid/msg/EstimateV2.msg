@@ -1,7 +1,8 @@
 # What one estimator concluded from one sample. Topic /grindid/estimates.
-string estimator_id
-string algorithm            # ukf, ukf-n, rls, rls-log
-string source_id            # the sample this answers
+string<=64 estimator_id
+string<=64 algorithm        # ukf, ukf-n, rls, rls-log
+string<=64 source_id        # the sample this answers: (source_id, epoch, seq)
+uint64 epoch
 uint64 seq
 float64 stamp_s
 float64 stiffness           # h, N/m^n

@@ -1,7 +1,8 @@
 # One synchronised sensor reading from an acquisition source. SI units.
-# Wire type grindid::msg::dds_::ContactSampleV2_ (idl/grindid.idl), topic /grindid/contact_samples.
-string source_id            # names the stream; (source_id, seq) is unique
-uint64 seq                  # 0, 1, 2, ... per source
+# Wire type grindid::msg::dds_::ContactSampleV3_ (idl/grindid.idl), topic /grindid/contact_samples.
+string<=64 source_id        # with epoch names the stream; (source_id, epoch, seq) is unique
+uint64 epoch                # the source's start (stream_epoch.hpp), < 2^63
+uint64 seq                  # 0, 1, 2, ... per stream
 float64 stamp_s             # sample time since the source started, s
 float64 penetration_m       # x, > 0 in contact
 float64 velocity_mps        # x-dot

@@ -3,8 +3,9 @@
 # state: the IDL enum SourceState_ (4 bytes on the wire, hence uint32), values in IDL order.
 uint32 SOURCE_RUNNING=0
 uint32 SOURCE_FINISHED=1
-string source_id
-string source_kind          # sim, replay, netft, stream, live (several inputs)
+string<=64 source_id
+string<=64 source_kind      # sim, replay, netft, stream, live (several inputs)
+uint64 epoch                # the stream this status is about
 uint32 state                # SOURCE_RUNNING or SOURCE_FINISHED
 uint64 samples_published    # when FINISHED: the total; last seq is total - 1
 float64 rate_hz             # publication rate over the last second
@@ -21,3 +22,5 @@ uint64 time_backwards       # time not after the previous record's
 uint64 stale                # samples whose secondary inputs were older than allowed
 uint64 silences             # an input silent for longer than its timeout
 uint64 disconnects          # a stream peer that went away
+uint64 queue_overflows      # samples the sensor loop produced that the DDS writer could not
+                            # take in time: dropped, not published

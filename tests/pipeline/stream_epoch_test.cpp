@@ -1,0 +1,165 @@
+// A stream is (source_id, epoch): a live source restarted under the same id (seq again from 0) is
+// stored as a second stream beside the first and answered by a running estimator with fresh
+// filters, while the same recording replayed twice is one stream, stored once.
+#include <csignal>
+#include <thread>
+
+#include "db_checks.hpp"
+#include "grindid/store/queries.hpp"
+#include "pipeline_fixture.hpp"
+
+namespace grindid::pipeline_test {
+namespace {
+
+constexpr const char* kLiveSource = "live-1";
+
+class StreamEpochTest : public PipelineTest {
+ protected:
+  // A live stream source reading `file` on its standard input (--source stream --input -): it
+  // publishes the lines as they come and FINISHED at the end of the file.
+  Process& start_stream_source(const std::string& name, const std::string& file, int domain) {
+    std::vector<std::string> argv{"/bin/sh",
+                                  "-c",
+                                  "f=$1; shift; exec \"$@\" < \"$f\"",
+                                  "sh",
+                                  file,
+                                  bin("grindid-acquisition"),
+                                  "--source",
+                                  "stream",
+                                  "--input",
+                                  "-",
+                                  "--source-id",
+                                  kLiveSource,
+                                  "--wait-readers",
+                                  "2",
+                                  "--wait-timeout",
+                                  "30",
+                                  "--domain",
+                                  std::to_string(domain)};
+    processes_.push_back(std::make_unique<Process>(name, argv, scratch(name + ".log")));
+    return *processes_.back();
+  }
+
+  std::string write_sim_csv() {
+    const auto csv = scratch("short_sim.csv");
+    EXPECT_EQ(run_to_end("write-sim", "grindid-offline",
+                         {"--write-sim", csv, "--sim-config", test_config("short_sim.yaml")}),
+              0);
+    return csv;
+  }
+
+  static bool wait_for_recorded_estimates(const std::string& db_path, std::int64_t count,
+                                          std::chrono::milliseconds timeout) {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < deadline) {
+      try {
+        store::Database db(db_path, store::Database::Mode::kReadOnly);
+        if (store::count_estimates(db) >= count) return true;
+      } catch (const store::StoreError&) {
+        // Not created yet.
+      }
+      std::this_thread::sleep_for(50ms);
+    }
+    return false;
+  }
+};
+
+std::vector<std::uint64_t> seqs_of(const std::vector<store::SampleRow>& rows) {
+  std::vector<std::uint64_t> seqs;
+  for (const auto& row : rows) seqs.push_back(row.seq);
+  return seqs;
+}
+
+TEST_F(StreamEpochTest, ALiveSourceRestartedUnderItsIdIsASecondStreamAndIsAnsweredAfresh) {
+  constexpr int kDomain = 190;
+  const auto csv = write_sim_csv();
+  const auto expected = short_sim_samples();
+  const auto db_path = scratch("restarted.db");
+  auto& logger = start_logger(kDomain, db_path);
+  // No --exit-when-finished: the same estimator process follows both starts of the source.
+  auto& ukf = start_estimator(kDomain, "estimator_ukf.yaml", {});
+  for (int start = 0; start < 2; ++start) {
+    auto& source = start_stream_source("live-" + std::to_string(start), csv, kDomain);
+    ASSERT_EQ(source.wait_or_kill(60s), 0) << "start " << start;
+  }
+  ASSERT_TRUE(wait_for_recorded_estimates(db_path, static_cast<std::int64_t>(2 * expected), 60s));
+  ukf.send(SIGTERM);
+  ASSERT_EQ(ukf.wait_or_kill(30s), 0);
+  logger.send(SIGTERM);
+  ASSERT_EQ(logger.wait_or_kill(30s), 0);
+  EXPECT_NE(ukf.log().find("source live-1 started again"), std::string::npos) << ukf.log();
+
+  store::Database db(db_path, store::Database::Mode::kReadOnly);
+  const auto streams = store::list_streams(db);
+  ASSERT_EQ(streams.size(), 2u);
+  EXPECT_EQ(streams[0].source_id, kLiveSource);
+  EXPECT_EQ(streams[1].source_id, kLiveSource);
+  EXPECT_NE(streams[0].epoch, streams[1].epoch);
+  const auto runs = store::list_runs(db);
+  ASSERT_EQ(runs.size(), 1u);
+  EXPECT_EQ(runs[0].duplicates_ignored, 0);  // the second start is no duplicate of the first
+  EXPECT_TRUE(store::truncated_sources(db).empty());
+
+  std::vector<std::vector<store::EstimateRow>> answers;
+  for (const auto& stream : streams) {
+    SCOPED_TRACE(stream.epoch);
+    store::RowFilter filter;
+    filter.source_id = stream.source_id;
+    filter.epoch = stream.epoch;
+    // Both streams complete: every sample from seq 0, and FINISHED with their count.
+    const auto samples = seqs_of(store::read_samples(db, filter));
+    ASSERT_EQ(samples.size(), expected);
+    EXPECT_EQ(samples.front(), 0u);
+    EXPECT_TRUE(contiguous(samples));
+    bool finished = false;
+    for (const auto& row : store::read_source_status(db, filter)) {
+      if (row.state == "finished") finished = row.samples_published == expected;
+    }
+    EXPECT_TRUE(finished);
+    // The estimator answered every sample of both.
+    filter.estimator_id = "ukf";
+    answers.push_back(store::read_estimates(db, filter));
+    ASSERT_EQ(answers.back().size(), expected);
+    for (const auto& point : store::read_estimate_series(db, "ukf", kLiveSource, {}, stream.epoch))
+      ASSERT_TRUE(point.has_sample);
+  }
+  // Fresh filters for the second start: the same lines give the same estimates, bit for bit (a
+  // filter that went on from the first stream's state would not).
+  std::size_t different = 0;
+  for (std::size_t i = 0; i < expected; ++i) {
+    const auto& a = answers[0][i];
+    const auto& b = answers[1][i];
+    if (a.seq != b.seq || a.stiffness != b.stiffness || a.damping != b.damping) ++different;
+  }
+  EXPECT_EQ(different, 0u);
+}
+
+TEST_F(StreamEpochTest, TheSameRecordingReplayedTwiceIsStoredOnce) {
+  constexpr int kDomain = 191;
+  const auto csv = write_sim_csv();
+  const auto expected = short_sim_samples();
+  const auto db_path = scratch("replayed.db");
+  auto& logger = start_logger(kDomain, db_path);
+  for (int pass = 0; pass < 2; ++pass) {
+    auto& replay = start("replay-" + std::to_string(pass), "grindid-acquisition",
+                         {"--config", test_config("replay.yaml"), "--input", csv, "--wait-readers",
+                          "1", "--wait-timeout", "30"},
+                         kDomain);
+    ASSERT_EQ(replay.wait_or_kill(60s), 0) << "pass " << pass;
+  }
+  logger.send(SIGTERM);
+  ASSERT_EQ(logger.wait_or_kill(30s), 0);
+
+  store::Database db(db_path, store::Database::Mode::kReadOnly);
+  const auto streams = store::list_streams(db);
+  ASSERT_EQ(streams.size(), 1u);  // one recording, one epoch
+  EXPECT_EQ(streams[0].source_id, "replay-short_sim");
+  EXPECT_NE(streams[0].epoch, 0u);
+  EXPECT_EQ(store::count_samples(db), static_cast<std::int64_t>(expected));
+  const auto runs = store::list_runs(db);
+  ASSERT_EQ(runs.size(), 1u);
+  EXPECT_EQ(runs[0].duplicates_ignored, static_cast<std::int64_t>(expected));
+}
+
+}  // namespace
+}  // namespace grindid::pipeline_test
