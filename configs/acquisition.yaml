@@ -17,7 +17,7 @@ service:
   stop_ack_timeout_s: 0.5             # ... at most this long after SIGTERM (exit within 2 s)
   history_s: 60.0                     # samples kept for late / restarted readers, in s
   history_rate_hz: 0                  # ... at this rate (0: simulation.sample_rate_hz)
-  status_period_s: 1.0                # SourceStatusV2_ period
+  status_period_s: 1.0                # SourceStatusV3_ period
   progress_period_s: 2.0              # progress log period
 
 # The simulated cell (keys: sim::SimulationConfig fields); defaults are the five Table 2 levels.

@@ -18,7 +18,7 @@ service:
   source_lost_grace_s: 30.0           # with exit_when_finished: give up (exit code 3) on a source
                                       # that sent nothing this long without FINISHED
   skip_no_contact: false              # answer in_contact=false samples without an update
-  status_period_s: 1.0                # EstimatorStatusV2_ period
+  status_period_s: 1.0                # EstimatorStatusV3_ period
   progress_period_s: 5.0              # progress log period
   ack_timeout_s: 10.0                 # wait for acknowledgements before the final status
   stop_ack_timeout_s: 0.5             # ... at most this long after SIGTERM (exit within 2 s)

@@ -11,6 +11,7 @@ add_library(grindid_dds
   src/conversions.cpp
   src/data_waiter.cpp
   src/deployment.cpp
+  src/id_checked_type.cpp
   src/log_bridge.cpp
   src/matching.cpp
   src/participant.cpp

@@ -34,16 +34,16 @@ LoggerApp::LoggerApp(const LoggerConfig& config, int domain_id)
           [this](const store::StorageFault& f) { storage_alarm_.on_fault(f); })),
       participant_(participant_options(config, domain_id)),
       progress_(config.progress_interval) {
-  samples_ = std::make_unique<dds::TypedReader<dds::ContactSampleMsg>>(
-      participant_, dds::kSamplesReaderProfile);
-  estimates_ = std::make_unique<dds::TypedReader<dds::EstimateMsg>>(
-      participant_, dds::kEstimatesReaderProfile);
+  samples_ = std::make_unique<dds::TypedReader<dds::ContactSampleMsg>>(participant_,
+                                                                       dds::kSamplesReaderProfile);
+  estimates_ = std::make_unique<dds::TypedReader<dds::EstimateMsg>>(participant_,
+                                                                    dds::kEstimatesReaderProfile);
   estimator_status_ = std::make_unique<dds::TypedReader<dds::EstimatorStatusMsg>>(
       participant_, dds::kEstimatorStatusReaderProfile);
   source_status_ = std::make_unique<dds::TypedReader<dds::SourceStatusMsg>>(
       participant_, dds::kSourceStatusReaderProfile);
   truth_ = std::make_unique<dds::TypedReader<dds::SimTruthMsg>>(participant_,
-                                                                   dds::kSimTruthReaderProfile);
+                                                                dds::kSimTruthReaderProfile);
   waiter_.watch(samples_->get());
   waiter_.watch(estimates_->get());
   waiter_.watch(estimator_status_->get());
@@ -155,10 +155,10 @@ void LoggerApp::on_source_status(const dds::SourceStatusMsg& status) {
   if (!inserted && it->second == state) return;
   it->second = state;
   if (finished) {
-    spdlog::info("source {} epoch {} finished: {} samples published", source_id, status.epoch(),
-                 status.samples_published());
+    spdlog::info("source {} finished: {} samples published (epoch {})", source_id,
+                 status.samples_published(), status.epoch());
   } else {
-    spdlog::info("source {} ({}) epoch {} running", source_id, status.source_kind().c_str(),
+    spdlog::info("source {} ({}) running (epoch {})", source_id, status.source_kind().c_str(),
                  status.epoch());
   }
   record_source_state(

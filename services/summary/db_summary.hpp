@@ -1,5 +1,5 @@
-// Reads a recorded database and builds, per stream (source_id, epoch), the settled-estimate table of every
-// estimator next to the simulator's truth (Table-2 style).
+// Reads a recorded database and builds, per stream (source_id, epoch), the settled-estimate table
+// of every estimator next to the simulator's truth (Table-2 style).
 #pragma once
 
 #include <optional>

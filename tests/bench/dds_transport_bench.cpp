@@ -40,15 +40,15 @@ int run_reader(int domain, std::size_t count, double timeout_s) {
   latencies.reserve(count);
   std::atomic<std::size_t> received{0};
   double first = 0.0, last = 0.0;
-  gdds::TypedReader<gdds::ContactSampleMsg> reader(
-      participant, gdds::kSamplesReaderProfile, [&](const auto& sample, const auto&) {
-        const double t = now_s();
-        const std::lock_guard<std::mutex> lock(mutex);
-        if (latencies.empty()) first = t;
-        last = t;
-        latencies.push_back(t - sample.stamp_s());
-        ++received;
-      });
+  gdds::TypedReader<gdds::ContactSampleMsg> reader(participant, gdds::kSamplesReaderProfile,
+                                                   [&](const auto& sample, const auto&) {
+                                                     const double t = now_s();
+                                                     const std::lock_guard<std::mutex> lock(mutex);
+                                                     if (latencies.empty()) first = t;
+                                                     last = t;
+                                                     latencies.push_back(t - sample.stamp_s());
+                                                     ++received;
+                                                   });
   const auto until = Clock::now() + std::chrono::duration<double>(timeout_s);
   while (received < count && Clock::now() < until)
     std::this_thread::sleep_for(std::chrono::milliseconds(5));

@@ -68,8 +68,10 @@ TEST(CheckpointFormat, IsOneItemPerLineWithTheIdsEncoded) {
   const std::string text = format_checkpoint(sample_checkpoint());
   EXPECT_EQ(text.rfind("grindid-estimator-checkpoint 2\nestimator_id ukf%201/%25odd%0Aid\n", 0), 0u)
       << text.substr(0, 120);
-  EXPECT_NE(text.find("\nsource_id sim-7\nepoch 1766250000123456\nfirst_seq 0\nlast_seq 299\nlast_utc_s "),
-            std::string::npos);
+  EXPECT_NE(
+      text.find(
+          "\nsource_id sim-7\nepoch 1766250000123456\nfirst_seq 0\nlast_seq 299\nlast_utc_s "),
+      std::string::npos);
   EXPECT_NE(text.find("\nlayout_version 1\nentries "), std::string::npos);
   EXPECT_NE(text.find("\ncounters.updates "), std::string::npos);
 }

@@ -14,6 +14,7 @@ find_program(FASTDDS_TOOL fastdds REQUIRED)
 add_executable(grindid_dds_unit_tests
   test_checked_helpers.cpp
   test_conversions.cpp
+  test_id_checked_type.cpp
   test_pacer.cpp
   test_qos_profiles.cpp
   test_service_options.cpp

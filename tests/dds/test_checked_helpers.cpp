@@ -48,9 +48,8 @@ TEST_F(CheckedHelpers, DomainOutOfRange) {
 
 TEST_F(CheckedHelpers, UnknownWriterAndReaderProfiles) {
   Participant participant(ParticipantOptions{test::domains::kCheckedHelpers});
-  expect_error_naming(
-      [&] { TypedWriter<ContactSampleMsg> writer(participant, "no_such_writer"); },
-      {"no_such_writer", "rt/grindid/contact_samples"});
+  expect_error_naming([&] { TypedWriter<ContactSampleMsg> writer(participant, "no_such_writer"); },
+                      {"no_such_writer", "rt/grindid/contact_samples"});
   expect_error_naming([&] { TypedReader<EstimateMsg> reader(participant, "no_such_reader"); },
                       {"no_such_reader", "rt/grindid/estimates"});
 }

@@ -50,9 +50,8 @@ TEST_F(TypedPubSub, PollingReaderGetsEveryReliableSampleInOrder) {
     const auto deadline = std::chrono::steady_clock::now() + 20s;
     while (received.size() < kBurst && std::chrono::steady_clock::now() < deadline) {
       waiter.wait(100ms);
-      reader.take([&](const ContactSampleMsg& s, const fdds::SampleInfo&) {
-        received.push_back(s.seq());
-      });
+      reader.take(
+          [&](const ContactSampleMsg& s, const fdds::SampleInfo&) { received.push_back(s.seq()); });
     }
   });
   for (std::uint64_t seq = 0; seq < kBurst; ++seq) ASSERT_TRUE(writer.write(sample(seq)));
@@ -72,10 +71,10 @@ TEST_F(TypedPubSub, ListenerReaderAndLateTransientLocalReader) {
   std::mutex mutex;
   std::vector<std::uint64_t> live;
   TypedReader<EstimateMsg> listener(sub_side, kEstimatesReaderProfile,
-                                       [&](const EstimateMsg& e, const fdds::SampleInfo&) {
-                                         std::lock_guard<std::mutex> lock(mutex);
-                                         live.push_back(e.seq());
-                                       });
+                                    [&](const EstimateMsg& e, const fdds::SampleInfo&) {
+                                      std::lock_guard<std::mutex> lock(mutex);
+                                      live.push_back(e.seq());
+                                    });
   ASSERT_TRUE(writer.wait_for_readers(1, 5s));
   constexpr std::uint64_t kCount = 3000;
   for (std::uint64_t seq = 0; seq < kCount; ++seq) {
@@ -91,8 +90,7 @@ TEST_F(TypedPubSub, ListenerReaderAndLateTransientLocalReader) {
   std::vector<std::uint64_t> history;
   const auto deadline = std::chrono::steady_clock::now() + 10s;
   while (history.size() < kCount && std::chrono::steady_clock::now() < deadline) {
-    late.take(
-        [&](const EstimateMsg& e, const fdds::SampleInfo&) { history.push_back(e.seq()); });
+    late.take([&](const EstimateMsg& e, const fdds::SampleInfo&) { history.push_back(e.seq()); });
     std::this_thread::sleep_for(10ms);
   }
   ASSERT_EQ(history.size(), kCount);

@@ -27,8 +27,7 @@ TEST(WireNames, TopicNamesFollowTheRos2Convention) {
 TEST(WireNames, GeneratedTypesRegisterRos2TypeNames) {
   EXPECT_EQ(registered_type_name<ContactSampleMsg>(), "grindid::msg::dds_::ContactSampleV3_");
   EXPECT_EQ(registered_type_name<EstimateMsg>(), "grindid::msg::dds_::EstimateV2_");
-  EXPECT_EQ(registered_type_name<EstimatorStatusMsg>(),
-            "grindid::msg::dds_::EstimatorStatusV3_");
+  EXPECT_EQ(registered_type_name<EstimatorStatusMsg>(), "grindid::msg::dds_::EstimatorStatusV3_");
   EXPECT_EQ(registered_type_name<SourceStatusMsg>(), "grindid::msg::dds_::SourceStatusV3_");
   EXPECT_EQ(registered_type_name<SimTruthMsg>(), "grindid::msg::dds_::SimTruthV2_");
 }

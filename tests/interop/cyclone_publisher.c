@@ -60,8 +60,8 @@ int main(int argc, char** argv) {
   }
   const dds_entity_t samples = make_writer(participant, &grindid_msg_dds__ContactSampleV3__desc,
                                            "rt/grindid/contact_samples", 1);
-  const dds_entity_t status =
-      make_writer(participant, &grindid_msg_dds__SourceStatusV3__desc, "rt/grindid/source_status", 1);
+  const dds_entity_t status = make_writer(participant, &grindid_msg_dds__SourceStatusV3__desc,
+                                          "rt/grindid/source_status", 1);
 
   dds_publication_matched_status_t matched = {0};
   while (dds_time() < deadline) {

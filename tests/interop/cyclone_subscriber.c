@@ -48,8 +48,8 @@ int main(int argc, char** argv) {
   }
   const dds_entity_t samples_reader = make_reader(
       participant, &grindid_msg_dds__ContactSampleV3__desc, "rt/grindid/contact_samples", 0);
-  const dds_entity_t status_reader =
-      make_reader(participant, &grindid_msg_dds__SourceStatusV3__desc, "rt/grindid/source_status", 1);
+  const dds_entity_t status_reader = make_reader(
+      participant, &grindid_msg_dds__SourceStatusV3__desc, "rt/grindid/source_status", 1);
   printf("cyclone subscriber ready on domain %d, type %s\n", (int)domain,
          grindid_msg_dds__ContactSampleV3__desc.m_typename);
   fflush(stdout);

@@ -253,5 +253,11 @@ TEST(MonitorView, FormatsValuesWithSd) {
   EXPECT_EQ(value_with_sd(1.0, NAN), "1");
 }
 
+TEST(MonitorView, AStreamIsNamedWithTheLastSixHexDigitsOfItsEpoch) {
+  EXPECT_EQ(stream_name("sim-7", 0x1234abcdef), "sim-7@abcdef");
+  EXPECT_EQ(stream_name("sim-7", 5), "sim-7@000005");
+  EXPECT_EQ(stream_name("sim-7", 0), "sim-7");  // recorded before epochs: no epoch to show
+}
+
 }  // namespace
 }  // namespace grindid::monitor

@@ -30,6 +30,8 @@ rejected=$(row rls-t | awk '{print $(NF-3)}')
 [ "$rejected" = "3" ] || fail "rls-t rejected count '$rejected' is not the status' 3"
 reopened=$(row rls-t | awk '{print $(NF-1)}')
 [ "$reopened" = "2" ] || fail "rls-t reopened count '$reopened' is not the status' 2"
-echo "$out" | awk '$1 == "sim-t"' | grep -q "512.0" || fail "source sim-t with its rate missing"
+echo "$out" | awk '$1 == "sim-t@abcdef"' | grep -q "512.0" ||
+  fail "source sim-t (stream sim-t@abcdef) with its rate missing"
+echo "$(row ukf-t)" | grep -q " sim-t@abcdef " || fail "ukf-t's stream sim-t@abcdef missing"
 echo "$out" | grep -q "rls-gone disappeared" || fail "no disappearance event"
 echo "PASS"

@@ -28,11 +28,15 @@ struct FakeEstimator {
   std::uint64_t published = 0;
 };
 
+// The monitor names the stream sim-t@abcdef (the epoch's last 6 hex digits).
+constexpr std::uint64_t kEpoch = 0x1234abcdef;
+
 void publish_estimate(FakeEstimator& e, const std::string& source, std::uint64_t seq) {
   gd::EstimateMsg m;
   m.estimator_id(e.id);
   m.algorithm(e.algorithm);
   m.source_id(source);
+  m.epoch(kEpoch);
   m.seq(seq);
   m.stamp_s(static_cast<double>(seq) / 512.0);
   m.stiffness(1.64e4 + static_cast<double>(seq % 10));
@@ -88,8 +92,8 @@ int main(int argc, char** argv) {
       const auto colon = spec.find(':');
       e.id = spec.substr(0, colon);
       e.algorithm = colon == std::string::npos ? "ukf" : spec.substr(colon + 1);
-      e.estimates = std::make_unique<gd::TypedWriter<gd::EstimateMsg>>(
-          participant, gd::kEstimatesWriterProfile);
+      e.estimates = std::make_unique<gd::TypedWriter<gd::EstimateMsg>>(participant,
+                                                                       gd::kEstimatesWriterProfile);
       e.status = std::make_unique<gd::TypedWriter<gd::EstimatorStatusMsg>>(
           participant, gd::kEstimatorStatusWriterProfile);
       return e;
@@ -122,6 +126,7 @@ int main(int argc, char** argv) {
         if (leaver && leaver->status) publish_status(*leaver);
         gd::SourceStatusMsg s;
         s.source_id("sim-t");
+        s.epoch(kEpoch);
         s.source_kind("sim");
         s.state(gd::msg::SOURCE_RUNNING);
         s.samples_published(seq);

@@ -180,7 +180,7 @@ in_contact=$(q "SELECT count(*) FROM samples WHERE source_id = '$source_id' AND 
 for estimator in ukf-mh rls-mh; do
   unanswered=$(q "SELECT count(*) FROM samples s WHERE s.source_id = '$source_id' AND s.in_contact
     AND NOT EXISTS (SELECT 1 FROM estimates e WHERE e.estimator_id = '$estimator'
-    AND e.source_id = s.source_id AND e.seq = s.seq)")
+    AND e.source_id = s.source_id AND e.epoch = s.epoch AND e.seq = s.seq)")
   check "$estimator answered all $in_contact in-contact samples ($unanswered unanswered)" \
     '[ "$in_contact" -gt 0 ] && [ "$unanswered" = 0 ]'
 done

@@ -8,6 +8,7 @@ add_executable(grindid_report_tests
   statistics_test.cpp
   table_test.cpp
   report_run_test.cpp
+  stream_epochs_test.cpp
   unsettled_segment_test.cpp)
 target_link_libraries(grindid_report_tests PRIVATE grindid_report grindid_report_test_support
   grindid_analysis grindid_store GTest::gtest_main)

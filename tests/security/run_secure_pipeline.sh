@@ -103,7 +103,7 @@ check "the stream has in-contact samples ($in_contact)" '[ "$in_contact" -gt 0 ]
 for estimator in ukf-secure rls-secure; do
   unanswered=$(sql "$db" "SELECT count(*) FROM samples s WHERE s.source_id = 'secure' AND
     s.in_contact AND NOT EXISTS (SELECT 1 FROM estimates e WHERE e.estimator_id = '$estimator'
-    AND e.source_id = s.source_id AND e.seq = s.seq)")
+    AND e.source_id = s.source_id AND e.epoch = s.epoch AND e.seq = s.seq)")
   check "$estimator answered every in-contact sample ($unanswered unanswered)" '[ "$unanswered" = 0 ]'
 done
 foreign_rows=$(sql "$db" "SELECT count(*) FROM samples WHERE source_id <> 'secure'")

@@ -131,5 +131,63 @@ TEST(QueriesOfOldFiles, StatusWithoutReopenedReadsAsNone) {
   EXPECT_FALSE(rows[0].reopened);
 }
 
+// A source restarted under its id: two epochs with the same seqs, told apart everywhere.
+TEST(QueriesOfStreams, EstimatesJoinTheSamplesOfTheirOwnEpoch) {
+  testing::TempDb temp;
+  {
+    RecordWriter writer(temp.path(), RunStart{});
+    for (const std::uint64_t epoch : {1000u, 2000u}) {
+      for (std::uint64_t seq = 0; seq < 4; ++seq) {
+        SampleRow s;
+        s.source_id = "live-1";
+        s.epoch = epoch;
+        s.seq = seq;
+        s.power_setpoint_w = epoch == 1000 ? 500.0 : 1500.0;
+        s.in_contact = epoch == 2000;
+        writer.add(s);
+        EstimateRow e;
+        e.estimator_id = "ukf-1";
+        e.source_id = "live-1";
+        e.epoch = epoch;
+        e.seq = seq;
+        writer.add(e);
+      }
+      SourceStatusRow status;
+      status.source_id = "live-1";
+      status.epoch = epoch;
+      status.state = epoch == 1000 ? "lost" : "finished";
+      status.origin = "status";
+      status.queue_overflows = 3;
+      writer.add(status);
+    }
+    writer.close();
+    EXPECT_EQ(writer.counters().samples_stored, 8u);  // no duplicates across epochs
+  }
+  Database db(temp.path(), Database::Mode::kReadOnly);
+  EXPECT_EQ(list_streams(db), (std::vector<StreamKey>{{"live-1", 1000}, {"live-1", 2000}}));
+  EXPECT_EQ(list_sources(db), std::vector<std::string>{"live-1"});
+  RowFilter second;
+  second.epoch = 2000;
+  EXPECT_EQ(count_samples(db, second), 4);
+  EXPECT_EQ(count_in_contact_samples(db, second), 4);
+  const auto estimators = list_estimators(db);
+  ASSERT_EQ(estimators.size(), 2u);  // one per stream
+  EXPECT_EQ(estimators[0].epoch, 1000u);
+  EXPECT_EQ(estimators[1].estimates, 4);
+  const auto series = read_estimate_series(db, "ukf-1", "live-1", {}, 2000);
+  ASSERT_EQ(series.size(), 4u);
+  for (const auto& point : series) {
+    EXPECT_EQ(point.estimate.epoch, 2000u);
+    EXPECT_EQ(point.power_setpoint_w, 1500.0);  // the second epoch's sample, not the first's
+    EXPECT_TRUE(point.in_contact);
+  }
+  EXPECT_EQ(read_estimate_series(db, "ukf-1", "live-1").size(), 8u);
+  // The first stream was cut off, the second finished: only the first is truncated.
+  const auto truncated = truncated_sources(db);
+  ASSERT_EQ(truncated.size(), 1u);
+  EXPECT_EQ(truncated[0].epoch, 1000u);
+  EXPECT_EQ(read_source_status(db).at(1).queue_overflows, 3u);
+}
+
 }  // namespace
 }  // namespace grindid::store

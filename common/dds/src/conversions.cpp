@@ -12,8 +12,8 @@ estimation::ContactMeasurement to_measurement(const ContactSampleMsg& sample) {
 }
 
 EstimateMsg to_estimate_message(const estimation::Estimate& estimate,
-                                   const std::string& estimator_id, const std::string& algorithm,
-                                   const ContactSampleMsg& sample, std::uint32_t update_ns) {
+                                const std::string& estimator_id, const std::string& algorithm,
+                                const ContactSampleMsg& sample, std::uint32_t update_ns) {
   EstimateMsg message;
   message.estimator_id(estimator_id);
   message.algorithm(algorithm);
@@ -51,9 +51,9 @@ estimation::Estimate to_estimate(const EstimateMsg& message) {
 }
 
 EstimatorStatusMsg to_status_message(const estimation::EstimatorConfig& config,
-                                          const estimation::EstimatorCounters& counters,
-                                          const StreamCounts& stream, const std::string& summary,
-                                          bool finished) {
+                                     const estimation::EstimatorCounters& counters,
+                                     const StreamCounts& stream, const std::string& summary,
+                                     bool finished) {
   EstimatorStatusMsg message;
   message.estimator_id(config.id);
   message.algorithm(config.algorithm);

@@ -149,8 +149,8 @@ Table table2_table(const SourceAnalysis& a) {
 Table settled_table(const SourceAnalysis& a, double confidence) {
   Table t;
   t.name = "settled";
-  t.title = "Settled estimates with " + level_text(confidence) + " intervals, source " +
-            a.source->name;
+  t.title =
+      "Settled estimates with " + level_text(confidence) + " intervals, source " + a.source->name;
   t.note =
       "Settled window = last part of each contact segment. sd = spread of the estimate in the "
       "window; the interval is mean +- t * sd / sqrt(n_eff), n_eff = n / tau with tau the "

@@ -45,8 +45,8 @@ RunData load_run(store::Database& db, std::int64_t run_id) {
   std::map<std::string, int> streams_of;
   for (const auto& [key, s] : by_source) ++streams_of[key.first];
   for (auto& [key, s] : by_source) {
-    s.name = streams_of[key.first] > 1 ? s.source_id + " epoch " + std::to_string(s.epoch)
-                                       : s.source_id;
+    s.name =
+        streams_of[key.first] > 1 ? s.source_id + " epoch " + std::to_string(s.epoch) : s.source_id;
     auto by_seq = [](const auto& a, const auto& b) { return a.seq < b.seq; };
     std::stable_sort(s.samples.begin(), s.samples.end(), by_seq);
     for (auto& series : s.estimators)

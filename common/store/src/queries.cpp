@@ -25,7 +25,8 @@ struct Where {
 // (read-only readers do not migrate; every stream then had one epoch, stored as 0 since).
 std::string epoch_of(Database& db, const std::string& table, const std::string& prefix = "") {
   // Not the literal 0: in ORDER BY that would mean the first column.
-  return table_has_column(db, table, "epoch") ? prefix + "epoch" : std::string("CAST(0 AS INTEGER)");
+  return table_has_column(db, table, "epoch") ? prefix + "epoch"
+                                              : std::string("CAST(0 AS INTEGER)");
 }
 
 // epoch_column: the table's epoch expression (epoch_of), empty for a table without streams.
@@ -56,7 +57,6 @@ std::optional<std::int64_t> optional_int(const Statement& row, int column) {
   if (row.is_null(column)) return std::nullopt;
   return row.column_int64(column);
 }
-
 
 std::int64_t count(Database& db, const std::string& sql, const RowFilter& filter) {
   auto statement = prepare_filtered(db, sql, filter);
@@ -169,11 +169,11 @@ std::vector<SampleRow> read_samples(Database& db, const RowFilter& filter) {
 std::vector<EstimateRow> read_estimates(Database& db, const RowFilter& filter) {
   const auto epoch = epoch_of(db, "estimates", "e.");
   const auto where = where_for(filter, true, true, "e.", epoch);
-  auto statement = prepare_filtered(db,
-                                    "SELECT " + estimate_columns(db) + " FROM estimates e" +
-                                        where.sql + " ORDER BY e.estimator_id, e.source_id, " +
-                                        epoch + ", e.seq",
-                                    filter);
+  auto statement =
+      prepare_filtered(db,
+                       "SELECT " + estimate_columns(db) + " FROM estimates e" + where.sql +
+                           " ORDER BY e.estimator_id, e.source_id, " + epoch + ", e.seq",
+                       filter);
   std::vector<EstimateRow> rows;
   while (statement.step()) rows.push_back(estimate_from(statement));
   return rows;

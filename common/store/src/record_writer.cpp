@@ -228,9 +228,9 @@ bool RecordWriter::insert(const SampleRow& row, BatchTally& tally) {
     return true;
   }
   ++tally.counted.sample_duplicates;
-  tally.duplicates.emplace_back("samples",
-                                "source_id=" + row.source_id + " epoch=" +
-                                    std::to_string(row.epoch) + " seq=" + std::to_string(row.seq));
+  tally.duplicates.emplace_back("samples", "source_id=" + row.source_id +
+                                               " epoch=" + std::to_string(row.epoch) +
+                                               " seq=" + std::to_string(row.seq));
   return false;
 }
 
@@ -249,10 +249,9 @@ bool RecordWriter::insert(const EstimateRow& row, BatchTally& tally) {
     return true;
   }
   ++tally.counted.estimate_duplicates;
-  tally.duplicates.emplace_back("estimates", "estimator_id=" + row.estimator_id + " source_id=" +
-                                                 row.source_id + " epoch=" +
-                                                 std::to_string(row.epoch) +
-                                                 " seq=" + std::to_string(row.seq));
+  tally.duplicates.emplace_back(
+      "estimates", "estimator_id=" + row.estimator_id + " source_id=" + row.source_id +
+                       " epoch=" + std::to_string(row.epoch) + " seq=" + std::to_string(row.seq));
   return false;
 }
 
@@ -286,9 +285,9 @@ bool RecordWriter::insert(const TruthRow& row, BatchTally& tally) {
     return true;
   }
   ++tally.counted.truth_duplicates;
-  tally.duplicates.emplace_back(
-      "truth", "source_id=" + row.source_id + " epoch=" + std::to_string(row.epoch) +
-                   " seq_begin=" + std::to_string(row.seq_begin));
+  tally.duplicates.emplace_back("truth", "source_id=" + row.source_id +
+                                             " epoch=" + std::to_string(row.epoch) +
+                                             " seq_begin=" + std::to_string(row.seq_begin));
   return false;
 }
 

@@ -47,12 +47,10 @@ struct TableDdl {
   const char* create;
   bool of_streams;  // keyed by (source_id, epoch)
 };
-constexpr TableDdl kTables[] = {{"runs", kCreateRuns, false},
-                                {"samples", kCreateSamples, true},
-                                {"estimates", kCreateEstimates, true},
-                                {"status", kCreateStatus, false},
-                                {"truth", kCreateTruth, true},
-                                {"source_status", kCreateSourceStatus, true}};
+constexpr TableDdl kTables[] = {
+    {"runs", kCreateRuns, false},          {"samples", kCreateSamples, true},
+    {"estimates", kCreateEstimates, true}, {"status", kCreateStatus, false},
+    {"truth", kCreateTruth, true},         {"source_status", kCreateSourceStatus, true}};
 
 std::vector<std::string> table_columns(Database& db, const std::string& table) {
   auto info = db.prepare("PRAGMA table_info(" + table + ")");
@@ -81,7 +79,8 @@ void add_columns_of_later_versions(Database& db) {
 // A table written before stream epochs existed is rebuilt in the current layout: the epoch
 // joins its UNIQUE key, which SQLite cannot change in place. Its rows are copied with epoch 0
 // (every stream then had one epoch; it is the columns' default too) and columns added since
-// (source_status.queue_overflows) NULL. One transaction, so a failure leaves the old table as it was.
+// (source_status.queue_overflows) NULL. One transaction, so a failure leaves the old table as it
+// was.
 void add_epochs(Database& db, const TableDdl& ddl) {
   const auto old_columns = table_columns(db, ddl.table);
   if (!ddl.of_streams || old_columns.empty() || table_has_column(db, ddl.table, "epoch")) return;

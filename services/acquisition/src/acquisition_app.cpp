@@ -107,8 +107,8 @@ int AcquisitionApp::run() {
   const auto started_utc = std::chrono::system_clock::now();
   auto source = make_source(options_, [this] { return stop_requested(); });
   StreamIdentity identity{
-      options_.source_id.empty() ? source->default_source_id() : options_.source_id,
-      source->kind(), stream_epoch(options_, started_utc)};
+      options_.source_id.empty() ? source->default_source_id() : options_.source_id, source->kind(),
+      stream_epoch(options_, started_utc)};
   // A default id (replay-<file stem>) can be too long as well: the key that sets it is named.
   dds::check_wire_id("service.source_id / --source-id", identity.source_id);
 

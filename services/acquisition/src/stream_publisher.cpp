@@ -39,8 +39,8 @@ StreamPublisher::StreamPublisher(int domain_id, const std::string& participant_p
                dds::MessageTraits<ContactSampleMsg>::topic, history_of(history_samples)),
       status_(participant_, dds::kSourceStatusWriterProfile) {
   if (with_truth) {
-    truth_ = std::make_unique<dds::TypedWriter<SimTruthMsg>>(participant_,
-                                                                dds::kSimTruthWriterProfile);
+    truth_ =
+        std::make_unique<dds::TypedWriter<SimTruthMsg>>(participant_, dds::kSimTruthWriterProfile);
   }
 }
 

@@ -131,10 +131,11 @@ int EstimatorApp::run() {
   // A new epoch of the followed source: its previous stream ends here (its last status says
   // whether it was complete) and the new one gets fresh filters, never the old stream's state.
   const auto end_stream_for = [&](std::uint64_t epoch) {
-    spdlog::info("{}: source {} started again (epoch {} after {}): ending that stream after {} "
-                 "samples ({}), fresh filters for the new one",
-                 config.id, tracker.source_id(), epoch, tracker.epoch(), tracker.received(),
-                 tracker.complete() ? "complete" : "incomplete");
+    spdlog::info(
+        "{}: source {} started again (epoch {} after {}): ending that stream after {} "
+        "samples ({}), fresh filters for the new one",
+        config.id, tracker.source_id(), epoch, tracker.epoch(), tracker.received(),
+        tracker.complete() ? "complete" : "incomplete");
     if (!interrupted) keeper.save_final(answerer.estimator(), position());
     publish_status(tracker.complete());
     tracker.start_epoch(epoch);

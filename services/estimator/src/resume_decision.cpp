@@ -12,8 +12,7 @@ ResumeDecision decide_resume(const checkpoint::StreamPosition& checkpointed,
   }
   if (epoch != checkpointed.epoch) {
     return {false, "it is of epoch " + std::to_string(checkpointed.epoch) + " of " + source_id +
-                       ", the stream is epoch " + std::to_string(epoch) +
-                       ": the source restarted"};
+                       ", the stream is epoch " + std::to_string(epoch) + ": the source restarted"};
   }
   const std::uint64_t last = checkpointed.last_seq;
   if (seq > last) {

@@ -19,8 +19,7 @@ void SampleAnswerer::resume(const estimation::EstimatorState& state) {
   mark_next_ = true;
 }
 
-dds::EstimateMsg SampleAnswerer::answer(const dds::ContactSampleMsg& sample,
-                                           bool from_history) {
+dds::EstimateMsg SampleAnswerer::answer(const dds::ContactSampleMsg& sample, bool from_history) {
   const auto started = std::chrono::steady_clock::now();
   if (skip_no_contact_ && !sample.in_contact()) {
     last_ = estimator_->current();

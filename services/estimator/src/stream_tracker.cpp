@@ -25,9 +25,10 @@ void StreamTracker::start_epoch(std::uint64_t epoch) {
 void StreamTracker::ignore(const std::string& source_id, std::uint64_t epoch, const char* why) {
   // One estimator state per stream: mixing two streams would corrupt it.
   if (ignored_++ % 1000 == 0) {
-    spdlog::warn("ignoring samples of source {} epoch {} ({}; following {} epoch {}; {} ignored "
-                 "so far)",
-                 source_id, epoch, why, source_id_, this->epoch(), ignored_);
+    spdlog::warn(
+        "ignoring samples of source {} epoch {} ({}; following {} epoch {}; {} ignored "
+        "so far)",
+        source_id, epoch, why, source_id_, this->epoch(), ignored_);
   }
 }
 

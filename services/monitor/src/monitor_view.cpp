@@ -78,7 +78,8 @@ std::string render(const Snapshot& snapshot, const ViewOptions& options) {
     std::vector<Row> rows = {
         {"source", "kind", "state", "rate Hz", "contact", "power W", "published", "age s"}};
     for (const auto& s : snapshot.sources) {
-      rows.push_back({stream_name(s.status.source_id, s.status.epoch), s.status.source_kind.empty() ? "-" : s.status.source_kind,
+      rows.push_back({stream_name(s.status.source_id, s.status.epoch),
+                      s.status.source_kind.empty() ? "-" : s.status.source_kind,
                       state_text(s.presence, s.is_new), fixed(s.status.rate_hz, 1),
                       s.status.in_contact ? "yes" : "no", fixed(s.status.power_setpoint_w, 0),
                       count(s.status.samples_published), fixed(s.age_s, 1)});
@@ -94,14 +95,13 @@ std::string render(const Snapshot& snapshot, const ViewOptions& options) {
                               "age s"}};
     for (const auto& e : snapshot.estimators) {
       const auto& l = e.latest;
-      rows.push_back({e.estimator_id, e.algorithm.empty() ? "-" : e.algorithm,
-                      state_text(e.presence, e.is_new),
-                      l ? stream_name(l->source_id, l->epoch) : "-",
-                      l ? value_with_sd(l->stiffness, l->stiffness_sd) : "-",
-                      l ? value_with_sd(l->damping, l->damping_sd) : "-",
-                      l ? value_with_sd(l->exponent, l->exponent_sd) : "-", fixed(e.rate_hz, 1),
-                      count(e.rejected), count(e.repaired), count(e.reopened),
-                      fixed(e.estimate_age_s, 2)});
+      rows.push_back(
+          {e.estimator_id, e.algorithm.empty() ? "-" : e.algorithm,
+           state_text(e.presence, e.is_new), l ? stream_name(l->source_id, l->epoch) : "-",
+           l ? value_with_sd(l->stiffness, l->stiffness_sd) : "-",
+           l ? value_with_sd(l->damping, l->damping_sd) : "-",
+           l ? value_with_sd(l->exponent, l->exponent_sd) : "-", fixed(e.rate_hz, 1),
+           count(e.rejected), count(e.repaired), count(e.reopened), fixed(e.estimate_age_s, 2)});
     }
     out << columns(rows);
   }

@@ -13,8 +13,8 @@ estimation::ContactMeasurement to_measurement(const ContactSampleMsg& sample);
 
 // The EstimateV2_ answering sample, from the estimator named estimator_id.
 EstimateMsg to_estimate_message(const estimation::Estimate& estimate,
-                                   const std::string& estimator_id, const std::string& algorithm,
-                                   const ContactSampleMsg& sample, std::uint32_t update_ns);
+                                const std::string& estimator_id, const std::string& algorithm,
+                                const ContactSampleMsg& sample, std::uint32_t update_ns);
 estimation::Estimate to_estimate(const EstimateMsg& message);
 
 // What an estimator reports about itself besides its core counters.
@@ -27,9 +27,9 @@ struct StreamCounts {
 };
 
 EstimatorStatusMsg to_status_message(const estimation::EstimatorConfig& config,
-                                          const estimation::EstimatorCounters& counters,
-                                          const StreamCounts& stream, const std::string& summary,
-                                          bool finished);
+                                     const estimation::EstimatorCounters& counters,
+                                     const StreamCounts& stream, const std::string& summary,
+                                     bool finished);
 estimation::EstimatorCounters to_counters(const EstimatorStatusMsg& message);
 
 // Bad input an acquisition source counted (SourceStatusV3_ documents each field).

@@ -3,6 +3,7 @@
 // ROS 2 tools and other vendors see the same names.
 #pragma once
 
+#include "grindid/dds/id_checked_type.hpp"
 #include "grindid/dds/messages.hpp"
 
 namespace grindid::dds {
@@ -13,33 +14,34 @@ inline constexpr const char* kEstimatorStatusTopic = "rt/grindid/estimator_statu
 inline constexpr const char* kSourceStatusTopic = "rt/grindid/source_status";
 inline constexpr const char* kSimTruthTopic = "rt/grindid/sim_truth";
 
-// Maps a message type to its generated type support and its default topic.
+// Maps a message type to its generated type support, with the number of ids that lead its
+// layout checked on the wire (id_checked_type.hpp), and its default topic.
 template <class Msg>
 struct MessageTraits;
 
 template <>
 struct MessageTraits<ContactSampleMsg> {
-  using PubSubType = msg::ContactSampleV3_PubSubType;
+  using PubSubType = IdCheckedPubSubType<msg::ContactSampleV3_PubSubType, 1>;
   static constexpr const char* topic = kContactSamplesTopic;
 };
 template <>
 struct MessageTraits<EstimateMsg> {
-  using PubSubType = msg::EstimateV2_PubSubType;
+  using PubSubType = IdCheckedPubSubType<msg::EstimateV2_PubSubType, 3>;
   static constexpr const char* topic = kEstimatesTopic;
 };
 template <>
 struct MessageTraits<EstimatorStatusMsg> {
-  using PubSubType = msg::EstimatorStatusV3_PubSubType;
+  using PubSubType = IdCheckedPubSubType<msg::EstimatorStatusV3_PubSubType, 3>;
   static constexpr const char* topic = kEstimatorStatusTopic;
 };
 template <>
 struct MessageTraits<SourceStatusMsg> {
-  using PubSubType = msg::SourceStatusV3_PubSubType;
+  using PubSubType = IdCheckedPubSubType<msg::SourceStatusV3_PubSubType, 2>;
   static constexpr const char* topic = kSourceStatusTopic;
 };
 template <>
 struct MessageTraits<SimTruthMsg> {
-  using PubSubType = msg::SimTruthV2_PubSubType;
+  using PubSubType = IdCheckedPubSubType<msg::SimTruthV2_PubSubType, 1>;
   static constexpr const char* topic = kSimTruthTopic;
 };
 
