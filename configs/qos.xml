@@ -24,8 +24,13 @@
     service.history_s (default 60 s) times the stream's rate (service.history_rate_hz, default
     the simulation's sample_rate_hz), overriding max_samples below; 30720 is 60 s at 512 Hz
     for other programs using this profile.
-  - Writer histories grow on demand (PREALLOCATED_WITH_REALLOC) because the strings in the types
-    are unbounded.
+  - Writer histories grow on demand (PREALLOCATED_WITH_REALLOC): a history is allocated for its
+    usual depth, not for its largest samples (the ids are string<64>).
+  - Data sharing is OFF in every profile. The types are bounded (string<64> ids), so Fast DDS
+    would otherwise deliver between processes of one host through its data-sharing segments in
+    /dev/shm, whose interprocess mutexes a SIGKILLed process can leave locked: the next process
+    then aborted ("Interprocess mutex timeout when locking"). Shared memory transport is off by
+    default for the same kind of reason (see the participant profile).
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
@@ -96,6 +101,9 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing>
+          <kind>OFF</kind>
+        </data_sharing>
         <reliability>
           <kind>RELIABLE</kind>
           <max_blocking_time>
@@ -127,6 +135,9 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing>
+          <kind>OFF</kind>
+        </data_sharing>
         <reliability>
           <kind>RELIABLE</kind>
         </reliability>
@@ -151,6 +162,9 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing>
+          <kind>OFF</kind>
+        </data_sharing>
         <reliability>
           <kind>RELIABLE</kind>
           <max_blocking_time>
@@ -182,6 +196,9 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing>
+          <kind>OFF</kind>
+        </data_sharing>
         <reliability>
           <kind>RELIABLE</kind>
         </reliability>
@@ -201,6 +218,9 @@
         </historyQos>
       </topic>
       <qos>
+        <data_sharing>
+          <kind>OFF</kind>
+        </data_sharing>
         <reliability>
           <kind>RELIABLE</kind>
         </reliability>
@@ -225,6 +245,9 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing>
+          <kind>OFF</kind>
+        </data_sharing>
         <reliability>
           <kind>RELIABLE</kind>
         </reliability>
@@ -244,6 +267,9 @@
         </historyQos>
       </topic>
       <qos>
+        <data_sharing>
+          <kind>OFF</kind>
+        </data_sharing>
         <reliability>
           <kind>RELIABLE</kind>
         </reliability>
@@ -266,6 +292,9 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing>
+          <kind>OFF</kind>
+        </data_sharing>
         <reliability>
           <kind>RELIABLE</kind>
         </reliability>
@@ -290,6 +319,9 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing>
+          <kind>OFF</kind>
+        </data_sharing>
         <reliability>
           <kind>RELIABLE</kind>
           <max_blocking_time>
@@ -321,6 +353,9 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing>
+          <kind>OFF</kind>
+        </data_sharing>
         <reliability>
           <kind>RELIABLE</kind>
         </reliability>

@@ -53,6 +53,20 @@ constexpr int kMinKeepAllSamples = 5 * 512;
 // grindid-acquisition sizes it from service.history_s and the stream's rate).
 constexpr int kMinSamplesHistory = 60 * 512;
 
+TEST_F(QosProfiles, NoProfileUsesDataSharing) {
+  // Bounded types would get Fast DDS's data-sharing delivery by default (qos.xml says why not).
+  for (const char* profile :
+       {kSamplesWriterProfile, kEstimatesWriterProfile, kEstimatorStatusWriterProfile,
+        kSourceStatusWriterProfile, kSimTruthWriterProfile}) {
+    EXPECT_EQ(writer(profile).data_sharing().kind(), fdds::OFF) << profile;
+  }
+  for (const char* profile :
+       {kSamplesReaderProfile, kEstimatesReaderProfile, kEstimatorStatusReaderProfile,
+        kSourceStatusReaderProfile, kSimTruthReaderProfile}) {
+    EXPECT_EQ(reader(profile).data_sharing().kind(), fdds::OFF) << profile;
+  }
+}
+
 TEST_F(QosProfiles, SamplesAreReliableKeepAllTransientLocalWithFastHeartbeat) {
   const auto w = writer(kSamplesWriterProfile);
   EXPECT_EQ(w.reliability().kind, fdds::RELIABLE_RELIABILITY_QOS);
