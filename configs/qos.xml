@@ -39,8 +39,13 @@
     has no real time to keep and must lose nothing, is paced explicitly instead: every N/2
     samples the writer waits for every reader's acknowledgements, at most
     service.ack_stall_timeout_s (10 s), after which a silent reader no longer holds it back.
-  - Writer histories grow on demand (PREALLOCATED_WITH_REALLOC) because the strings in the types
-    are unbounded.
+  - Writer histories grow on demand (PREALLOCATED_WITH_REALLOC): a history is allocated for its
+    usual depth, not for its largest samples (the ids are string<64>).
+  - Data sharing is OFF in every profile. The types are bounded (string<64> ids), so Fast DDS
+    would otherwise deliver between processes of one host through its data-sharing segments in
+    /dev/shm, whose interprocess mutexes a SIGKILLed process can leave locked: the next process
+    then aborted ("Interprocess mutex timeout when locking"). Shared memory transport is off by
+    default for the same kind of reason (see the participant profile).
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
@@ -114,6 +119,9 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing>
+          <kind>OFF</kind>
+        </data_sharing>
         <reliability>
           <kind>RELIABLE</kind>
           <max_blocking_time>
@@ -145,6 +153,9 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing>
+          <kind>OFF</kind>
+        </data_sharing>
         <reliability>
           <kind>RELIABLE</kind>
         </reliability>
@@ -169,6 +180,9 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing>
+          <kind>OFF</kind>
+        </data_sharing>
         <reliability>
           <kind>RELIABLE</kind>
           <max_blocking_time>
@@ -200,6 +214,9 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing>
+          <kind>OFF</kind>
+        </data_sharing>
         <reliability>
           <kind>RELIABLE</kind>
         </reliability>
@@ -219,6 +236,9 @@
         </historyQos>
       </topic>
       <qos>
+        <data_sharing>
+          <kind>OFF</kind>
+        </data_sharing>
         <reliability>
           <kind>RELIABLE</kind>
         </reliability>
@@ -243,6 +263,9 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing>
+          <kind>OFF</kind>
+        </data_sharing>
         <reliability>
           <kind>RELIABLE</kind>
         </reliability>
@@ -262,6 +285,9 @@
         </historyQos>
       </topic>
       <qos>
+        <data_sharing>
+          <kind>OFF</kind>
+        </data_sharing>
         <reliability>
           <kind>RELIABLE</kind>
         </reliability>
@@ -284,6 +310,9 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing>
+          <kind>OFF</kind>
+        </data_sharing>
         <reliability>
           <kind>RELIABLE</kind>
         </reliability>
@@ -308,6 +337,9 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing>
+          <kind>OFF</kind>
+        </data_sharing>
         <reliability>
           <kind>RELIABLE</kind>
           <max_blocking_time>
@@ -339,6 +371,9 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing>
+          <kind>OFF</kind>
+        </data_sharing>
         <reliability>
           <kind>RELIABLE</kind>
         </reliability>

@@ -11,6 +11,7 @@ add_library(grindid_dds
   src/conversions.cpp
   src/data_waiter.cpp
   src/deployment.cpp
+  src/id_checked_type.cpp
   src/log_bridge.cpp
   src/matching.cpp
   src/participant.cpp
@@ -18,7 +19,8 @@ add_library(grindid_dds
   src/reader_event_log.cpp
   src/security_identity.cpp
   src/settings.cpp
-  src/typed_writer.cpp)
+  src/typed_writer.cpp
+  src/wire_ids.cpp)
 target_include_directories(grindid_dds PUBLIC include)
 target_link_libraries(grindid_dds
   PUBLIC grindid_source_watchdog grindid_msgs grindid_estimation grindid_app fastrtps fastcdr

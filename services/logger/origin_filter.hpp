@@ -12,8 +12,8 @@
 
 namespace grindid::logger {
 
-// The owner names: a source's stream, an estimator.
-std::string source_owner(const std::string& source_id);
+// The owner names: a source's stream (source_id, epoch), an estimator.
+std::string source_owner(const std::string& source_id, std::uint64_t epoch);
 std::string estimator_owner(const std::string& estimator_id);
 
 enum class Refusal { kNone, kForeign, kImplausibleSeq };

@@ -19,6 +19,7 @@ namespace grindid::acquisition {
 struct StreamIdentity {
   std::string source_id;
   std::string source_kind;
+  std::uint64_t epoch = 0;  // stream_epoch.hpp
 };
 
 // --speed 0 flow control: the samples writer keeps only its last history_samples (KEEP_LAST), so
@@ -68,9 +69,9 @@ class StreamPublisher {
 
   StreamIdentity identity_;
   dds::Participant participant_;
-  dds::TypedWriter<dds::msg::ContactSampleV2_> samples_;
-  dds::TypedWriter<dds::msg::SourceStatusV2_> status_;
-  std::unique_ptr<dds::TypedWriter<dds::msg::SimTruth_>> truth_;
+  dds::TypedWriter<dds::ContactSampleMsg> samples_;
+  dds::TypedWriter<dds::SourceStatusMsg> status_;
+  std::unique_ptr<dds::TypedWriter<dds::SimTruthMsg>> truth_;
   AckWindow ack_window_;
   std::atomic<std::uint64_t> published_{0};
   std::uint64_t window_start_ = 0;  // published_ when the readers last acknowledged everything
