@@ -19,8 +19,8 @@ std::string shortened(const std::string& text) {
 
 }  // namespace
 
-std::string source_owner(const std::string& source_id) {
-  return "source " + source_id;
+std::string source_owner(const std::string& source_id, std::uint64_t epoch) {
+  return "source " + source_id + " epoch " + std::to_string(epoch);
 }
 std::string estimator_owner(const std::string& estimator_id) {
   return "estimator " + estimator_id;
