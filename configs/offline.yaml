@@ -63,7 +63,7 @@ estimators:
     initial_stiffness_sd: 1.0e4
     initial_damping_sd: 2.0e3      # wide: the prior must not pull the first contact's b
     stiffness_process_rel: 1.0e-7  # relative random walk per sample: a memory of ~20 s for h
-    damping_process_rel: 3.0e-4    # ... ~3-10 s for b (seen only through x-dot); changes are
+    damping_process_rel: 1.0e-4    # ... ~8-25 s for b (seen only through x-dot); changes are
                                    # followed through the detectors below, not the walks
     force_noise_sd: 0.025          # N: sensor noise plus the penetration noise seen through h
     alpha: 1.0e-3                  # Merwe sigma-point spread
@@ -99,7 +99,7 @@ estimators:
     # Relative walks: the same tuning at n = 1 (h ~ 2e4) and n = 1.5 (h ~ 6e5). An absolute
     # walk tuned for n = 1 left b lagging the rising levels at n = 1.5 (low at every level).
     stiffness_process_rel: 1.0e-7
-    damping_process_rel: 3.0e-4
+    damping_process_rel: 1.0e-4
     force_noise_sd: 0.025
 
   # Recursive least squares on F = h x^n + b x^n x-dot, n fixed, exponential forgetting.
@@ -126,7 +126,10 @@ output:
   decimation: 1                    # write every k-th sample's estimates (--decimation overrides)
 
 analysis:
-  settled_fraction: 0.2            # settled estimate = mean of the last 20 % of each segment
+  # Settled estimate = mean of the last 5 % of each segment's samples, ending at the estimator's
+  # last clean update when the segment ends in alarms, rejections or skips (the lift-off; at
+  # most 1 s is cut). Why: common/analysis/include/grindid/analysis/settled.hpp.
+  settled_fraction: 0.05
 
 run:
   progress_interval_s: 2.0         # progress line period on long files

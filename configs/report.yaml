@@ -1,8 +1,10 @@
 # grindid-report: how the estimators are compared. Every key is optional; these are the defaults.
 
-# Settled window: the last 20 % of each contact segment (power level). The settled value is the
-# mean of the estimate there (the same tail rule as grindid_analysis' settled_by_segment).
-settled_fraction: 0.2
+# Settled window: the last 5 % of each contact segment (power level), ending at the estimator's
+# last clean update when the segment ends in alarms, rejections or skips (the lift-off; at most
+# 1 s is cut). The settled value is the mean of the estimate there (the rule of grindid_analysis'
+# settled_by_segment; settled.hpp says why).
+settled_fraction: 0.05
 
 # Settling time: from engagement until the estimate stays within +-2 % of its settled value.
 settling_band: 0.02

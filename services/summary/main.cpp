@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
   cli.add_option("--run", run_id, "only this run (default: every run)");
   cli.add_option("--source", source_id, "only this source id (default: every source)");
   cli.add_option("--settled-fraction", settled_fraction,
-                 "tail of each contact segment that is averaged (default 0.2)")
+                 "tail of each contact segment that is averaged (default 0.05)")
       ->check(CLI::Range(0.0, 1.0));
   bool allow_incomplete = false;
   cli.add_flag("--allow-incomplete", allow_incomplete,

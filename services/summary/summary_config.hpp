@@ -1,4 +1,4 @@
-// Optional settings of grindid-summary (--config FILE):  summary: {settled_fraction: 0.2}
+// Optional settings of grindid-summary (--config FILE):  summary: {settled_fraction: 0.05}
 #pragma once
 
 #include <string>

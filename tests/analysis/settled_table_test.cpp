@@ -28,7 +28,7 @@ TEST(SettledTable, RowsPerSegmentColumnsPerEstimatorWithTruthAndErrors) {
   table.truth = {{16400, 222.2, 1.0}, {17900, 257.8, 1.0}};
   const std::string text = format_settled_table(table);
 
-  EXPECT_NE(text.find("last 20 %"), std::string::npos) << text;
+  EXPECT_NE(text.find("last 5 %"), std::string::npos) << text;
   EXPECT_NE(text.find("Damping b"), std::string::npos);
   EXPECT_NE(text.find("Stiffness h"), std::string::npos);
   EXPECT_NE(text.find("Exponent n"), std::string::npos);

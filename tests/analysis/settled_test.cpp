@@ -103,6 +103,71 @@ TEST(Settled, StreamingTrackerMatchesBatch) {
   }
 }
 
+TEST(Settled, ACleanUpdateIsUpdatedWithoutAlarmWeightReopenOrRepair) {
+  using namespace estimation;
+  EXPECT_TRUE(clean_update(kUpdated));
+  EXPECT_FALSE(clean_update(0));
+  EXPECT_FALSE(clean_update(kRejectedGate));
+  EXPECT_FALSE(clean_update(kSkippedNoContact));
+  for (std::uint32_t flag :
+       {kNisHigh, kCorrelated, kDownweighted, kReopened, kCovarianceRepaired}) {
+    EXPECT_FALSE(clean_update(kUpdated | flag)) << describe_flags(flag);
+  }
+}
+
+// The lift-off: the segment's last estimates carry alarms, rejections or skips.
+std::vector<SeriesPoint> segment_ending_in(std::uint32_t tail_flags, int tail, int points = 100) {
+  std::vector<SeriesPoint> series;
+  for (int i = 0; i < points; ++i) {
+    SeriesPoint p = point(0.1 * i, true, 1000.0 + i);
+    if (i >= points - tail) p.estimate.flags = tail_flags;
+    series.push_back(p);
+  }
+  return series;
+}
+
+TEST(Settled, TheWindowEndsAtTheLastCleanUpdateBeforeTheLiftOff) {
+  const std::uint32_t lift_off[] = {estimation::kUpdated | estimation::kNisHigh,
+                                    estimation::kRejectedGate, estimation::kSkippedNoContact,
+                                    estimation::kUpdated | estimation::kCorrelated};
+  for (std::uint32_t flags : lift_off) {
+    const auto segments = settled_by_segment(segment_ending_in(flags, 7), 0.05, 1.0);
+    ASSERT_EQ(segments.size(), 1u);
+    EXPECT_EQ(segments[0].samples, 100u);
+    EXPECT_EQ(segments[0].settled_samples, 5u);
+    EXPECT_EQ(segments[0].status, SettledStatus::kComplete);
+    EXPECT_DOUBLE_EQ(segments[0].stiffness_mean, 1090.0);  // points 88..92
+  }
+  // Without suspect points the window reaches the end.
+  EXPECT_DOUBLE_EQ(
+      settled_by_segment(segment_ending_in(estimation::kUpdated, 7), 0.05, 1.0)[0].stiffness_mean,
+      1097.0);
+}
+
+TEST(Settled, TheTrimIsBoundedInTimeAndByTheSegmentsMiddle) {
+  const std::uint32_t alarm = estimation::kUpdated | estimation::kNisHigh;
+  // 30 suspect points (3 s) but at most 1 s cut: the window ends at t = 8.9 s (point 89).
+  auto segments = settled_by_segment(segment_ending_in(alarm, 30), 0.05, 1.0);
+  EXPECT_DOUBLE_EQ(segments[0].stiffness_mean, 1087.0);  // points 85..89
+  // An alarm raised all along: the window still ends at the first point past the middle
+  // (t = 4.95 s): point 50.
+  segments = settled_by_segment(segment_ending_in(alarm, 100), 0.05, 100.0);
+  EXPECT_DOUBLE_EQ(segments[0].stiffness_mean, 1048.0);  // points 46..50
+  // No trim allowed: the end as before.
+  segments = settled_by_segment(segment_ending_in(alarm, 30), 0.05, 0.0);
+  EXPECT_DOUBLE_EQ(segments[0].stiffness_mean, 1097.0);
+  EXPECT_THROW(SettledTracker(0.05, -1.0), std::invalid_argument);
+}
+
+TEST(Settled, AMissingEstimateEndsTheTrim) {
+  auto series = segment_ending_in(estimation::kUpdated | estimation::kNisHigh, 7);
+  series[96].has_estimate = false;
+  const auto segments = settled_by_segment(series, 0.05, 1.0);
+  EXPECT_EQ(segments[0].status, SettledStatus::kIncomplete);  // the window holds point 96
+  EXPECT_EQ(segments[0].settled_samples, 5u);
+  EXPECT_EQ(segments[0].settled_estimates, 4u);
+}
+
 TEST(SettledStatus, TheRule) {
   EXPECT_EQ(settled_status(20, 20, 100), SettledStatus::kComplete);
   EXPECT_EQ(settled_status(20, 19, 100), SettledStatus::kIncomplete);

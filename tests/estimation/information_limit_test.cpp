@@ -1,5 +1,6 @@
 // Every estimator against the information limit of the data: on 20 seeds x 5 power levels x
-// n in {1, 1.5} of the simulator, each segment's settled h, b (and n where estimated) must lie
+// n in {1, 1.5} of the simulator, each segment's settled h, b (and n where estimated; the
+// settled value as grindid_analysis reads it for the offline table, summary and report) must lie
 // within 2 sd of the batch least-squares fit (grindid/analysis/batch_fit.hpp) from the truth, and
 // the estimator's own reported sd must cover its error (|error| < 3 reported sd), each in >= 95 %
 // of the segments. The fractions are printed.
@@ -63,7 +64,7 @@ TEST(InformationLimit, EveryEstimatorIsWithinTwoBatchSdAndCoveredByItsOwnSd) {
       std::vector<std::unique_ptr<Estimator>> estimators;
       for (const auto& a : algorithms) estimators.push_back(make_estimator(config_for(a, n)));
       std::map<int, std::vector<ContactMeasurement>> data;
-      std::map<int, std::vector<std::vector<Estimate>>> traces;
+      std::map<int, std::vector<std::vector<analysis::SeriesPoint>>> traces;
       std::map<int, Truth> truths;
       while (auto s = simulator.next()) {
         const ContactMeasurement m{s->time_s, s->penetration_m, s->velocity_mps, s->force_n};
@@ -72,7 +73,9 @@ TEST(InformationLimit, EveryEstimatorIsWithinTwoBatchSdAndCoveredByItsOwnSd) {
         if (s->segment < 0) continue;
         auto& trace = traces[s->segment];
         trace.resize(algorithms.size());
-        for (std::size_t a = 0; a < algorithms.size(); ++a) trace[a].push_back(row[a]);
+        for (std::size_t a = 0; a < algorithms.size(); ++a) {
+          trace[a].push_back({s->time_s, s->power_w, true, row[a]});
+        }
         truths[s->segment] = {s->true_stiffness, s->true_damping, s->true_exponent};
         if (row[0].flags & kUpdated) data[s->segment].push_back(m);
       }
@@ -83,18 +86,19 @@ TEST(InformationLimit, EveryEstimatorIsWithinTwoBatchSdAndCoveredByItsOwnSd) {
         for (std::size_t a = 0; a < algorithms.size(); ++a) {
           const bool with_n = estimates_exponent(algorithms[a]);
           const BatchFit& batch = with_n ? free_n : fixed_n;
-          const auto& estimates = trace[a];
-          const Estimate settled =
-              settled_mean(estimates, 0, estimates.size(), analysis::kDefaultSettledFraction);
-          const Estimate& own = estimates.back();
+          // The analysis' settled rule, as the offline table, summary and report read it.
+          const auto summaries = analysis::settled_by_segment(trace[a]);
+          ASSERT_EQ(summaries.size(), 1u);
+          const analysis::SegmentSummary& settled = summaries[0];
+          const Estimate& own = trace[a].back().estimate;
           Tally& t = tallies[algorithms[a]];
           ++t.segments;
-          count(t, 0, settled.stiffness - truth.stiffness, batch.stiffness - truth.stiffness,
+          count(t, 0, settled.stiffness_mean - truth.stiffness, batch.stiffness - truth.stiffness,
                 batch.stiffness_sd, own.stiffness_sd);
-          count(t, 1, settled.damping - truth.damping, batch.damping - truth.damping,
+          count(t, 1, settled.damping_mean - truth.damping, batch.damping - truth.damping,
                 batch.damping_sd, own.damping_sd);
           if (with_n) {
-            count(t, 2, settled.exponent - truth.exponent, batch.exponent - truth.exponent,
+            count(t, 2, settled.exponent_mean - truth.exponent, batch.exponent - truth.exponent,
                   batch.exponent_sd, own.exponent_sd);
           }
         }

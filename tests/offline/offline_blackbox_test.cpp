@@ -201,7 +201,7 @@ TEST_F(OfflineBlackbox, RunsEveryEstimatorAndPrintsTheTable) {
 
   // The table: three blocks, a row per power level, a column per estimator plus the truth.
   for (const char* text :
-       {"Damping b", "Stiffness h", "Exponent n", "truth", "ukf-n", "rls-log", "last 20 %"}) {
+       {"Damping b", "Stiffness h", "Exponent n", "truth", "ukf-n", "rls-log", "last 5 %"}) {
     EXPECT_NE(o.out.find(text), std::string::npos) << text << "\n" << o.out;
   }
   for (const char* power : {" 500 ", " 1500 ", " 2000 ", " 2500 ", " 3000 "}) {

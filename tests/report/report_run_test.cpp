@@ -84,13 +84,19 @@ class ReportRun : public ::testing::Test {
     if (got != wanted) throw std::runtime_error("unexpected run_id " + std::to_string(got));
   }
 
+  // With a 20 % settled window: the synthetic segments are short, and the interval and
+  // significance tests below need more rows than the default 5 % window holds.
   static RunReport analyse(std::int64_t run) {
     store::Database db(db_path_, store::Database::Mode::kReadOnly);
-    return analyse_run(db, run, AnalysisOptions{});
+    AnalysisOptions options;
+    options.settled_fraction = 0.2;
+    return analyse_run(db, run, options);
   }
 
   // Direct SQL: segments as islands of consecutive in-contact seqs, the settled window as the
-  // last ceil(n / 5) seqs (fraction 0.2), the aggregate over the estimator's rows in it.
+  // last ceil(n / 5) seqs (fraction 0.2; the estimators of this run end their segments with
+  // clean updates, so the window ends at the segment's end), the aggregate over the
+  // estimator's rows in it.
   static double sql_window(const std::string& aggregate, const std::string& estimator, int segment,
                            bool whole_segment = false) {
     sqlite3* raw = nullptr;
@@ -179,7 +185,7 @@ TEST_F(ReportRun, SettledValuesAgreeWithTheAnalysisLibrary) {
       p.estimate.flags = row.estimate.flags;
       series.push_back(p);
     }
-    const auto expected = analysis::settled_by_segment(series, 0.2);
+    const auto expected = analysis::settled_by_segment(series);
     ASSERT_EQ(expected.size(), 3u);
     for (const auto& m : r.analyses[0].metrics) {
       if (m.estimator_id != id) continue;

@@ -29,6 +29,13 @@ MeanSd mean_sd(const Get& get, std::size_t begin, std::size_t end) {
 
 }  // namespace
 
+bool clean_update(std::uint32_t flags) {
+  constexpr std::uint32_t kSuspect = estimation::kDownweighted | estimation::kReopened |
+                                     estimation::kCovarianceRepaired | estimation::kNisHigh |
+                                     estimation::kCorrelated;
+  return (flags & estimation::kUpdated) != 0 && (flags & kSuspect) == 0;
+}
+
 std::size_t settled_window(std::size_t samples, double settled_fraction) {
   const auto tail = std::max<std::size_t>(
       1,
@@ -36,10 +43,12 @@ std::size_t settled_window(std::size_t samples, double settled_fraction) {
   return std::min(tail, samples);
 }
 
-SettledTracker::SettledTracker(double settled_fraction) : fraction_(settled_fraction) {
+SettledTracker::SettledTracker(double settled_fraction, double max_trim_s)
+    : fraction_(settled_fraction), max_trim_s_(max_trim_s) {
   if (!(settled_fraction > 0.0 && settled_fraction <= 1.0)) {
     throw std::invalid_argument("settled_fraction: must be within (0, 1]");
   }
+  if (!(max_trim_s >= 0.0)) throw std::invalid_argument("max_trim_s: must be >= 0");
 }
 
 void SettledTracker::add(const SeriesPoint& point) {
@@ -56,8 +65,9 @@ void SettledTracker::add(const SeriesPoint& point) {
     values_.clear();
   }
   current_.t_end = point.time_s;
-  values_.push_back({point.estimate.stiffness, point.estimate.damping, point.estimate.exponent,
-                     point.has_estimate});
+  values_.push_back({point.time_s, point.estimate.stiffness, point.estimate.damping,
+                     point.estimate.exponent, point.has_estimate,
+                     point.has_estimate && !clean_update(point.estimate.flags)});
   if (point.has_estimate && (point.estimate.flags & estimation::kUpdated) != 0) ++current_.updates;
 }
 
@@ -68,12 +78,14 @@ void SettledTracker::finish() {
 void SettledTracker::close_segment() {
   open_ = false;
   const std::size_t n = values_.size();
-  const std::size_t begin = n - settled_window(n, fraction_);
+  const SettledRange window = settled_range(
+      n, [&](std::size_t i) { return values_[i].time_s; },
+      [&](std::size_t i) { return values_[i].suspect; }, fraction_, max_trim_s_);
   current_.samples = n;
-  current_.settled_samples = n - begin;
+  current_.settled_samples = window.size();
   // The window's answered points, in order (all of them when the segment is complete).
   std::vector<Values> answered;
-  for (std::size_t i = begin; i < n; ++i) {
+  for (std::size_t i = window.begin; i < window.end; ++i) {
     if (values_[i].has_estimate) answered.push_back(values_[i]);
   }
   current_.settled_estimates = answered.size();
@@ -98,8 +110,8 @@ void SettledTracker::close_segment() {
 }
 
 std::vector<SegmentSummary> settled_by_segment(const std::vector<SeriesPoint>& series,
-                                               double settled_fraction) {
-  SettledTracker tracker(settled_fraction);
+                                               double settled_fraction, double max_trim_s) {
+  SettledTracker tracker(settled_fraction, max_trim_s);
   for (const auto& point : series) tracker.add(point);
   tracker.finish();
   return tracker.segments();

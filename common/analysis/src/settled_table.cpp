@@ -124,7 +124,7 @@ std::string format_settled_table(const SettledTable& table) {
   };
   std::string out = "Settled estimates: mean ± sd over the last " +
                     printf_string("%.0f", 100.0 * table.settled_fraction) +
-                    " % of each contact segment";
+                    " % of each contact segment (before its lift-off)";
   out += table.truth.empty() ? "\n" : " (relative error vs truth in brackets)\n";
   if (segment_rows(table) == 0) return out + "no contact segments found\n";
   for (const auto& q : quantities) out += "\n" + format_block(table, q);

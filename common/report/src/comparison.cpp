@@ -8,15 +8,29 @@
 namespace grindid::report {
 namespace {
 
-// value_a(i) - value_b(j) for the rows of a (from begin_a) and b (from begin_b) with equal seq.
+// Rows [begin, end) of a trace.
+struct RowRange {
+  std::size_t begin = 0;
+  std::size_t end = 0;
+};
+
+RowRange all_rows(const SegmentTrace& trace) {
+  return {0, trace.size()};
+}
+
+RowRange settled_rows(const SegmentTrace& trace) {
+  return {trace.settled_begin, trace.settled_end};
+}
+
+// value_a(i) - value_b(j) for the rows i of a and j of b within their ranges with equal seq.
 template <class ValueA, class ValueB>
-std::vector<double> paired_differences(const SegmentTrace& a, std::size_t begin_a,
-                                       const SegmentTrace& b, std::size_t begin_b, ValueA value_a,
+std::vector<double> paired_differences(const SegmentTrace& a, RowRange range_a,
+                                       const SegmentTrace& b, RowRange range_b, ValueA value_a,
                                        ValueB value_b) {
   std::vector<double> out;
-  std::size_t i = begin_a;
-  std::size_t j = begin_b;
-  while (i < a.size() && j < b.size()) {
+  std::size_t i = range_a.begin;
+  std::size_t j = range_b.begin;
+  while (i < range_a.end && j < range_b.end) {
     const auto seq_a = a.rows[i]->seq;
     const auto seq_b = b.rows[j]->seq;
     if (seq_a < seq_b) {
@@ -95,7 +109,7 @@ std::vector<double> steadiness_scores(const SegmentTrace& trace, const SegmentMe
   std::vector<double> out;
   const double h = metrics.stiffness.settled.mean;
   const double b = metrics.damping.settled.mean;
-  for (std::size_t i = trace.settled_begin; i < trace.size(); ++i) {
+  for (std::size_t i = trace.settled_begin; i < trace.settled_end; ++i) {
     const double rh = trace.stiffness_highpass[i] / h;
     const double rb = trace.damping_highpass[i] / b;
     out.push_back(rh * rh + rb * rb);
@@ -112,7 +126,7 @@ PairwiseComparison compare(const SegmentMetrics& ma, const SegmentTrace& a,
   auto settled = [&](auto get) {
     return mean_interval(
         paired_differences(
-            a, a.settled_begin, b, b.settled_begin, [&](std::size_t i) { return get(*a.rows[i]); },
+            a, settled_rows(a), b, settled_rows(b), [&](std::size_t i) { return get(*a.rows[i]); },
             [&](std::size_t j) { return get(*b.rows[j]); }),
         confidence);
   };
@@ -124,16 +138,16 @@ PairwiseComparison compare(const SegmentMetrics& ma, const SegmentTrace& a,
     const std::vector<double> sa = steadiness_scores(a, ma);
     const std::vector<double> sb = steadiness_scores(b, mb);
     c.steadiness = mean_interval(paired_differences(
-                                     a, a.settled_begin, b, b.settled_begin,
+                                     a, settled_rows(a), b, settled_rows(b),
                                      [&](std::size_t i) { return sa[i - a.settled_begin]; },
                                      [&](std::size_t j) { return sb[j - b.settled_begin]; }),
                                  confidence);
   }
-  c.squared_force_error =
-      mean_interval(paired_differences(
-                        a, 0, b, 0, [&](std::size_t i) { return a.squared_force_error[i]; },
-                        [&](std::size_t j) { return b.squared_force_error[j]; }),
-                    confidence);
+  c.squared_force_error = mean_interval(
+      paired_differences(
+          a, all_rows(a), b, all_rows(b), [&](std::size_t i) { return a.squared_force_error[i]; },
+          [&](std::size_t j) { return b.squared_force_error[j]; }),
+      confidence);
   c.settling_time_s = ma.settling_time_s() - mb.settling_time_s();
   c.settling_significant = ma.settling_time_max_s() < mb.settling_time_min_s() ||
                            mb.settling_time_max_s() < ma.settling_time_min_s();

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "grindid/analysis/settled.hpp"
 #include "grindid/report/base64.hpp"
 
 namespace grindid::report {
@@ -47,7 +48,10 @@ std::vector<std::string> method_notes(const ReportOptions& o) {
       "lasting at least " +
           fmt(a.min_segment_s) + " s; the power is the median set point.",
       "Settled window: the last " + fmt(a.settled_fraction * 100.0) +
-          " % of each segment's samples. The settled value is the mean of the estimate there.",
+          " % of each segment's samples, ending at the estimator's last clean update when the "
+          "segment ends in alarms, rejections or skips (the lift-off, at most " +
+          fmt(analysis::kSettledMaxTrimS) +
+          " s). The settled value is the mean of the estimate there.",
       "Intervals (" + fmt(a.confidence * 100.0) +
           " %): consecutive estimates are strongly autocorrelated, so the standard error uses an "
           "effective sample size n_eff = n / tau, where tau is the integrated autocorrelation "

@@ -10,16 +10,22 @@ namespace {
 
 using Getter = double (*)(const store::EstimateRow&);
 
-std::vector<double> column(const SegmentTrace& trace, Getter get, std::size_t begin = 0) {
+std::vector<double> column(const SegmentTrace& trace, Getter get) {
   std::vector<double> out;
-  for (std::size_t i = begin; i < trace.size(); ++i) out.push_back(get(*trace.rows[i]));
+  for (std::size_t i = 0; i < trace.size(); ++i) out.push_back(get(*trace.rows[i]));
   return out;
 }
 
-double rms_tail(const std::vector<double>& values, std::size_t begin) {
+// The values of the trace's settled window.
+std::vector<double> settled_part(const SegmentTrace& trace, const std::vector<double>& values) {
+  return std::vector<double>(values.begin() + static_cast<std::ptrdiff_t>(trace.settled_begin),
+                             values.begin() + static_cast<std::ptrdiff_t>(trace.settled_end));
+}
+
+double rms(const std::vector<double>& values) {
   double sum = 0.0;
   std::size_t n = 0;
-  for (std::size_t i = begin; i < values.size(); ++i) {
+  for (std::size_t i = 0; i < values.size(); ++i) {
     if (!std::isfinite(values[i])) continue;
     sum += values[i] * values[i];
     ++n;
@@ -31,8 +37,8 @@ ParameterMetrics parameter_metrics(const SegmentTrace& trace, const ContactSegme
                                    Getter value, Getter sd, const std::vector<double>& highpass,
                                    double truth, const AnalysisOptions& options) {
   ParameterMetrics m;
-  m.settled = mean_interval(column(trace, value, trace.settled_begin), options.confidence);
-  m.reported_sd = finite_mean(column(trace, sd, trace.settled_begin));
+  m.settled = mean_interval(settled_part(trace, column(trace, value)), options.confidence);
+  m.reported_sd = finite_mean(settled_part(trace, column(trace, sd)));
   m.truth = truth;
   const std::vector<double> t =
       column(trace, [](const store::EstimateRow& r) { return r.stamp_s; });
@@ -48,7 +54,7 @@ ParameterMetrics parameter_metrics(const SegmentTrace& trace, const ContactSegme
       m.settling_time_max_s = std::fmax(m.settling_time_max_s, as_number);
     }
   }
-  m.jitter = rms_tail(highpass, trace.settled_begin) / std::fabs(m.settled.mean);
+  m.jitter = rms(settled_part(trace, highpass)) / std::fabs(m.settled.mean);
   return m;
 }
 
@@ -93,7 +99,7 @@ SegmentMetrics compute_metrics(const EstimatorSeries& series, const ContactSegme
   m.estimator_id = series.estimator_id;
   m.algorithm = series.algorithm;
   m.estimates = trace.size();
-  m.settled_estimates = trace.size() - trace.settled_begin;
+  m.settled_estimates = trace.settled_end - trace.settled_begin;
   const auto& truth = segment.truth;
   m.stiffness = parameter_metrics(
       trace, segment, [](const store::EstimateRow& r) { return r.stiffness; },
@@ -124,11 +130,9 @@ SegmentMetrics compute_metrics(const EstimatorSeries& series, const ContactSegme
   m.update_mean_us = finite_mean(cost_us);
   m.update_p99_us = percentile(cost_us, 99.0);
   m.force_rmse_n = std::sqrt(finite_mean(trace.squared_force_error));
-  m.settled_force_rmse_n = std::sqrt(finite_mean(std::vector<double>(
-      trace.squared_force_error.begin() + static_cast<std::ptrdiff_t>(trace.settled_begin),
-      trace.squared_force_error.end())));
+  m.settled_force_rmse_n = std::sqrt(finite_mean(settled_part(trace, trace.squared_force_error)));
   m.settled_status =
-      analysis::settled_status(segment.settled_samples, m.settled_estimates, m.updates);
+      analysis::settled_status(trace.settled_samples, m.settled_estimates, m.updates);
   if (!m.has_settled_value()) {
     for (ParameterMetrics* p : {&m.stiffness, &m.damping, &m.exponent}) {
       const double truth = p->truth;

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
+#include "grindid/analysis/settled.hpp"
 #include "grindid/report/statistics.hpp"
 
 namespace grindid::report {
@@ -13,6 +15,36 @@ const store::SampleRow* find_sample(const std::vector<store::SampleRow>& samples
   auto it = std::lower_bound(samples.begin(), samples.end(), seq,
                              [](const store::SampleRow& s, std::uint64_t v) { return s.seq < v; });
   return it != samples.end() && it->seq == seq ? &*it : nullptr;
+}
+
+// The seqs [first, last] of the estimator's settled window in the segment: the analysis rule
+// over the segment's recorded samples, each suspect when the estimator answered it with other
+// than a clean update. Sets trace.settled_samples.
+std::pair<std::uint64_t, std::uint64_t> settled_seqs(const EstimatorSeries& series,
+                                                     const std::vector<store::SampleRow>& samples,
+                                                     const ContactSegment& segment,
+                                                     const AnalysisOptions& options,
+                                                     SegmentTrace& trace) {
+  auto sample =
+      std::lower_bound(samples.begin(), samples.end(), segment.seq_first,
+                       [](const store::SampleRow& s, std::uint64_t v) { return s.seq < v; });
+  auto row =
+      std::lower_bound(series.rows.begin(), series.rows.end(), segment.seq_first,
+                       [](const store::EstimateRow& r, std::uint64_t v) { return r.seq < v; });
+  std::vector<const store::SampleRow*> points;
+  std::vector<bool> suspect;
+  for (; sample != samples.end() && sample->seq <= segment.seq_last; ++sample) {
+    while (row != series.rows.end() && row->seq < sample->seq) ++row;
+    const bool answered = row != series.rows.end() && row->seq == sample->seq;
+    points.push_back(&*sample);
+    suspect.push_back(answered && !analysis::clean_update(row->flags));
+  }
+  const analysis::SettledRange window = analysis::settled_range(
+      points.size(), [&](std::size_t i) { return points[i]->stamp_s; },
+      [&](std::size_t i) { return suspect[i]; }, options.settled_fraction);
+  trace.settled_samples = window.size();
+  if (window.size() == 0) return {segment.seq_last + 1, segment.seq_last};  // empty
+  return {points[window.begin]->seq, points[window.end - 1]->seq};
 }
 
 std::vector<double> highpass(const std::vector<double>& values, std::size_t half) {
@@ -48,6 +80,7 @@ SegmentTrace build_trace(const EstimatorSeries& series,
                          const std::vector<store::SampleRow>& samples,
                          const ContactSegment& segment, const AnalysisOptions& options) {
   SegmentTrace trace;
+  const auto [settled_first, settled_last] = settled_seqs(series, samples, segment, options, trace);
   auto first =
       std::lower_bound(series.rows.begin(), series.rows.end(), segment.seq_first,
                        [](const store::EstimateRow& r, std::uint64_t v) { return r.seq < v; });
@@ -61,7 +94,8 @@ SegmentTrace build_trace(const EstimatorSeries& series,
     b.push_back(it->damping);
     n.push_back(it->exponent);
     t.push_back(it->stamp_s);
-    if (it->seq < segment.settled_seq_first) trace.settled_begin = trace.rows.size();
+    if (it->seq < settled_first) trace.settled_begin = trace.rows.size();
+    if (it->seq <= settled_last) trace.settled_end = trace.rows.size();
   }
   std::vector<double> dt;
   for (std::size_t i = 1; i < t.size(); ++i) dt.push_back(t[i] - t[i - 1]);

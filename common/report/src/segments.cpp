@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "grindid/analysis/settled.hpp"
 #include "grindid/estimation/estimator.hpp"
 #include "grindid/report/statistics.hpp"
 
@@ -48,13 +47,6 @@ std::vector<ContactSegment> find_contact_segments(const SourceData& source,
     std::vector<double> power;
     for (std::size_t k = i; k <= j; ++k) power.push_back(samples[k].power_setpoint_w);
     segment.power_w = percentile(power, 50.0);
-    const std::uint64_t span = segment.seq_last - segment.seq_first + 1;
-    const auto window = static_cast<std::uint64_t>(
-        analysis::settled_window(static_cast<std::size_t>(span), options.settled_fraction));
-    segment.settled_seq_first = segment.seq_last + 1 - window;
-    for (std::size_t k = i; k <= j; ++k) {
-      if (samples[k].seq >= segment.settled_seq_first) ++segment.settled_samples;
-    }
     if (segment.t_end - segment.t_begin >= options.min_segment_s) {
       segment.index = static_cast<int>(segments.size());
       segments.push_back(segment);

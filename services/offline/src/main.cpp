@@ -19,7 +19,8 @@ constexpr const char* kName = "grindid-offline";
 constexpr const char* kDescription =
     "Runs every estimator of --config over --input (a contact CSV), writes their estimates to "
     "--output and prints, per contact segment (power level), each estimator's settled estimate "
-    "(mean +- sd of the last 20 % of the segment) next to the truth when the file has it.\n"
+    "(mean +- sd of the last 5 % of the segment, before its lift-off) next to the truth when the "
+    "file has it.\n"
     "With --write-sim FILE it instead writes a simulated grinding CSV (five power levels, "
     "Table 2 truth) that --input can read with configs/offline.yaml:\n"
     "  grindid-offline --write-sim sim.csv --exponent 1.5 --seed 3\n"

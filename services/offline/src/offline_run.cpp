@@ -56,9 +56,9 @@ RunResult run_offline(const OfflineConfig& config, const RunRequest& request,
     spdlog::info("estimator {}", estimator->summary());
     lanes.push_back({std::move(estimator), analysis::SettledTracker(config.settled_fraction)});
   }
-  // The truth is constant over a segment: its mean over the whole segment.
+  // The truth is constant over a segment: its mean over the whole segment (no end margin).
   std::optional<analysis::SettledTracker> truth;
-  if (reader.has_truth()) truth.emplace(1.0);
+  if (reader.has_truth()) truth.emplace(1.0, 0.0);
 
   std::optional<io::EstimateCsvWriter> writer;
   if (!request.output_path.empty()) writer.emplace(request.output_path);

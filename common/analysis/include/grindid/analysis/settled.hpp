@@ -1,12 +1,15 @@
 // Settled estimates: what an estimator converged to in each contact segment.
 // A segment is a maximal run of consecutive in-contact points; its settled estimate is the mean
-// (and sample standard deviation) of the estimates over the last `settled_fraction` of its
-// points, the paper's way of reading a converged value off an estimate trace. A segment whose
+// (and sample standard deviation) of the estimates over its settled window (settled_range
+// below: a short tail, ending before the lift-off), the paper's way of reading a
+// converged value off an estimate trace. A segment whose
 // estimates do not cover its settled window, or that has no updated estimate, gets no settled
 // value (NaN means, see settled_status.hpp).
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "grindid/analysis/settled_status.hpp"
@@ -14,18 +17,54 @@
 
 namespace grindid::analysis {
 
-// The default settled window: the last 20 % of each segment. A shorter tail would be closer to
-// the estimators' best value (their memories are as long as a contact, so the last estimates
-// hold the most information): on the simulator (50 seeds x 5 levels x n in {1, 1.5}, b's walk
-// 1e-4) every estimator's settled b is within 2 batch-fit sd of the truth in 95.6-96.2 % of the
-// segments with 5 % and 92.5-94.6 % with 20 % (the batch fit itself: 95.8-96.0 %). But on the
-// raw rig recordings the end of a contact (the tool lifting off) then weighs in: rls-log's
-// settled h missed its 1 % bar by up to 1.7 % with 10 %.
-inline constexpr double kDefaultSettledFraction = 0.2;
+// The settled window of a segment: its last `settled_fraction` of points, ending at the
+// estimator's last clean update of the segment (clean_update below) when the segment ends in a
+// run of answered estimates that are not, cutting at most `max_trim_s` before the segment's
+// last point. (A point the estimator did not answer ends the trim: a missing tail stays
+// visible as an incomplete window, settled_status.hpp.) The one definition of the rule, used
+// by the offline table, the summary and the report alike.
+//
+// Why a short window: the estimators' memories are as long as a contact, so the last estimates
+// hold the most information; a mean over the last 20 % also averages in the estimates of 80 %
+// of the data. On the simulator (200 seeds x 5 levels x n in {1, 1.5}, 2000 segments,
+// information_limit_test.cpp) the estimators' settled b was within 2 batch-fit sd of the truth
+// in 92.5-93.8 % of the segments with the last 20 %, in 94.7-94.8 % with this rule (5 %),
+// and 94.8-95.0 % with the final estimate alone; the batch fit itself: 95.0 %.
+// Why the trim: on a raw rig recording the contact ends with the tool lifting off, where the
+// fused motion is least accurate: the estimators leave the model there, their last ~0.5-0.7 s
+// of estimates carry the NIS and whiteness alarms (or are rejected or down-weighted) and move h
+// by up to 5 %, and a 5-10 % window reaching the end put rls-log's settled h up to 1.7 % off.
+// A fixed margin before the end would cost the simulator's clean lift-off ramps, which hold
+// much of b's information (x-dot is largest there): with 0.5-0.75 s cut, b was within 2 batch
+// sd in only 93.3-94.0 %. The estimators' own flags say where their model stopped holding, per
+// estimator, at any sample rate. The trim is bounded (an alarm that stays raised, e.g. on
+// coloured noise, must not push the window back into the contact's start) and never passes the
+// segment's middle.
+inline constexpr double kDefaultSettledFraction = 0.05;
+inline constexpr double kSettledMaxTrimS = 1.0;
 
-// The settled window of a segment of `samples` points: its last ceil(fraction * samples)
-// points, at least one (and at most all). The one definition of the rule, used by the report
-// as well.
+// An estimate the estimator fused cleanly: updated, with neither an outlier weight, a reopen,
+// a covariance repair nor a raised NIS or whiteness alarm.
+bool clean_update(std::uint32_t flags);
+
+// The settled window of a segment as the half-open range [begin, end) of its points.
+struct SettledRange {
+  std::size_t begin = 0;
+  std::size_t end = 0;
+  std::size_t size() const { return end - begin; }
+};
+
+// The window of a segment of `samples` points at times time_s(0..samples-1) (increasing),
+// suspect(i) telling whether point i holds an answered estimate that is not a clean update:
+// `end` drops the segment's trailing run of suspect points, but no point more than
+// min(max_trim_s, half the segment's duration) before the last one (and keeps at least one);
+// the window is the last max(1, ceil(settled_fraction * samples)) points before `end`, or all.
+template <class TimeOf, class SuspectOf>
+SettledRange settled_range(std::size_t samples, const TimeOf& time_s, const SuspectOf& suspect,
+                           double settled_fraction, double max_trim_s = kSettledMaxTrimS);
+
+// ceil(fraction * samples), at least one point and at most all: the window's length (fewer
+// points where the trimmed segment has fewer).
 std::size_t settled_window(std::size_t samples, double settled_fraction);
 
 struct SeriesPoint {
@@ -58,8 +97,9 @@ struct SegmentSummary {
 // segment's worth of (h, b, n), so it works on files of any length.
 class SettledTracker {
  public:
-  // Throws std::invalid_argument unless 0 < settled_fraction <= 1.
-  explicit SettledTracker(double settled_fraction = kDefaultSettledFraction);
+  // Throws std::invalid_argument unless 0 < settled_fraction <= 1 and max_trim_s >= 0.
+  explicit SettledTracker(double settled_fraction = kDefaultSettledFraction,
+                          double max_trim_s = kSettledMaxTrimS);
 
   void add(const SeriesPoint& point);
   // Closes a segment still open at the end of the data.
@@ -68,12 +108,13 @@ class SettledTracker {
 
  private:
   struct Values {
-    double stiffness, damping, exponent;
-    bool has_estimate;
+    double time_s, stiffness, damping, exponent;
+    bool has_estimate, suspect;
   };
   void close_segment();
 
   double fraction_;
+  double max_trim_s_;
   bool open_ = false;
   SegmentSummary current_;
   std::vector<Values> values_;
@@ -81,6 +122,20 @@ class SettledTracker {
 };
 
 std::vector<SegmentSummary> settled_by_segment(const std::vector<SeriesPoint>& series,
-                                               double settled_fraction = kDefaultSettledFraction);
+                                               double settled_fraction = kDefaultSettledFraction,
+                                               double max_trim_s = kSettledMaxTrimS);
+
+template <class TimeOf, class SuspectOf>
+SettledRange settled_range(std::size_t samples, const TimeOf& time_s, const SuspectOf& suspect,
+                           double settled_fraction, double max_trim_s) {
+  if (samples == 0) return {};
+  const double first = time_s(std::size_t{0});
+  const double last = time_s(samples - 1);
+  const double earliest_end = last - std::min(max_trim_s, 0.5 * (last - first));
+  std::size_t end = samples;
+  while (end > 1 && suspect(end - 1) && time_s(end - 2) >= earliest_end) --end;
+  const std::size_t window = std::min(settled_window(samples, settled_fraction), end);
+  return {end - window, end};
+}
 
 }  // namespace grindid::analysis

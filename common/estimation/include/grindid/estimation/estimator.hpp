@@ -112,13 +112,15 @@ struct EstimatorConfig {
   // the force. The defaults are long memories, so that a settled estimate holds about as much
   // information as a batch fit of the whole contact (information_limit_test.cpp): h's share is
   // the whole force (~20 N), so 1e-7 is a memory of ~10^4 samples (20 s); b's share is
-  // ~0.02-0.06 N rms, so 3e-4 is a memory of ~3-10 s. Changes do not wait for the walks: a new
-  // contact widens h and b (contact_reopen_rel), a shift of the force level reopens both by its
-  // size (change_detector.hpp), and a step of b alone reopens b (damping_shift_detector.hpp).
+  // ~0.02-0.06 N rms, so 1e-4 is a memory of ~8-25 s (3e-4, ~3-10 s, forgot enough that the
+  // UKFs' settled b fell short of the batch fit's 2-sd coverage). Changes do not wait for the
+  // walks: a new contact widens h and b (contact_reopen_rel), a shift of the force level
+  // reopens both by its size (change_detector.hpp), and a step of b alone reopens b
+  // (damping_shift_detector.hpp).
   // The walks only follow slow drift.
   // n is a material constant and already dimensionless: practically no walk.
   double stiffness_process_rel = 1.0e-7;  // per sample
-  double damping_process_rel = 3.0e-4;    // per sample
+  double damping_process_rel = 1.0e-4;    // per sample
   double exponent_process_sd = 1.0e-7;    // per sample
   // Force measurement noise standard deviation, N (UKF R, RLS NIS scaling). The simulated
   // dynamometer has 0.02 N; the 1 um penetration noise adds h*1e-6 ~ 0.02 N at n = 1, so the

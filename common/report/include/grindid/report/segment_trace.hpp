@@ -16,7 +16,12 @@ struct SegmentTrace {
   std::vector<double> squared_force_error;  // (force_n - predicted_force_n)^2; NaN without sample
   // High-passed estimate: value minus its centred moving mean (window jitter_window_s).
   std::vector<double> stiffness_highpass, damping_highpass, exponent_highpass;
-  std::size_t settled_begin = 0;  // rows[settled_begin..] are in the settled window
+  // The settled window (grindid_analysis' settled_range over the segment's samples, with this
+  // estimator's flags): rows[settled_begin, settled_end) lie in it, and it spans
+  // settled_samples recorded samples (more than its rows where the estimator did not answer).
+  std::size_t settled_begin = 0;
+  std::size_t settled_end = 0;
+  std::size_t settled_samples = 0;
 
   std::size_t size() const { return rows.size(); }
 };

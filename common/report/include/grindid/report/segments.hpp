@@ -14,23 +14,18 @@ struct ContactSegment {
   int index = 0;  // 0-based in time order, after dropping blips
   std::uint64_t seq_first = 0;
   std::uint64_t seq_last = 0;
-  std::uint64_t settled_seq_first = 0;  // settled window = [settled_seq_first, seq_last]
-  double t_begin = 0.0;                 // stamp of the first in-contact sample (engagement)
+  double t_begin = 0.0;  // stamp of the first in-contact sample (engagement)
   double t_end = 0.0;
   double power_w = 0.0;  // median power set point over the segment
   std::size_t samples = 0;
-  std::size_t settled_samples = 0;  // samples recorded in the settled window
   std::optional<store::TruthRow> truth;
 
   bool contains(std::uint64_t seq) const { return seq >= seq_first && seq <= seq_last; }
-  bool in_settled_window(std::uint64_t seq) const {
-    return seq >= settled_seq_first && seq <= seq_last;
-  }
 };
 
-// Maximal runs of consecutive in-contact sample rows lasting at least min_segment_s. The
-// settled window holds the last max(1, ceil(fraction * (seq_last - seq_first + 1))) seqs, the
-// rule of grindid_analysis' settled_by_segment.
+// Maximal runs of consecutive in-contact sample rows lasting at least min_segment_s. Each
+// estimator's settled window in a segment is its own (build_trace in segment_trace.hpp: the
+// rule of grindid_analysis' settled_by_segment, which ends it by the estimator's flags).
 // Truth: the latest truth row with seq_begin after the previous segment and not past this
 // segment's middle.
 std::vector<ContactSegment> find_contact_segments(const SourceData& source,
