@@ -37,35 +37,31 @@ class ChangeDetector {
   bool observe(double normalised, double innovation_n) {
     if (!enabled()) return false;
     const double nu = std::clamp(normalised, -kClip, kClip);
-    up_.add(nu - kDrift, innovation_n, 1.0);
-    down_.add(-nu - kDrift, innovation_n, 1.0);
-    const CusumSide* fired = up_.g > threshold_ ? &up_ : (down_.g > threshold_ ? &down_ : nullptr);
-    if (fired == nullptr) return false;
-    shift_ = fired->shift();
+    sides_.add(nu, kDrift, innovation_n, 1.0);
+    const TwoSidedCusum::Side fired = sides_.beyond(threshold_);
+    if (fired == TwoSidedCusum::kNone) return false;
+    shift_ = sides_.shift(fired);
     reset();
     return true;
   }
 
   double shift() const { return shift_; }
-  void reset() {
-    up_ = CusumSide{};
-    down_ = CusumSide{};
-  }
+  void reset() { sides_.reset(); }
   // Largest of the two statistics, in units of the threshold (diagnostics, tests).
-  double level() const { return enabled() ? std::max(up_.g, down_.g) / threshold_ : 0.0; }
+  double level() const {
+    return enabled() ? std::max(sides_.up(), sides_.down()) / threshold_ : 0.0;
+  }
 
   // What it has seen (state_archive.hpp); the threshold comes from the config.
   template <class Self, class Archive>
   static void visit_state(Self& self, Archive& a) {
-    a.part("up", self.up_);
-    a.part("down", self.down_);
+    TwoSidedCusum::visit_state(self.sides_, a);
     a("shift", self.shift_);
   }
 
  private:
   double threshold_;
-  CusumSide up_;
-  CusumSide down_;
+  TwoSidedCusum sides_;
   double shift_ = 0.0;
 };
 

@@ -58,11 +58,10 @@ class DampingShiftDetector {
       u = std::copysign(kClip, innovation_n) * regressor / std::sqrt(regressor_ms_);
     }
     const double fd = innovation_n * regressor;
-    up_.add(u - kDrift, fd, dd);
-    down_.add(-u - kDrift, fd, dd);
-    const CusumSide* fired = up_.g > kThreshold ? &up_ : (down_.g > kThreshold ? &down_ : nullptr);
-    if (fired == nullptr) return false;
-    shift_ = fired->shift();
+    sides_.add(u, kDrift, fd, dd);
+    const TwoSidedCusum::Side fired = sides_.beyond(kThreshold);
+    if (fired == TwoSidedCusum::kNone) return false;
+    shift_ = sides_.shift(fired);
     restart();
     return true;
   }
@@ -70,10 +69,7 @@ class DampingShiftDetector {
   double shift() const { return shift_; }
   // A new contact, or a reopening by the level detector: the statistics start again (the rms
   // are kept: the noise and the vibration are properties of the cell).
-  void restart() {
-    up_ = CusumSide{};
-    down_ = CusumSide{};
-  }
+  void restart() { sides_.reset(); }
 
   // What it has seen (state_archive.hpp); whether it is enabled comes from the config.
   template <class Self, class Archive>
@@ -82,8 +78,7 @@ class DampingShiftDetector {
     a("innovation_ms", self.innovation_ms_);
     a("regressor_ms", self.regressor_ms_);
     a("inverse_rms_product", self.inverse_rms_product_);
-    a.part("up", self.up_);
-    a.part("down", self.down_);
+    TwoSidedCusum::visit_state(self.sides_, a);
     a("shift", self.shift_);
   }
 
@@ -108,8 +103,7 @@ class DampingShiftDetector {
   double innovation_ms_ = 0.0;
   double regressor_ms_ = 0.0;
   double inverse_rms_product_ = 0.0;
-  CusumSide up_;
-  CusumSide down_;
+  TwoSidedCusum sides_;
   double shift_ = 0.0;
 };
 
