@@ -10,6 +10,88 @@ namespace {
 
 constexpr std::uint64_t kEpoch = 1766250000123456;
 
+// A writer of participant p (entity e); the source's own is participant 1.
+dds::WriterId writer_of(std::uint8_t participant, std::uint8_t entity = 3) {
+  dds::WriterId id{};
+  id.fill(participant);
+  id[15] = entity;
+  return id;
+}
+const dds::WriterId kSource = writer_of(1);
+const dds::WriterId kForger = writer_of(9);
+const dds::StreamOrigins::StillMatched kBothAlive = [](const dds::WriterId&) { return true; };
+
+TEST(StreamTracker, AForgedFinishedNeitherEndsNorCompletesTheStream) {
+  StreamTracker tracker("");
+  for (std::uint64_t seq = 0; seq < 200; ++seq) {
+    ASSERT_TRUE(tracker.accept("s", kEpoch, seq, kSource, kBothAlive));
+  }
+  // Another participant: refused even with a plausible total.
+  tracker.on_finished("s", kEpoch, 200, dds::participant_of(kForger));
+  EXPECT_FALSE(tracker.source_finished());
+  EXPECT_FALSE(tracker.complete());
+  // The source's own participant, but fewer samples than it already delivered: refused.
+  tracker.on_finished("s", kEpoch, 100, dds::participant_of(kSource));
+  EXPECT_FALSE(tracker.source_finished());
+  EXPECT_EQ(tracker.refused(), 2u);
+  // The real one.
+  tracker.on_finished("s", kEpoch, 201, dds::participant_of(writer_of(1, 7)));
+  EXPECT_TRUE(tracker.source_finished());
+  EXPECT_TRUE(tracker.accept("s", kEpoch, 200, kSource, kBothAlive));
+  EXPECT_TRUE(tracker.complete());
+}
+
+TEST(StreamTracker, AForgedFinishedHeardBeforeTheSamplesDoesNotStandInForTheRealOne) {
+  StreamTracker tracker("");
+  tracker.on_finished("s", kEpoch, 1, dds::participant_of(kForger));
+  ASSERT_TRUE(tracker.accept("s", kEpoch, 0, kSource, kBothAlive));
+  EXPECT_FALSE(tracker.complete()) << "the forger's total of 1 ended the stream at seq 0";
+  tracker.on_finished("s", kEpoch, 2, dds::participant_of(kSource));
+  ASSERT_TRUE(tracker.accept("s", kEpoch, 1, kSource, kBothAlive));
+  EXPECT_TRUE(tracker.complete());
+}
+
+TEST(StreamTracker, SamplesOfTheStreamFromAnotherParticipantAreRefused) {
+  StreamTracker tracker("");
+  ASSERT_TRUE(tracker.accept("s", kEpoch, 0, kSource, kBothAlive));
+  EXPECT_FALSE(tracker.accept("s", kEpoch, 1, kForger, kBothAlive));
+  EXPECT_TRUE(tracker.accept("s", kEpoch, 1, kSource, kBothAlive));
+  EXPECT_EQ(tracker.received(), 2u);
+  EXPECT_EQ(tracker.refused(), 1u);
+  EXPECT_EQ(tracker.missed(), 0u);
+}
+
+TEST(StreamTracker, ANewEpochCountsOnlyOnceTheStreamsWriterIsGone) {
+  StreamTracker tracker("");
+  bool source_alive = true;
+  const dds::StreamOrigins::StillMatched matched = [&](const dds::WriterId& w) {
+    return w == kSource ? source_alive : true;
+  };
+  ASSERT_TRUE(tracker.accept("s", kEpoch, 0, kSource, matched));
+  // Another participant starts an epoch while the source still publishes: not the source.
+  EXPECT_FALSE(tracker.starts_new_epoch("s", kEpoch + 1, kForger, matched));
+  EXPECT_FALSE(tracker.accept("s", kEpoch + 1, 0, kForger, matched));
+  // The source itself starting a new epoch (a restart within one participant) is.
+  EXPECT_TRUE(tracker.starts_new_epoch("s", kEpoch + 1, kSource, matched));
+  // The source died (its writer unmatched): a restarted source is another participant.
+  source_alive = false;
+  const dds::WriterId restarted = writer_of(2);
+  ASSERT_TRUE(tracker.starts_new_epoch("s", kEpoch + 1, restarted, matched));
+  tracker.start_epoch(kEpoch + 1);
+  EXPECT_TRUE(tracker.accept("s", kEpoch + 1, 0, restarted, matched));
+  EXPECT_EQ(tracker.epoch(), kEpoch + 1);
+}
+
+TEST(StreamTracker, SeqsNoStreamHasAreRefusedAndCountNoGap) {
+  StreamTracker tracker("");
+  ASSERT_TRUE(tracker.accept("s", kEpoch, 0, kSource, kBothAlive));
+  EXPECT_FALSE(tracker.accept("s", kEpoch, UINT64_MAX, kSource, kBothAlive));
+  EXPECT_FALSE(tracker.accept("s", kEpoch, 1 + dds::kMaxSeqJump + 1, kSource, kBothAlive));
+  EXPECT_EQ(tracker.missed(), 0u) << "a forged seq must not count billions of missing samples";
+  EXPECT_TRUE(tracker.accept("s", kEpoch, 1, kSource, kBothAlive));
+  EXPECT_EQ(tracker.refused(), 2u);
+}
+
 TEST(StreamTracker, FollowsTheFirstSourceAndIgnoresOthers) {
   StreamTracker tracker("");
   EXPECT_TRUE(tracker.accept("sim-1", kEpoch, 0));

@@ -50,6 +50,12 @@ std::optional<ParticipantId> StreamOrigins::owner(const std::string& stream) con
   return participant_of(found->second);
 }
 
+bool StreamOrigins::owner_alive(const std::string& stream,
+                                const StillMatched& still_matched) const {
+  const auto found = owners_.find(stream);
+  return found != owners_.end() && still_matched && still_matched(found->second);
+}
+
 bool StreamOrigins::may_speak_for(const std::string& stream,
                                   const ParticipantId& participant) const {
   const auto found = owner(stream);

@@ -111,11 +111,17 @@ int EstimatorApp::run() {
     status.write(dds::to_status_message(config, answerer.estimator().counters(), counts,
                                         answerer.estimator().summary() + resume_note, finished));
   };
-  const auto on_source_status = [&](const SourceStatusMsg& s, const auto&) {
+  const auto on_source_status = [&](const SourceStatusMsg& s, const auto& info) {
     const bool finished = s.state() == msg::SOURCE_FINISHED;
     const std::string source_id = s.source_id().to_string();
     loss_watch.on_status(source_id, finished, s.samples_published(), Clock::now());
-    if (finished) tracker.on_finished(source_id, s.epoch(), s.samples_published());
+    if (finished) {
+      tracker.on_finished(source_id, s.epoch(), s.samples_published(),
+                          dds::participant_of(dds::writer_of(info)));
+    }
+  };
+  const auto sample_writer_matched = [&samples](const dds::WriterId& writer) {
+    return samples.writer_matched(writer);
   };
   bool interrupted = false;
   const auto started = std::chrono::system_clock::now();
@@ -150,8 +156,13 @@ int EstimatorApp::run() {
     if (pending && (options_.source_id.empty() || source_id == options_.source_id)) {
       decide(sample);
     }
-    if (tracker.starts_new_epoch(source_id, sample.epoch())) end_stream_for(sample.epoch());
-    if (!tracker.accept(source_id, sample.epoch(), sample.seq())) return;
+    const auto writer = dds::writer_of(info);
+    if (tracker.starts_new_epoch(source_id, sample.epoch(), writer, sample_writer_matched)) {
+      end_stream_for(sample.epoch());
+    }
+    if (!tracker.accept(source_id, sample.epoch(), sample.seq(), writer, sample_writer_matched)) {
+      return;
+    }
     if (!estimates.write(answerer.answer(sample, from_history(info)), keep_waiting)) {
       interrupted = true;
     }
@@ -228,6 +239,12 @@ int EstimatorApp::run() {
       counters.repaired, tracker.missed(), tracker.already_answered(), answerer.resumed_estimates(),
       keeper.saves(), keeper.enabled() ? " to " + keeper.path() : std::string(" (checkpoints off)"),
       keeper.mean_save_ms());
+  if (tracker.refused() > 0) {
+    spdlog::warn(
+        "{}: refused {} sample(s) or FINISHED status(es) not from the stream's own writer "
+        "or with impossible seqs or totals",
+        config.id, tracker.refused());
+  }
   return source_lost ? kExitSourceLost : 0;
 }
 

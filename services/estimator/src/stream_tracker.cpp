@@ -6,8 +6,25 @@ namespace grindid::estimator {
 
 StreamTracker::StreamTracker(std::string source_id) : source_id_(std::move(source_id)) {}
 
-bool StreamTracker::starts_new_epoch(const std::string& source_id, std::uint64_t epoch) const {
-  return epoch_ && source_id == source_id_ && epoch != *epoch_ && !ended_epochs_.count(epoch);
+std::string StreamTracker::stream_key(std::uint64_t epoch) const {
+  return source_id_ + " epoch " + std::to_string(epoch);
+}
+
+bool StreamTracker::starts_new_epoch(const std::string& source_id, std::uint64_t epoch,
+                                     const dds::WriterId& writer,
+                                     const dds::StreamOrigins::StillMatched& matched) const {
+  if (!epoch_ || source_id != source_id_ || epoch == *epoch_ || ended_epochs_.count(epoch)) {
+    return false;
+  }
+  // A restarted source is a new participant, but its predecessor is gone (the lease unmatched
+  // it within 2 s of a death; a clean stop unmatches at once). Another participant starting an
+  // epoch while the stream's writer still publishes is not the source.
+  const auto current = stream_key(*epoch_);
+  const auto owner = origins_.owner(current);
+  if (owner && *owner != dds::participant_of(writer) && origins_.owner_alive(current, matched)) {
+    return false;
+  }
+  return true;
 }
 
 void StreamTracker::start_epoch(std::uint64_t epoch) {
@@ -32,7 +49,14 @@ void StreamTracker::ignore(const std::string& source_id, std::uint64_t epoch, co
   }
 }
 
-bool StreamTracker::accept(const std::string& source_id, std::uint64_t epoch, std::uint64_t seq) {
+void StreamTracker::refuse(const std::string& source_id, std::uint64_t epoch, const char* why) {
+  ++refused_;
+  ignore(source_id, epoch, why);
+}
+
+bool StreamTracker::accept(const std::string& source_id, std::uint64_t epoch, std::uint64_t seq,
+                           const dds::WriterId& writer,
+                           const dds::StreamOrigins::StillMatched& matched) {
   if (source_id_.empty()) {
     source_id_ = source_id;
     spdlog::info("following source {}", source_id_);
@@ -46,7 +70,17 @@ bool StreamTracker::accept(const std::string& source_id, std::uint64_t epoch, st
     spdlog::info("following source {} epoch {}", source_id_, epoch);
   }
   if (epoch != *epoch_) {
-    ignore(source_id, epoch, "an epoch that ended");
+    ignore(source_id, epoch,
+           ended_epochs_.count(epoch) ? "an epoch that ended"
+                                      : "an epoch its stream's writer did not start");
+    return false;
+  }
+  if (!dds::plausible_seq(first_seq_ ? std::optional(next_seq_ - 1) : std::nullopt, seq)) {
+    refuse(source_id, epoch, "a seq no stream has");
+    return false;
+  }
+  if (origins_.on_sample(stream_key(epoch), writer, matched) == dds::Origin::kForeign) {
+    refuse(source_id, epoch, "a participant that does not publish this stream");
     return false;
   }
   if (resumed_through_ && seq <= *resumed_through_) {
@@ -98,9 +132,20 @@ checkpoint::StreamPosition StreamTracker::position() const {
 }
 
 void StreamTracker::on_finished(const std::string& source_id, std::uint64_t epoch,
-                                std::uint64_t samples_published) {
+                                std::uint64_t samples_published, const dds::ParticipantId& from) {
+  if (source_id == source_id_ && epoch_ && epoch == *epoch_) {
+    const auto owner = origins_.owner(stream_key(epoch));
+    if (owner && *owner != from) {
+      refuse(source_id, epoch, "a FINISHED from a participant that does not publish the stream");
+      return;
+    }
+    if (first_seq_ && samples_published < next_seq_) {
+      refuse(source_id, epoch, "a FINISHED with fewer samples than the stream delivered");
+      return;
+    }
+  }
   const auto [it, inserted] =
-      finished_totals_.emplace(std::pair(source_id, epoch), samples_published);
+      finished_totals_.emplace(std::tuple(source_id, epoch, from), samples_published);
   if (inserted || it->second != samples_published) {
     it->second = samples_published;
     spdlog::info("source {} epoch {} finished with {} samples", source_id, epoch,
@@ -110,7 +155,9 @@ void StreamTracker::on_finished(const std::string& source_id, std::uint64_t epoc
 
 std::optional<std::uint64_t> StreamTracker::total() const {
   if (source_id_.empty() || !epoch_) return std::nullopt;
-  const auto found = finished_totals_.find(std::pair(source_id_, *epoch_));
+  const auto owner = origins_.owner(stream_key(*epoch_));
+  if (!owner) return std::nullopt;  // no sample yet: nobody is known to speak for the stream
+  const auto found = finished_totals_.find(std::tuple(source_id_, *epoch_, *owner));
   if (found == finished_totals_.end()) return std::nullopt;
   return found->second;
 }

@@ -56,6 +56,8 @@ class StreamOrigins {
                    const StillMatched& still_matched);
   // The participant that owns the stream; nullopt before its first sample.
   std::optional<ParticipantId> owner(const std::string& stream) const;
+  // Whether the stream's owner writer is still matched (false without an owner).
+  bool owner_alive(const std::string& stream, const StillMatched& still_matched) const;
   // True when the stream has no owner yet or participant is its owner.
   bool may_speak_for(const std::string& stream, const ParticipantId& participant) const;
 
