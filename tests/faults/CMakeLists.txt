@@ -3,6 +3,7 @@
 # exactly once; every process must exit within 2 s of SIGTERM. One DDS domain per test:
 #   170-172 LoggerKilledAndRestarted/seed7, seed42, seed13 (killed 1.69, 2.44, 3.45 s in)
 #   173     SigtermStopsEveryProcessWhileADeadReaderHoldsUnacknowledgedData
+#   177     AHostilePublisherCanNeitherForgeRowsNorEndTheStream
 #   200     AReaderThatNeverAcknowledgesDoesNotHoldTheSourceHostage
 # Range reserved for these tests: 170-179 and 200-204 (domain ids end at 232: Fast DDS's port arithmetic).
 # The suite runs on UDP loopback (GRINDID_SHARED_MEMORY=false in every process it starts). With
@@ -15,6 +16,7 @@ set(_faults_executables grindid-logger grindid-acquisition grindid-estimator)
 grindid_require_targets(tests/faults ${_faults_executables} grindid_blackbox)
 
 add_executable(grindid_faults_tests
+  hostile_publisher_test.cpp
   logger_restart_test.cpp
   reader_hostage_test.cpp
   sigterm_stop_test.cpp
