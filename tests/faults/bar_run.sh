@@ -74,7 +74,8 @@ SELECT (SELECT COUNT(*) FROM samples) AS rows, (SELECT COUNT(DISTINCT seq) FROM 
        (SELECT MAX(seq) + 1 FROM samples) AS published;
 SELECT e.estimator_id, COUNT(*) AS in_contact_answered,
        (SELECT COUNT(*) FROM samples WHERE in_contact) AS in_contact_samples
-  FROM estimates e JOIN samples s ON s.source_id = e.source_id AND s.seq = e.seq
+  FROM estimates e JOIN samples s
+    ON s.source_id = e.source_id AND s.epoch = e.epoch AND s.seq = e.seq
   WHERE s.in_contact GROUP BY e.estimator_id;
 SELECT run_id, end_state FROM runs;
 EOF
