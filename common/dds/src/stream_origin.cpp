@@ -29,8 +29,14 @@ bool plausible_seq(std::optional<std::uint64_t> last, std::uint64_t seq) {
 
 Origin StreamOrigins::on_sample(const std::string& stream, const WriterId& writer,
                                 const StillMatched& still_matched) {
-  const auto [it, first] = owners_.emplace(stream, writer);
-  if (first || it->second == writer) return Origin::kOwner;
+  // find before emplace: emplace builds its node (a copy of the key) even when the key is there,
+  // and this runs for every sample.
+  auto it = owners_.find(stream);
+  if (it == owners_.end()) {
+    owners_.emplace(stream, writer);
+    return Origin::kOwner;
+  }
+  if (it->second == writer) return Origin::kOwner;
   // Another writer of the owner's own participant (it recreated its writer) is the owner too.
   if (participant_of(it->second) == participant_of(writer)) {
     it->second = writer;

@@ -6,8 +6,9 @@ namespace grindid::estimator {
 
 StreamTracker::StreamTracker(std::string source_id) : source_id_(std::move(source_id)) {}
 
-std::string StreamTracker::stream_key(std::uint64_t epoch) const {
-  return source_id_ + " epoch " + std::to_string(epoch);
+void StreamTracker::follow_epoch(std::uint64_t epoch) {
+  epoch_ = epoch;
+  stream_key_ = source_id_ + " epoch " + std::to_string(epoch);
 }
 
 bool StreamTracker::starts_new_epoch(const std::string& source_id, std::uint64_t epoch,
@@ -19,9 +20,9 @@ bool StreamTracker::starts_new_epoch(const std::string& source_id, std::uint64_t
   // A restarted source is a new participant, but its predecessor is gone (the lease unmatched
   // it within 2 s of a death; a clean stop unmatches at once). Another participant starting an
   // epoch while the stream's writer still publishes is not the source.
-  const auto current = stream_key(*epoch_);
-  const auto owner = origins_.owner(current);
-  if (owner && *owner != dds::participant_of(writer) && origins_.owner_alive(current, matched)) {
+  const auto owner = origins_.owner(stream_key_);
+  if (owner && *owner != dds::participant_of(writer) &&
+      origins_.owner_alive(stream_key_, matched)) {
     return false;
   }
   return true;
@@ -29,7 +30,7 @@ bool StreamTracker::starts_new_epoch(const std::string& source_id, std::uint64_t
 
 void StreamTracker::start_epoch(std::uint64_t epoch) {
   if (epoch_) ended_epochs_.insert(*epoch_);
-  epoch_ = epoch;
+  follow_epoch(epoch);
   first_seq_.reset();
   next_seq_ = 0;
   received_ = 0;
@@ -66,7 +67,7 @@ bool StreamTracker::accept(const std::string& source_id, std::uint64_t epoch, st
     return false;
   }
   if (!epoch_) {
-    epoch_ = epoch;
+    follow_epoch(epoch);
     spdlog::info("following source {} epoch {}", source_id_, epoch);
   }
   if (epoch != *epoch_) {
@@ -79,7 +80,7 @@ bool StreamTracker::accept(const std::string& source_id, std::uint64_t epoch, st
     refuse(source_id, epoch, "a seq no stream has");
     return false;
   }
-  if (origins_.on_sample(stream_key(epoch), writer, matched) == dds::Origin::kForeign) {
+  if (origins_.on_sample(stream_key_, writer, matched) == dds::Origin::kForeign) {
     refuse(source_id, epoch, "a participant that does not publish this stream");
     return false;
   }
@@ -112,7 +113,7 @@ bool StreamTracker::accept(const std::string& source_id, std::uint64_t epoch, st
 
 void StreamTracker::resume(const checkpoint::StreamPosition& position) {
   source_id_ = position.source_id;
-  epoch_ = position.epoch;
+  follow_epoch(position.epoch);
   first_seq_ = position.first_seq;
   next_seq_ = position.last_seq + 1;
   received_ = position.received;
@@ -134,7 +135,7 @@ checkpoint::StreamPosition StreamTracker::position() const {
 void StreamTracker::on_finished(const std::string& source_id, std::uint64_t epoch,
                                 std::uint64_t samples_published, const dds::ParticipantId& from) {
   if (source_id == source_id_ && epoch_ && epoch == *epoch_) {
-    const auto owner = origins_.owner(stream_key(epoch));
+    const auto owner = origins_.owner(stream_key_);
     if (owner && *owner != from) {
       refuse(source_id, epoch, "a FINISHED from a participant that does not publish the stream");
       return;
@@ -155,7 +156,7 @@ void StreamTracker::on_finished(const std::string& source_id, std::uint64_t epoc
 
 std::optional<std::uint64_t> StreamTracker::total() const {
   if (source_id_.empty() || !epoch_) return std::nullopt;
-  const auto owner = origins_.owner(stream_key(*epoch_));
+  const auto owner = origins_.owner(stream_key_);
   if (!owner) return std::nullopt;  // no sample yet: nobody is known to speak for the stream
   const auto found = finished_totals_.find(std::tuple(source_id_, *epoch_, *owner));
   if (found == finished_totals_.end()) return std::nullopt;

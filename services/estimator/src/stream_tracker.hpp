@@ -73,10 +73,13 @@ class StreamTracker {
  private:
   void ignore(const std::string& source_id, std::uint64_t epoch, const char* why);
   void refuse(const std::string& source_id, std::uint64_t epoch, const char* why);
-  std::string stream_key(std::uint64_t epoch) const;
+  // Follows epoch of source_id_: sets epoch_ and the stream's key in origins_, built once per
+  // epoch rather than per sample.
+  void follow_epoch(std::uint64_t epoch);
 
   std::string source_id_;
   std::optional<std::uint64_t> epoch_;
+  std::string stream_key_;  // "<source_id> epoch <epoch>", the key of the followed stream
   std::set<std::uint64_t> ended_epochs_;
   std::optional<std::uint64_t> first_seq_;
   std::uint64_t next_seq_ = 0;
