@@ -16,12 +16,22 @@ inline auto every_algorithm_at_both_exponents() {
                             ::testing::Values(1.0, 1.5));
 }
 
+// A gtest name of an algorithm ("rls-log" -> "rls_log").
+inline std::string algorithm_test_name(std::string algorithm) {
+  for (auto& c : algorithm)
+    if (c == '-') c = '_';
+  return algorithm;
+}
+
 inline std::string algorithm_and_exponent_name(
     const ::testing::TestParamInfo<AlgorithmAndExponent>& info) {
-  std::string name = std::get<0>(info.param) + (std::get<1>(info.param) == 1.0 ? "_n1" : "_n1_5");
-  for (auto& c : name)
-    if (c == '-') c = '_';
-  return name;
+  return algorithm_test_name(std::get<0>(info.param) +
+                             (std::get<1>(info.param) == 1.0 ? "_n1" : "_n1_5"));
+}
+
+// For suites parametrised by the algorithm alone.
+inline std::string algorithm_name(const ::testing::TestParamInfo<std::string>& info) {
+  return algorithm_test_name(info.param);
 }
 
 }  // namespace grindid::estimation::testing

@@ -123,23 +123,7 @@ TEST_P(Convergence, TracksAStepChangeOfStiffnessAndDamping) {
   EXPECT_LT(relative_error(estimates[step + delay].stiffness, after.stiffness), 0.01);
 }
 
-TEST_P(Convergence, TracksAStepChangeOfDampingAlone) {
-  // b's force share is ~0.01 N, far below the gate: only the process noise / forgetting can
-  // bring b to its new value.
-  const auto& [algorithm, n] = GetParam();
-  const Truth before{1.79e4, 257.8, n};
-  const Truth after{1.79e4, 373.2, n};
-  SignalSpec spec;
-  spec.mean_force_n = 30.0;
-  ContactSignal signal(31, spec);
-  std::vector<ContactMeasurement> data;
-  signal.contact(data, before, 10.0);
-  const std::size_t step = data.size();
-  signal.contact(data, after, 10.0);
-  auto estimator = make_estimator(config_for(algorithm, n));
-  const auto estimates = run(*estimator, data);
-  expect_within_bar(settled_mean(estimates, step, data.size()), after, algorithm, "after the step");
-}
+// A step of b alone: damping_shift_test.cpp.
 
 INSTANTIATE_TEST_SUITE_P(AllAlgorithms, Convergence, every_algorithm_at_both_exponents(),
                          algorithm_and_exponent_name);

@@ -93,6 +93,9 @@ TEST_P(DampingShift, AStepOfBAloneIsDetectedAndFollowedAndSteadyContactIsLeftAlo
   const Estimate settled = settled_mean(estimates, 0, estimates.size());
   EXPECT_LT(relative_error(settled.damping, after.damping), 0.10) << settled.damping;
   EXPECT_LT(relative_error(settled.stiffness, after.stiffness), 0.01);
+  if (estimates_exponent(algorithm)) {
+    EXPECT_LT(relative_error(settled.exponent, n), 0.01);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(AllAlgorithms, DampingShift, every_algorithm_at_both_exponents(),

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "algorithm_params.hpp"
 #include "contact_signal.hpp"
 #include "grindid/sim/grinding_simulator.hpp"
 
@@ -98,13 +99,7 @@ TEST_P(ForceOffset, DriftingOffsetIsFollowed) {
 }
 
 INSTANTIATE_TEST_SUITE_P(OffsetCapableAlgorithms, ForceOffset,
-                         ::testing::Values("ukf", "ukf-n", "rls"),
-                         [](const ::testing::TestParamInfo<std::string>& info) {
-                           std::string name = info.param;
-                           for (auto& c : name)
-                             if (c == '-') c = '_';
-                           return name;
-                         });
+                         ::testing::Values("ukf", "ukf-n", "rls"), algorithm_name);
 
 }  // namespace
 }  // namespace grindid::estimation::testing

@@ -17,8 +17,8 @@
 #include <vector>
 
 #include "algorithm_params.hpp"
-#include "grindid/analysis/batch_fit.hpp"
 #include "contact_signal.hpp"
+#include "grindid/analysis/batch_fit.hpp"
 #include "sensor_defects.hpp"
 
 namespace grindid::estimation::testing {

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "algorithm_params.hpp"
 #include "contact_signal.hpp"
 #include "grindid/estimation/estimator_base.hpp"
 
@@ -250,13 +251,7 @@ TEST_P(Robustness, ReportedSdsMatchTheActualSpreadOfTheDampingEstimate) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllAlgorithms, Robustness,
-                         ::testing::Values("ukf", "ukf-n", "rls", "rls-log"),
-                         [](const ::testing::TestParamInfo<std::string>& info) {
-                           std::string name = info.param;
-                           for (auto& c : name)
-                             if (c == '-') c = '_';
-                           return name;
-                         });
+                         ::testing::Values("ukf", "ukf-n", "rls", "rls-log"), algorithm_name);
 
 }  // namespace
 }  // namespace grindid::estimation::testing

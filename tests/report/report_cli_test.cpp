@@ -1,13 +1,11 @@
 // grindid-report as a program: --summary prints the Table-2 comparison and writes nothing;
 // bad arguments fail with a clear message.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
+#include <string>
 
+#include "support/command_output.hpp"
 #include "support/scratch_dir.hpp"
 #include "test_database.hpp"
 
@@ -16,22 +14,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int exit_code = -1;
-  std::string output;
-};
+using grindid::test::CommandResult;
 
-// Runs a shell command (stderr folded into stdout) in folder.
-Result run_in(const fs::path& folder, const std::string& command) {
-  Result r;
-  const std::string full = "cd '" + folder.string() + "' && " + command + " 2>&1";
-  FILE* pipe = popen(full.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buffer{};
-  while (std::fgets(buffer.data(), buffer.size(), pipe)) r.output += buffer.data();
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+// Runs a shell command in folder.
+CommandResult run_in(const fs::path& folder, const std::string& command) {
+  return grindid::test::run_command("cd '" + folder.string() + "' && " + command);
 }
 
 class ReportCli : public ::testing::Test {
@@ -54,7 +41,7 @@ class ReportCli : public ::testing::Test {
 };
 
 TEST_F(ReportCli, SummaryPrintsTable2NextToTruthAndWritesNoFiles) {
-  const Result r = run_in(folder_ / "cwd", exe() + " --summary --db '" + db_ + "'");
+  const CommandResult r = run_in(folder_ / "cwd", exe() + " --summary --db '" + db_ + "'");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const std::string expected : {"P (W)", "b ukf-a", "b rls-b", "b truth", "h truth", "500",
                                      "3000", "Verdicts", "steadier: ukf-a", "Largest |error|"}) {
@@ -65,8 +52,8 @@ TEST_F(ReportCli, SummaryPrintsTable2NextToTruthAndWritesNoFiles) {
 
 TEST_F(ReportCli, FullReportListsItsFiles) {
   const fs::path out = folder_ / "out";
-  const Result r = run_in(folder_, exe() + " --db '" + db_ + "' --out '" + out.string() +
-                                       "' --config '" + GRINDID_REPORT_CONFIG + "'");
+  const CommandResult r = run_in(folder_, exe() + " --db '" + db_ + "' --out '" + out.string() +
+                                              "' --config '" + GRINDID_REPORT_CONFIG + "'");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(fs::exists(out / "index.html"));
   EXPECT_TRUE(fs::exists(out / "run-1" / "report.html"));
@@ -75,7 +62,7 @@ TEST_F(ReportCli, FullReportListsItsFiles) {
 }
 
 TEST_F(ReportCli, BadArgumentsFailClearly) {
-  Result r = run_in(folder_, exe() + " --db missing.db --out x");
+  CommandResult r = run_in(folder_, exe() + " --db missing.db --out x");
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.output.find("no such database"), std::string::npos) << r.output;
   r = run_in(folder_, exe() + " --db '" + db_ + "' --run 42 --summary");
@@ -93,7 +80,7 @@ TEST_F(ReportCli, ConfigErrorsNameFileLineAndKey) {
     std::fputs("settled_fraction: 0.2\nsettling_bnad: 0.05\n", f);
     std::fclose(f);
   }
-  const Result r =
+  const CommandResult r =
       run_in(folder_, exe() + " --summary --db '" + db_ + "' --config '" + config.string() + "'");
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.output.find("bad.yaml:2"), std::string::npos) << r.output;

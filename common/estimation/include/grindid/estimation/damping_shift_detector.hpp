@@ -19,10 +19,20 @@
 // left 0: db = sum(innovation d) / sum(d^2), in the units of b. It runs high (the start of the
 // run is where the noise happened to help; +35 % for a +45 % step), which only makes the
 // reopening a little wider than needed.
+//
+// The test runs on blocks of kBlock samples: per sample only the block's sums grow (four
+// independent additions, no division), and at the end of a block the rms, the normalisation
+// and the CUSUM move once, with the block's sum of u and kBlock times the drift. A CUSUM on
+// block sums can only lie at or below the per-sample one (it clears negative excursions at block
+// ends only), so it raises no more false alarms and confirms a step a little later: a +45 %
+// step after 656 samples on average over 50 seeds, against 609 per sample. Per sample, the
+// running normalisation's chain from one sample to the next (a Newton step on 1 / rms) cost
+// ~5 ns of rls's ~30 ns update; per block it is a fraction of a nanosecond per sample.
 #pragma once
 
-#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 
 #include "grindid/estimation/cusum_side.hpp"
 
@@ -33,8 +43,9 @@ class DampingShiftDetector {
   static constexpr double kClip = 4.0;
   static constexpr double kDrift = 0.12;
   static constexpr double kThreshold = 65.0;
-  static constexpr double kMemory = 512.0;  // samples of the running rms
-  static constexpr double kWarmUp = 128.0;  // samples before the rms are trusted
+  static constexpr double kMemory = 512.0;     // samples of the running rms
+  static constexpr double kWarmUp = 128.0;     // samples before the rms are trusted
+  static constexpr std::uint64_t kBlock = 16;  // samples per step of the test
 
   explicit DampingShiftDetector(bool enabled = true) : enabled_(enabled) {}
 
@@ -42,23 +53,66 @@ class DampingShiftDetector {
   // Returns true at an alarm (then shift() is valid and the statistics restart).
   bool observe(double innovation_n, double regressor) {
     if (!enabled_ || !std::isfinite(innovation_n) || !std::isfinite(regressor)) return false;
-    seen_ += 1.0;
-    // A running mean while fewer than kMemory samples were seen, then an exponential one (no
-    // division per sample once it is).
-    const double a = seen_ < kMemory ? 1.0 / seen_ : 1.0 / kMemory;
-    const double innovation_sq = innovation_n * innovation_n;
-    const double dd = regressor * regressor;
-    innovation_ms_ += a * (innovation_sq - innovation_ms_);
-    regressor_ms_ += a * (dd - regressor_ms_);
-    if (seen_ < kWarmUp || !(innovation_ms_ > 0.0) || !(regressor_ms_ > 0.0)) return false;
-    // u = clip(innovation / rms_f) * d / rms_d; an innovation beyond the clip (rare) takes the
-    // long way.
-    double u = innovation_n * regressor * inverse_rms_product();
-    if (innovation_sq > kClip * kClip * innovation_ms_) {
-      u = std::copysign(kClip, innovation_n) * regressor / std::sqrt(regressor_ms_);
-    }
-    const double fd = innovation_n * regressor;
-    sides_.add(u, kDrift, fd, dd);
+    // An innovation beyond kClip rms (rare) counts as kClip rms, with its sign.
+    const double clipped =
+        std::abs(innovation_n) > clip_n_ ? std::copysign(clip_n_, innovation_n) : innovation_n;
+    block_.innovation_sq += innovation_n * innovation_n;
+    block_.regressor_sq += regressor * regressor;
+    block_.product += innovation_n * regressor;
+    block_.clipped_product += clipped * regressor;
+    if (++block_.samples < kBlock) return false;
+    return close_block();
+  }
+
+  double shift() const { return shift_; }
+  // A new contact, or a reopening by the level detector: the statistics start again (the rms
+  // are kept: the noise and the vibration are properties of the cell; the block in progress
+  // is dropped, it straddles the change).
+  void restart() {
+    sides_.reset();
+    block_ = Block{};
+  }
+
+  // What it has seen (state_archive.hpp); whether it is enabled comes from the config.
+  template <class Self, class Archive>
+  static void visit_state(Self& self, Archive& a) {
+    a("blocks", self.blocks_);
+    a("innovation_ms", self.innovation_ms_);
+    a("regressor_ms", self.regressor_ms_);
+    a("clip_n", self.clip_n_);
+    a("block.samples", self.block_.samples);
+    a("block.innovation_sq", self.block_.innovation_sq);
+    a("block.regressor_sq", self.block_.regressor_sq);
+    a("block.product", self.block_.product);
+    a("block.clipped_product", self.block_.clipped_product);
+    TwoSidedCusum::visit_state(self.sides_, a);
+    a("shift", self.shift_);
+  }
+
+ private:
+  struct Block {
+    std::uint64_t samples = 0;
+    double innovation_sq = 0.0;    // sum of innovation^2
+    double regressor_sq = 0.0;     // sum of d^2
+    double product = 0.0;          // sum of innovation d
+    double clipped_product = 0.0;  // sum of clip(innovation) d
+  };
+
+  // Out of line: once per kBlock samples.
+  __attribute__((noinline)) bool close_block() {
+    const Block block = block_;
+    block_ = Block{};
+    blocks_ += 1.0;
+    // A running mean while fewer than kMemory samples were seen, then an exponential one.
+    constexpr double kBlocksInMemory = kMemory / kBlock;
+    const double a = blocks_ < kBlocksInMemory ? 1.0 / blocks_ : 1.0 / kBlocksInMemory;
+    innovation_ms_ += a * (block.innovation_sq / kBlock - innovation_ms_);
+    regressor_ms_ += a * (block.regressor_sq / kBlock - regressor_ms_);
+    if (!(innovation_ms_ > 0.0) || !(regressor_ms_ > 0.0)) return false;
+    clip_n_ = kClip * std::sqrt(innovation_ms_);
+    if (blocks_ * kBlock < kWarmUp) return false;
+    const double u = block.clipped_product / std::sqrt(innovation_ms_ * regressor_ms_);
+    sides_.add(u, kDrift * kBlock, block.product, block.regressor_sq);
     const TwoSidedCusum::Side fired = sides_.beyond(kThreshold);
     if (fired == TwoSidedCusum::kNone) return false;
     shift_ = sides_.shift(fired);
@@ -66,43 +120,14 @@ class DampingShiftDetector {
     return true;
   }
 
-  double shift() const { return shift_; }
-  // A new contact, or a reopening by the level detector: the statistics start again (the rms
-  // are kept: the noise and the vibration are properties of the cell).
-  void restart() { sides_.reset(); }
-
-  // What it has seen (state_archive.hpp); whether it is enabled comes from the config.
-  template <class Self, class Archive>
-  static void visit_state(Self& self, Archive& a) {
-    a("seen", self.seen_);
-    a("innovation_ms", self.innovation_ms_);
-    a("regressor_ms", self.regressor_ms_);
-    a("inverse_rms_product", self.inverse_rms_product_);
-    TwoSidedCusum::visit_state(self.sides_, a);
-    a("shift", self.shift_);
-  }
-
- private:
-  // 1 / sqrt(innovation_ms * regressor_ms). Once the means have settled the product moves by
-  // about 1 % per sample, so one Newton step from the previous value keeps it right to ~1e-5
-  // (3/8 of the squared step) without the divider, which is on every update's path; after a
-  // jump of more than 10 % (an outlier, the warm-up) it is computed afresh.
-  double inverse_rms_product() {
-    const double product = innovation_ms_ * regressor_ms_;
-    const double e = product * inverse_rms_product_ * inverse_rms_product_;
-    if (std::abs(e - 1.0) < 0.1) {
-      inverse_rms_product_ *= 1.5 - 0.5 * e;
-    } else {
-      inverse_rms_product_ = 1.0 / std::sqrt(product);
-    }
-    return inverse_rms_product_;
-  }
-
   bool enabled_;
-  double seen_ = 0.0;
+  double blocks_ = 0.0;
   double innovation_ms_ = 0.0;
   double regressor_ms_ = 0.0;
-  double inverse_rms_product_ = 0.0;
+  // kClip rms of the innovations; no clip before the rms is known (finite: checkpoints hold
+  // finite values).
+  double clip_n_ = std::numeric_limits<double>::max();
+  Block block_;
   TwoSidedCusum sides_;
   double shift_ = 0.0;
 };
