@@ -4,6 +4,7 @@ grindid_require_targets(services/estimator grindid_checkpoint grindid_config gri
 add_library(grindid_estimator_service STATIC
   src/estimator_app.cpp
   src/estimator_options.cpp
+  src/held_epoch.cpp
   src/checkpoint_keeper.cpp
   src/resume_decision.cpp
   src/sample_answerer.cpp

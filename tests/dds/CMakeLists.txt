@@ -20,6 +20,7 @@ add_executable(grindid_dds_unit_tests
   test_service_options.cpp
   test_source_loss_watch.cpp
   test_source_watchdog.cpp
+  test_held_epoch.cpp
   test_stream_origin.cpp
   test_stream_tracker.cpp
   test_typed_pubsub.cpp

@@ -16,6 +16,7 @@
 #   190 ALiveSourceRestartedUnderItsIdIsASecondStreamAndIsAnsweredAfresh
 #   191 TheSameRecordingReplayedTwiceIsStoredOnce
 #   192 StartupFailure.IdsLongerThanTheWireCarriesAreRefusedNamingTheirKey
+#   194 ASourceRestartedBeforeItsKilledPredecessorIsDroppedLosesNothing
 set(_pipeline_executables grindid-logger grindid-launch grindid-summary grindid-acquisition
   grindid-estimator grindid-offline)
 grindid_require_targets(tests/pipeline ${_pipeline_executables} grindid_blackbox)

@@ -1,7 +1,13 @@
 // A stream is (source_id, epoch): a live source restarted under the same id (seq again from 0) is
 // stored as a second stream beside the first and answered by a running estimator with fresh
 // filters, while the same recording replayed twice is one stream, stored once.
+#include <sys/stat.h>
+
+#include <algorithm>
 #include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <thread>
 
 #include "db_checks.hpp"
@@ -11,13 +17,16 @@
 namespace grindid::pipeline_test {
 namespace {
 
+namespace fs = std::filesystem;
+
 constexpr const char* kLiveSource = "live-1";
 
 class StreamEpochTest : public PipelineTest {
  protected:
   // A live stream source reading `file` on its standard input (--source stream --input -): it
   // publishes the lines as they come and FINISHED at the end of the file.
-  Process& start_stream_source(const std::string& name, const std::string& file, int domain) {
+  Process& start_stream_source(const std::string& name, const std::string& file, int domain,
+                               const std::vector<std::string>& extra = {}) {
     std::vector<std::string> argv{"/bin/sh",
                                   "-c",
                                   "f=$1; shift; exec \"$@\" < \"$f\"",
@@ -36,6 +45,7 @@ class StreamEpochTest : public PipelineTest {
                                   "30",
                                   "--domain",
                                   std::to_string(domain)};
+    argv.insert(argv.end(), extra.begin(), extra.end());
     processes_.push_back(std::make_unique<Process>(name, argv, scratch(name + ".log")));
     return *processes_.back();
   }
@@ -46,6 +56,24 @@ class StreamEpochTest : public PipelineTest {
                          {"--write-sim", csv, "--sim-config", test_config("short_sim.yaml")}),
               0);
     return csv;
+  }
+
+  // The project's QoS file with a longer participant lease: a process started with it stays matched
+  // that long after a SIGKILL.
+  static std::string qos_with_lease(const std::string& path, int lease_s) {
+    const auto built = fs::path(bin("grindid-acquisition")).parent_path().parent_path() / "etc" /
+                       "grindid" / "qos.xml";
+    std::ifstream in(built);
+    std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const auto lease = xml.find("<leaseDuration>");
+    const auto sec = xml.find("<sec>1</sec>", lease);
+    EXPECT_NE(lease, std::string::npos) << built;
+    EXPECT_NE(sec, std::string::npos) << "no 1 s lease in " << built;
+    if (lease == std::string::npos || sec == std::string::npos) return built.string();
+    xml.replace(sec, std::string("<sec>1</sec>").size(),
+                "<sec>" + std::to_string(lease_s) + "</sec>");
+    std::ofstream(path) << xml;
+    return path;
   }
 
   static bool wait_for_recorded_estimates(const std::string& db_path, std::int64_t count,
@@ -132,6 +160,57 @@ TEST_F(StreamEpochTest, ALiveSourceRestartedUnderItsIdIsASecondStreamAndIsAnswer
     if (a.seq != b.seq || a.stiffness != b.stiffness || a.damping != b.damping) ++different;
   }
   EXPECT_EQ(different, 0u);
+}
+
+TEST_F(StreamEpochTest, ASourceRestartedBeforeItsKilledPredecessorIsDroppedLosesNothing) {
+  constexpr int kDomain = 194;
+  const auto csv = write_sim_csv();
+  const auto expected = short_sim_samples();
+  const auto db_path = scratch("overlap.db");
+  auto& logger = start_logger(kDomain, db_path);
+  auto& ukf = start_estimator(kDomain, "estimator_ukf.yaml", {});
+  // The first start reads a FIFO the test feeds, so it can be killed mid-stream. Its lease is
+  // 5 s: the restarted source surely publishes while the estimator still sees the dead one.
+  const auto fifo = scratch("first_start.fifo");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  auto& first = start_stream_source("live-0", fifo, kDomain,
+                                    {"--qos", qos_with_lease(scratch("qos_lease5.xml"), 5)});
+  constexpr std::size_t kFirstLines = 400;
+  {
+    std::ifstream lines(csv);
+    std::ofstream feed(fifo);  // opens once the source has opened its end
+    std::string line;
+    for (std::size_t i = 0; i <= kFirstLines && std::getline(lines, line); ++i)
+      feed << line << '\n';
+    feed.flush();
+    ASSERT_TRUE(wait_for_recorded_samples(db_path, kFirstLines, 30s)) << "the first start";
+    first.send(SIGKILL);  // with its input still open: no FINISHED, no clean unmatch
+    ASSERT_EQ(first.wait_or_kill(10s), 128 + SIGKILL);
+  }
+  auto& second = start_stream_source("live-1", csv, kDomain);
+  ASSERT_EQ(second.wait_or_kill(60s), 0);
+  ASSERT_TRUE(
+      wait_for_recorded_estimates(db_path, static_cast<std::int64_t>(kFirstLines + expected), 60s));
+  ukf.send(SIGTERM);
+  ASSERT_EQ(ukf.wait_or_kill(30s), 0);
+  logger.send(SIGTERM);
+  ASSERT_EQ(logger.wait_or_kill(30s), 0);
+  EXPECT_NE(ukf.log().find("holding its samples"), std::string::npos)
+      << "the restart was not seen while the killed source was still matched:\n"
+      << ukf.log();
+
+  store::Database db(db_path, store::Database::Mode::kReadOnly);
+  const auto streams = store::list_streams(db);
+  ASSERT_EQ(streams.size(), 2u);
+  store::RowFilter filter;
+  filter.source_id = kLiveSource;
+  filter.epoch = std::max(streams[0].epoch, streams[1].epoch);  // live epochs: the start time
+  EXPECT_EQ(seqs_of(store::read_samples(db, filter)).size(), expected);
+  // Every sample of the restarted stream has its estimate, from seq 0 on.
+  filter.estimator_id = "ukf";
+  const auto estimates = store::read_estimates(db, filter);
+  ASSERT_EQ(estimates.size(), expected);
+  EXPECT_EQ(estimates.front().seq, 0u);
 }
 
 TEST_F(StreamEpochTest, TheSameRecordingReplayedTwiceIsStoredOnce) {

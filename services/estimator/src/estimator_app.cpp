@@ -15,6 +15,7 @@
 #include "grindid/dds/qos_profiles.hpp"
 #include "grindid/dds/typed_reader.hpp"
 #include "grindid/dds/typed_writer.hpp"
+#include "held_epoch.hpp"
 #include "resume_decision.hpp"
 #include "sample_answerer.hpp"
 #include "source_loss_watch.hpp"
@@ -149,6 +150,40 @@ int EstimatorApp::run() {
     resume_note.clear();
     last_utc_s = std::numeric_limits<double>::quiet_NaN();
   };
+  HeldEpoch held;
+  const auto answer_sample = [&](const ContactSampleMsg& sample, const dds::WriterId& writer,
+                                 bool published_before_start) {
+    const std::string source_id = sample.source_id().to_string();
+    if (tracker.starts_new_epoch(source_id, sample.epoch(), writer, sample_writer_matched)) {
+      end_stream_for(sample.epoch());
+    } else if (tracker.awaits_start(source_id, sample.epoch())) {
+      const bool first = held.empty();
+      const auto dropped_before = held.dropped();
+      if (held.hold(sample, writer, published_before_start)) {
+        if (first) {
+          spdlog::info(
+              "{}: source {} epoch {} comes from a new participant while the writer of epoch "
+              "{} is still matched: holding its samples until that writer is gone",
+              config.id, source_id, sample.epoch(), tracker.epoch());
+        }
+        return;
+      }
+      if (dropped_before == 0 && held.dropped() == 1) {
+        spdlog::warn(
+            "{}: the hold of source {} epoch {} is full ({} samples): the ones after "
+            "it are ignored",
+            config.id, source_id, held.epoch(), held.size());
+      }
+    }
+    if (!tracker.accept(source_id, sample.epoch(), sample.seq(), writer, sample_writer_matched)) {
+      return;
+    }
+    if (!estimates.write(answerer.answer(sample, published_before_start), keep_waiting)) {
+      interrupted = true;
+    }
+    last_utc_s = sample.utc_s();
+    keeper.answered();
+  };
   const auto on_sample = [&](const ContactSampleMsg& sample, const auto& info) {
     const std::string source_id = sample.source_id().to_string();
     loss_watch.on_sample(source_id, taken_at);
@@ -156,18 +191,21 @@ int EstimatorApp::run() {
     if (pending && (options_.source_id.empty() || source_id == options_.source_id)) {
       decide(sample);
     }
-    const auto writer = dds::writer_of(info);
-    if (tracker.starts_new_epoch(source_id, sample.epoch(), writer, sample_writer_matched)) {
-      end_stream_for(sample.epoch());
-    }
-    if (!tracker.accept(source_id, sample.epoch(), sample.seq(), writer, sample_writer_matched)) {
+    answer_sample(sample, dds::writer_of(info), from_history(info));
+  };
+  // The held epoch starts once the writer of the stream before it is gone (unmatched: a clean
+  // stop at once, a death within the lease); its samples are answered first, in order.
+  const auto release_held_epoch = [&] {
+    if (held.empty() || interrupted ||
+        !tracker.starts_new_epoch(held.source_id(), held.epoch(), held.writer(),
+                                  sample_writer_matched)) {
       return;
     }
-    if (!estimates.write(answerer.answer(sample, from_history(info)), keep_waiting)) {
-      interrupted = true;
-    }
-    last_utc_s = sample.utc_s();
-    keeper.answered();
+    spdlog::info(
+        "{}: the writer of source {} epoch {} is gone: answering the {} held samples "
+        "of epoch {}",
+        config.id, tracker.source_id(), tracker.epoch(), held.size(), held.epoch());
+    for (const auto& h : held.release()) answer_sample(h.sample, h.writer, h.from_history);
   };
 
   publish_status(false);
@@ -179,6 +217,7 @@ int EstimatorApp::run() {
     waiter.wait(std::chrono::milliseconds(100));
     sources.take(on_source_status);
     taken_at = Clock::now();
+    release_held_epoch();
     while (samples.take(on_sample, kMaxBatch) == kMaxBatch && !stop_requested()) {
       taken_at = Clock::now();
       if (taken_at >= next_status) break;
@@ -239,6 +278,12 @@ int EstimatorApp::run() {
       counters.repaired, tracker.missed(), tracker.already_answered(), answerer.resumed_estimates(),
       keeper.saves(), keeper.enabled() ? " to " + keeper.path() : std::string(" (checkpoints off)"),
       keeper.mean_save_ms());
+  if (!held.empty()) {
+    spdlog::warn(
+        "{}: {} held sample(s) of source {} epoch {} were never answered: the writer of "
+        "epoch {} was still matched",
+        config.id, held.size(), held.source_id(), held.epoch(), tracker.epoch());
+  }
   if (tracker.refused() > 0) {
     spdlog::warn(
         "{}: refused {} sample(s) or FINISHED status(es) not from the stream's own writer "

@@ -37,6 +37,12 @@ class StreamTracker {
   bool starts_new_epoch(const std::string& source_id, std::uint64_t epoch,
                         const dds::WriterId& writer = {},
                         const dds::StreamOrigins::StillMatched& matched = {}) const;
+  // Whether the sample is of the followed source and of an epoch neither current nor ended: one
+  // that starts_new_epoch() did not let start, since the stream's writer still lives. The caller
+  // may hold it (held_epoch.hpp) until it does.
+  bool awaits_start(const std::string& source_id, std::uint64_t epoch) const {
+    return epoch_ && source_id == source_id_ && epoch != *epoch_ && !ended_epochs_.count(epoch);
+  }
   // Ends the current epoch's stream and follows `epoch` from its first sample, counts from 0.
   void start_epoch(std::uint64_t epoch);
   // False for a sample of another source or of an ended epoch (ignored, counted, logged now and
