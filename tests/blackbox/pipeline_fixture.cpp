@@ -50,14 +50,36 @@ void PipelineTest::TearDown() {
   }
 }
 
-Process& PipelineTest::start(const std::string& name, const std::string& executable,
-                             std::vector<std::string> args, int domain) {
-  std::vector<std::string> argv{bin(executable)};
+namespace {
+
+std::vector<std::string> command_line(const std::string& executable,
+                                      const std::vector<std::string>& args, int domain) {
+  std::vector<std::string> argv{executable};
   argv.insert(argv.end(), args.begin(), args.end());
   if (domain >= 0) {
     argv.push_back("--domain");
     argv.push_back(std::to_string(domain));
   }
+  return argv;
+}
+
+}  // namespace
+
+Process& PipelineTest::start(const std::string& name, const std::string& executable,
+                             std::vector<std::string> args, int domain) {
+  processes_.push_back(std::make_unique<Process>(name, command_line(bin(executable), args, domain),
+                                                 scratch(name + ".log")));
+  return *processes_.back();
+}
+
+Process& PipelineTest::start_with_stdin(const std::string& name, const std::string& stdin_path,
+                                        const std::string& executable,
+                                        std::vector<std::string> args, int domain) {
+  // exec: the process the test signals is the executable itself, not a shell around it.
+  std::vector<std::string> argv{"/bin/sh", "-c", "f=$1; shift; exec \"$@\" < \"$f\"", "sh",
+                                stdin_path};
+  const auto command = command_line(bin(executable), args, domain);
+  argv.insert(argv.end(), command.begin(), command.end());
   processes_.push_back(std::make_unique<Process>(name, argv, scratch(name + ".log")));
   return *processes_.back();
 }
@@ -70,13 +92,13 @@ Process& PipelineTest::start_logger(int domain, const std::string& db,
 }
 
 Process& PipelineTest::start_estimator(int domain, const std::string& config_file,
-                                       std::vector<std::string> extra) {
+                                       std::vector<std::string> extra, const std::string& name) {
   // Checkpoints in the test's own folder, never the working directory's.
   std::vector<std::string> args{"--config", test_config(config_file), "--checkpoint-dir",
                                 scratch("checkpoints")};
   args.insert(args.end(), extra.begin(), extra.end());
-  const auto name = std::filesystem::path(config_file).stem().string();
-  return start(name, "grindid-estimator", args, domain);
+  return start(name.empty() ? std::filesystem::path(config_file).stem().string() : name,
+               "grindid-estimator", args, domain);
 }
 
 Process& PipelineTest::start_sim(int domain, int wait_readers, const std::string& speed,
@@ -90,6 +112,14 @@ Process& PipelineTest::start_sim(int domain, int wait_readers, const std::string
 int PipelineTest::run_to_end(const std::string& name, const std::string& executable,
                              std::vector<std::string> args, std::chrono::milliseconds timeout) {
   return start(name, executable, std::move(args), -1).wait_or_kill(timeout);
+}
+
+std::string PipelineTest::write_simulation_csv(const std::string& config_path) {
+  const auto csv = scratch(std::filesystem::path(config_path).stem().string() + ".csv");
+  EXPECT_EQ(
+      run_to_end("write-sim", "grindid-offline", {"--write-sim", csv, "--sim-config", config_path}),
+      0);
+  return csv;
 }
 
 std::string PipelineTest::test_config(const std::string& file) {
@@ -110,13 +140,16 @@ std::uint64_t PipelineTest::simulated_samples(const std::string& config_path) {
   return sim::GrindingSimulator(config::parse_simulation(root.child("simulation"))).total_samples();
 }
 
-bool PipelineTest::wait_for_recorded_samples(const std::string& db_path, std::int64_t count,
-                                             std::chrono::milliseconds timeout) {
+bool PipelineTest::wait_for_recorded(const std::string& db_path, std::int64_t samples,
+                                     std::int64_t estimates, std::chrono::milliseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   while (std::chrono::steady_clock::now() < deadline) {
     try {
       store::Database db(db_path, store::Database::Mode::kReadOnly);
-      if (store::count_samples(db) >= count) return true;
+      if (store::count_samples(db) >= samples &&
+          (estimates == 0 || store::count_estimates(db) >= estimates)) {
+        return true;
+      }
     } catch (const store::StoreError&) {
       // Not created yet, or the schema is still being written.
     }

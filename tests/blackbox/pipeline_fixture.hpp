@@ -26,10 +26,19 @@ class PipelineTest : public ::testing::Test {
   Process& start(const std::string& name, const std::string& executable,
                  std::vector<std::string> args, int domain);
 
+  // Starts as start() does, with standard input read from stdin_path (a file, or a FIFO the
+  // test feeds).
+  Process& start_with_stdin(const std::string& name, const std::string& stdin_path,
+                            const std::string& executable, std::vector<std::string> args,
+                            int domain);
+
   // The usual services of a run on a domain.
   Process& start_logger(int domain, const std::string& db, std::vector<std::string> extra = {});
+  // Named after the config file's stem unless name is given (a second process of the same
+  // estimator needs its own log).
   Process& start_estimator(int domain, const std::string& config_file,
-                           std::vector<std::string> extra = {"--exit-when-finished"});
+                           std::vector<std::string> extra = {"--exit-when-finished"},
+                           const std::string& name = "");
   // The simulated acquisition on a config (default: the pipeline suite's short_sim.yaml).
   Process& start_sim(int domain, int wait_readers, const std::string& speed = "0",
                      const std::string& config_path = test_config("short_sim.yaml"));
@@ -38,14 +47,22 @@ class PipelineTest : public ::testing::Test {
   int run_to_end(const std::string& name, const std::string& executable,
                  std::vector<std::string> args, std::chrono::milliseconds timeout = 60s);
 
+  // Writes the simulation of config_path as a contact CSV (grindid-offline --write-sim) into the
+  // scratch folder, named after the config's stem; returns its path.
+  std::string write_simulation_csv(const std::string& config_path);
+
   std::string scratch(const std::string& file) const { return (dir_ / file).string(); }
   static std::string test_config(const std::string& file);
   static std::string bin(const std::string& executable);
 
-  // Polls the database (WAL: readable while the logger writes) until it holds at least count
-  // samples; false on timeout.
+  // Polls the database (WAL: readable while the logger writes) until it holds at least samples
+  // samples and estimates estimates; false on timeout.
+  static bool wait_for_recorded(const std::string& db_path, std::int64_t samples,
+                                std::int64_t estimates, std::chrono::milliseconds timeout);
   static bool wait_for_recorded_samples(const std::string& db_path, std::int64_t count,
-                                        std::chrono::milliseconds timeout);
+                                        std::chrono::milliseconds timeout) {
+    return wait_for_recorded(db_path, count, 0, timeout);
+  }
 
   // Samples the short simulation publishes (computed by the simulator library itself).
   static std::uint64_t short_sim_samples();

@@ -4,20 +4,28 @@
 #   170-172 LoggerKilledAndRestarted/seed7, seed42, seed13 (killed 1.69, 2.44, 3.45 s in)
 #   173     SigtermStopsEveryProcessWhileADeadReaderHoldsUnacknowledgedData
 #   177     AHostilePublisherCanNeitherForgeRowsNorEndTheStream
+#   178-180 EstimatorKilledAndRestarted/seed7, seed42, seed13
+#   181-183 AcquisitionKilledAndRestarted/seed7, seed42, seed13
 #   200     AReaderThatNeverAcknowledgesDoesNotHoldTheSourceHostage
-# Range reserved for these tests: 170-179 and 200-204 (domain ids end at 232: Fast DDS's port arithmetic).
+# Range reserved for these tests: 170-186 and 200-204 (domain ids end at 232: Fast DDS's port
+# arithmetic); 184-186 are free.
 # The suite runs on UDP loopback (GRINDID_SHARED_MEMORY=false in every process it starts). With
 # Fast DDS 2.9's SHM transport a logger restarted after a SIGKILL received nothing at all in 2 of
 # 33 restarts, then 2 of 21 more: the dead logger held its SHM port's mutex, the writers marked
 # that port unhealthy, and the restarted logger, which takes the dead one's participant id and so
 # that port, matched every writer but got no data ("SHM Port ... failure: the port is marked as
 # not ok!"). On UDP: 21 of 21 restarts lost nothing. See README "QoS".
-set(_faults_executables grindid-logger grindid-acquisition grindid-estimator)
+set(_faults_executables grindid-logger grindid-acquisition grindid-estimator grindid-offline)
 grindid_require_targets(tests/faults ${_faults_executables} grindid_blackbox)
 
 add_executable(grindid_faults_tests
+  acquisition_kill_test.cpp
+  estimator_kill_test.cpp
   hostile_publisher_test.cpp
+  kill_restart_fixture.cpp
   logger_restart_test.cpp
+  paced_feeder.cpp
+  pause_checks.cpp
   reader_hostage_test.cpp
   sigterm_stop_test.cpp
   stop_timing.cpp)

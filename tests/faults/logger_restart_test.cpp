@@ -5,61 +5,28 @@
 // process left exits within 2 s of SIGTERM.
 #include <csignal>
 #include <iostream>
-#include <random>
 #include <thread>
 
-#include "db_checks.hpp"
 #include "grindid/store/queries.hpp"
 #include "grindid/store/rows.hpp"
-#include "pipeline_fixture.hpp"
+#include "kill_restart_fixture.hpp"
 #include "stop_timing.hpp"
 
 namespace grindid::faults_test {
 namespace {
 
 using namespace std::chrono_literals;
-using pipeline_test::PipelineTest;
 
-struct KillCase {
-  int domain;
-  unsigned seed;  // chooses the kill moment
-};
-
-class LoggerKilledAndRestarted : public PipelineTest,
-                                 public ::testing::WithParamInterface<KillCase> {};
-
-std::string faults_config(const std::string& file) {
-  return std::string(GRINDID_FAULTS_CONFIG_DIR) + "/" + file;
-}
-
-// Polls until the file holds samples samples and estimates estimates (or the timeout passes).
-bool wait_until_stored(const std::string& db_path, std::int64_t samples, std::int64_t estimates,
-                       std::chrono::milliseconds timeout) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (std::chrono::steady_clock::now() < deadline) {
-    try {
-      store::Database db(db_path, store::Database::Mode::kReadOnly);
-      if (store::count_samples(db) >= samples && store::count_estimates(db) >= estimates) {
-        return true;
-      }
-    } catch (const store::StoreError&) {
-      // Being written: try again.
-    }
-    std::this_thread::sleep_for(100ms);
-  }
-  return false;
-}
+class LoggerKilledAndRestarted : public KillRestartTest {};
 
 TEST_P(LoggerKilledAndRestarted, StoresEverySampleAndEstimateOnceAndMarksTheRunCrashed) {
-  const auto [domain, seed] = GetParam();
+  const int domain = GetParam().domain;
   const auto config = faults_config("realtime_sim.yaml");
   const auto expected = simulated_samples(config);
   const std::string source = "sim-11";
   const auto db_path = scratch("restart.db");
   // 1.5 to 4 s into the ~11 s stream, so the restart 5 s later still meets it running.
-  std::mt19937 random(seed);
-  const auto kill_after =
-      std::chrono::milliseconds(std::uniform_int_distribution<int>(1500, 4000)(random));
+  const auto kill_after = kill_moment(1500ms, 4000ms);
 
   auto* logger = &start_logger(domain, db_path);
   // Without --exit-when-finished: it is stopped with SIGTERM at the end, and timed.
@@ -68,8 +35,7 @@ TEST_P(LoggerKilledAndRestarted, StoresEverySampleAndEstimateOnceAndMarksTheRunC
   ASSERT_TRUE(wait_for_recorded_samples(db_path, 1, 30s)) << "the stream did not start";
   std::this_thread::sleep_for(kill_after);
   ASSERT_TRUE(acquisition.running()) << "the stream ended before the kill";
-  logger->send(SIGKILL);
-  ASSERT_EQ(logger->wait_or_kill(10s), 128 + SIGKILL);
+  kill(*logger);
   std::this_thread::sleep_for(5s);
   const bool stream_still_running = acquisition.running();
   logger = &start("logger-restarted", "grindid-logger",
@@ -78,7 +44,7 @@ TEST_P(LoggerKilledAndRestarted, StoresEverySampleAndEstimateOnceAndMarksTheRunC
   // The acquisition ends by itself: the stream (~11 s), then at most its ack_timeout_s (2 s)
   // for the dead logger's acknowledgements.
   EXPECT_EQ(acquisition.wait_or_kill(40s), 0);
-  EXPECT_TRUE(wait_until_stored(db_path, static_cast<std::int64_t>(expected),
+  EXPECT_TRUE(wait_for_recorded(db_path, static_cast<std::int64_t>(expected),
                                 static_cast<std::int64_t>(expected), 30s))
       << "the restarted logger did not receive every sample and estimate";
 
@@ -86,17 +52,7 @@ TEST_P(LoggerKilledAndRestarted, StoresEverySampleAndEstimateOnceAndMarksTheRunC
   EXPECT_TRUE(exited_cleanly_in_time(stop_and_time(*logger, SIGTERM))) << "the restarted logger";
 
   store::Database db(db_path, store::Database::Mode::kReadOnly);
-  EXPECT_EQ(store::integrity_check(db), "ok");
-  const auto samples = pipeline_test::sample_seqs(db, source);
-  EXPECT_EQ(samples.size(), expected);
-  EXPECT_EQ(store::count_samples(db), static_cast<std::int64_t>(expected));  // each once
-  ASSERT_FALSE(samples.empty());
-  EXPECT_EQ(samples.front(), 0u);
-  EXPECT_TRUE(pipeline_test::contiguous(samples));
-  const auto estimates = pipeline_test::estimate_seqs(db, "rls", source);
-  EXPECT_EQ(estimates.size(), expected);
-  EXPECT_EQ(store::count_estimates(db), static_cast<std::int64_t>(expected));
-  EXPECT_TRUE(pipeline_test::contiguous(estimates));
+  expect_every_sample_stored_and_answered(db, source, expected, {"rls"});
 
   const auto runs = store::list_runs(db);
   ASSERT_EQ(runs.size(), 2u);
@@ -117,7 +73,7 @@ TEST_P(LoggerKilledAndRestarted, StoresEverySampleAndEstimateOnceAndMarksTheRunC
 
 INSTANTIATE_TEST_SUITE_P(ThreeKillMoments, LoggerKilledAndRestarted,
                          ::testing::Values(KillCase{170, 7}, KillCase{171, 42}, KillCase{172, 13}),
-                         [](const auto& info) { return "seed" + std::to_string(info.param.seed); });
+                         seed_name);
 
 }  // namespace
 }  // namespace grindid::faults_test

@@ -15,6 +15,7 @@
 #   218 SigkillToTheAcquisitionIsNoticedRecordedAndEndsTheEstimator
 #   190 ALiveSourceRestartedUnderItsIdIsASecondStreamAndIsAnsweredAfresh
 #   191 TheSameRecordingReplayedTwiceIsStoredOnce
+#   184 AnExportOfARecordedStreamReplaysAsThatStream
 #   192 StartupFailure.IdsLongerThanTheWireCarriesAreRefusedNamingTheirKey
 set(_pipeline_executables grindid-logger grindid-launch grindid-summary grindid-acquisition
   grindid-estimator grindid-offline)

@@ -1,7 +1,10 @@
 // A stream is (source_id, epoch): a live source restarted under the same id (seq again from 0) is
 // stored as a second stream beside the first and answered by a running estimator with fresh
-// filters, while the same recording replayed twice is one stream, stored once.
+// filters, while the same recording replayed twice is one stream, stored once, and an export of
+// a recorded stream (with its epoch column) replays as that stream.
 #include <csignal>
+#include <cstdio>
+#include <fstream>
 #include <thread>
 
 #include "db_checks.hpp"
@@ -18,49 +21,10 @@ class StreamEpochTest : public PipelineTest {
   // A live stream source reading `file` on its standard input (--source stream --input -): it
   // publishes the lines as they come and FINISHED at the end of the file.
   Process& start_stream_source(const std::string& name, const std::string& file, int domain) {
-    std::vector<std::string> argv{"/bin/sh",
-                                  "-c",
-                                  "f=$1; shift; exec \"$@\" < \"$f\"",
-                                  "sh",
-                                  file,
-                                  bin("grindid-acquisition"),
-                                  "--source",
-                                  "stream",
-                                  "--input",
-                                  "-",
-                                  "--source-id",
-                                  kLiveSource,
-                                  "--wait-readers",
-                                  "2",
-                                  "--wait-timeout",
-                                  "30",
-                                  "--domain",
-                                  std::to_string(domain)};
-    processes_.push_back(std::make_unique<Process>(name, argv, scratch(name + ".log")));
-    return *processes_.back();
-  }
-
-  std::string write_sim_csv() {
-    const auto csv = scratch("short_sim.csv");
-    EXPECT_EQ(run_to_end("write-sim", "grindid-offline",
-                         {"--write-sim", csv, "--sim-config", test_config("short_sim.yaml")}),
-              0);
-    return csv;
-  }
-
-  static bool wait_for_recorded_estimates(const std::string& db_path, std::int64_t count,
-                                          std::chrono::milliseconds timeout) {
-    const auto deadline = std::chrono::steady_clock::now() + timeout;
-    while (std::chrono::steady_clock::now() < deadline) {
-      try {
-        store::Database db(db_path, store::Database::Mode::kReadOnly);
-        if (store::count_estimates(db) >= count) return true;
-      } catch (const store::StoreError&) {
-        // Not created yet.
-      }
-      std::this_thread::sleep_for(50ms);
-    }
-    return false;
+    return start_with_stdin(name, file, "grindid-acquisition",
+                            {"--source", "stream", "--input", "-", "--source-id", kLiveSource,
+                             "--wait-readers", "2", "--wait-timeout", "30"},
+                            domain);
   }
 };
 
@@ -72,7 +36,7 @@ std::vector<std::uint64_t> seqs_of(const std::vector<store::SampleRow>& rows) {
 
 TEST_F(StreamEpochTest, ALiveSourceRestartedUnderItsIdIsASecondStreamAndIsAnsweredAfresh) {
   constexpr int kDomain = 190;
-  const auto csv = write_sim_csv();
+  const auto csv = write_simulation_csv(test_config("short_sim.yaml"));
   const auto expected = short_sim_samples();
   const auto db_path = scratch("restarted.db");
   auto& logger = start_logger(kDomain, db_path);
@@ -82,7 +46,7 @@ TEST_F(StreamEpochTest, ALiveSourceRestartedUnderItsIdIsASecondStreamAndIsAnswer
     auto& source = start_stream_source("live-" + std::to_string(start), csv, kDomain);
     ASSERT_EQ(source.wait_or_kill(60s), 0) << "start " << start;
   }
-  ASSERT_TRUE(wait_for_recorded_estimates(db_path, static_cast<std::int64_t>(2 * expected), 60s));
+  ASSERT_TRUE(wait_for_recorded(db_path, 0, static_cast<std::int64_t>(2 * expected), 60s));
   ukf.send(SIGTERM);
   ASSERT_EQ(ukf.wait_or_kill(30s), 0);
   logger.send(SIGTERM);
@@ -136,7 +100,7 @@ TEST_F(StreamEpochTest, ALiveSourceRestartedUnderItsIdIsASecondStreamAndIsAnswer
 
 TEST_F(StreamEpochTest, TheSameRecordingReplayedTwiceIsStoredOnce) {
   constexpr int kDomain = 191;
-  const auto csv = write_sim_csv();
+  const auto csv = write_simulation_csv(test_config("short_sim.yaml"));
   const auto expected = short_sim_samples();
   const auto db_path = scratch("replayed.db");
   auto& logger = start_logger(kDomain, db_path);
@@ -155,6 +119,62 @@ TEST_F(StreamEpochTest, TheSameRecordingReplayedTwiceIsStoredOnce) {
   ASSERT_EQ(streams.size(), 1u);  // one recording, one epoch
   EXPECT_EQ(streams[0].source_id, "replay-short_sim");
   EXPECT_NE(streams[0].epoch, 0u);
+  EXPECT_EQ(store::count_samples(db), static_cast<std::int64_t>(expected));
+  const auto runs = store::list_runs(db);
+  ASSERT_EQ(runs.size(), 1u);
+  EXPECT_EQ(runs[0].duplicates_ignored, static_cast<std::int64_t>(expected));
+}
+
+// The samples of a database as `sqlite3 -header -csv db "SELECT * FROM samples"` writes them.
+void export_samples(store::Database& db, const std::string& csv) {
+  std::ofstream out(csv);
+  out << "run_id,source_id,epoch,seq,stamp_s,penetration_m,velocity_mps,force_n,"
+         "power_setpoint_w,in_contact,utc_s\n";
+  char number[32];
+  const auto exact = [&](double value) {
+    std::snprintf(number, sizeof number, "%.17g", value);
+    return std::string(number);
+  };
+  for (const auto& row : store::read_samples(db)) {
+    out << row.run_id << "," << row.source_id << "," << row.epoch << "," << row.seq << ","
+        << exact(row.stamp_s) << "," << exact(row.penetration_m) << "," << exact(row.velocity_mps)
+        << "," << exact(row.force_n) << "," << exact(row.power_setpoint_w) << ","
+        << (row.in_contact ? 1 : 0) << "," << exact(row.utc_s) << "\n";
+  }
+}
+
+TEST_F(StreamEpochTest, AnExportOfARecordedStreamReplaysAsThatStream) {
+  constexpr int kDomain = 184;
+  const auto expected = short_sim_samples();
+  const auto db_path = scratch("exported.db");
+  auto& logger = start_logger(kDomain, db_path);
+  ASSERT_EQ(start_sim(kDomain, 1).wait_or_kill(60s), 0);
+  ASSERT_TRUE(wait_for_recorded_samples(db_path, static_cast<std::int64_t>(expected), 30s));
+  const auto csv = scratch("export.csv");
+  store::StreamKey recorded;
+  {
+    store::Database db(db_path, store::Database::Mode::kReadOnly);
+    const auto streams = store::list_streams(db);
+    ASSERT_EQ(streams.size(), 1u);
+    recorded = streams[0];
+    export_samples(db, csv);
+  }
+  // Under the source's id: the same stream again, once the simulation's writer is gone.
+  auto& replay =
+      start("replay", "grindid-acquisition",
+            {"--config", test_config("replay_export.yaml"), "--input", csv, "--source-id",
+             recorded.source_id, "--wait-readers", "1", "--wait-timeout", "30"},
+            kDomain);
+  ASSERT_EQ(replay.wait_or_kill(60s), 0);
+  logger.send(SIGTERM);
+  ASSERT_EQ(logger.wait_or_kill(30s), 0);
+  EXPECT_NE(replay.log().find("epoch " + std::to_string(recorded.epoch) + ","), std::string::npos)
+      << replay.log();
+
+  store::Database db(db_path, store::Database::Mode::kReadOnly);
+  const auto streams = store::list_streams(db);
+  ASSERT_EQ(streams.size(), 1u);  // the export's epoch, not a new one named by its hash
+  EXPECT_EQ(streams[0], recorded);
   EXPECT_EQ(store::count_samples(db), static_cast<std::int64_t>(expected));
   const auto runs = store::list_runs(db);
   ASSERT_EQ(runs.size(), 1u);

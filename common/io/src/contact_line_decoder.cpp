@@ -11,11 +11,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-bool ignorable(std::string_view line) {
-  const std::string_view t = detail::trim(line);
-  return t.empty() || t.front() == '#';
-}
-
 std::string join(const std::vector<std::string>& names) {
   std::string out;
   for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
@@ -79,10 +74,10 @@ std::optional<ContactLineDecoder::Projected> ContactLineDecoder::locate_vector(
 }
 
 void ContactLineDecoder::read_header(std::string_view text) {
-  std::string line(text);
-  if (line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);  // UTF-8 byte order mark
   std::vector<std::string> header;
-  for (const auto field : detail::split_fields(line)) header.emplace_back(field);
+  for (const auto field : detail::split_fields(detail::without_byte_order_mark(text))) {
+    header.emplace_back(field);
+  }
   field_count_ = header.size();
   time_ = locate(mapping_.time, "time", header);
   penetration_ = locate(mapping_.penetration, "penetration", header);
@@ -190,7 +185,7 @@ void ContactLineDecoder::reject(const std::string& reason) {
 void ContactLineDecoder::push_line(std::string_view line) {
   ++line_number_;
   if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-  if (ignorable(line)) return;
+  if (detail::ignorable(line)) return;
   if (!header_seen_) {
     read_header(line);
     return;

@@ -12,6 +12,16 @@ std::string_view trim(std::string_view text) {
   return text;
 }
 
+bool ignorable(std::string_view line) {
+  const std::string_view t = trim(line);
+  return t.empty() || t.front() == '#';
+}
+
+std::string_view without_byte_order_mark(std::string_view line) {
+  constexpr std::string_view kBom = "\xEF\xBB\xBF";
+  return line.substr(0, kBom.size()) == kBom ? line.substr(kBom.size()) : line;
+}
+
 std::vector<std::string_view> split_fields(std::string_view line) {
   std::vector<std::string_view> fields;
   std::size_t start = 0;

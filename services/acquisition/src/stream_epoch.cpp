@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "grindid/estimation/fnv1a.hpp"
+#include "grindid/io/epoch_column.hpp"
 
 namespace grindid::acquisition {
 namespace {
@@ -55,6 +56,11 @@ std::uint64_t recording_epoch(const std::string& path) {
   return epoch_of_hash(hash.value());
 }
 
+std::uint64_t replay_epoch(const std::string& path) {
+  if (const auto recorded = io::read_epoch_column(path)) return *recorded;
+  return recording_epoch(path);
+}
+
 std::uint64_t simulation_epoch(const sim::SimulationConfig& c) {
   ConfigHash hash;
   hash.add(c.levels.size());
@@ -79,7 +85,7 @@ std::uint64_t simulation_epoch(const sim::SimulationConfig& c) {
 std::uint64_t stream_epoch(const AcquisitionOptions& options,
                            std::chrono::system_clock::time_point start) {
   if (options.source == "sim") return simulation_epoch(options.simulation);
-  if (options.source == "replay") return recording_epoch(options.input_file);
+  if (options.source == "replay") return replay_epoch(options.input_file);
   return start_time_epoch(start);
 }
 
