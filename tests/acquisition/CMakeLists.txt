@@ -24,35 +24,26 @@ gtest_discover_tests(grindid_acquisition_unit_tests TEST_PREFIX "acquisition.")
 
 # Loopback sockets and pipes (no DDS): the stand-in sensor process, the stream input.
 add_executable(grindid_acquisition_socket_tests
-  ${PROJECT_SOURCE_DIR}/tests/dds/support/child_process.cpp
   live_alignment_test.cpp
   netft_fake_sensor_test.cpp
   stream_input_test.cpp)
-target_include_directories(grindid_acquisition_socket_tests PRIVATE
-  ${PROJECT_SOURCE_DIR}/tests/dds/support)
 target_link_libraries(grindid_acquisition_socket_tests PRIVATE grindid_acquisition_service
-  grindid_process GTest::gtest_main)
-find_program(FASTDDS_TOOL fastdds REQUIRED)
+  grindid_test_process GTest::gtest_main)
 target_compile_definitions(grindid_acquisition_socket_tests PRIVATE
-  GRINDID_FAKE_NETFT="$<TARGET_FILE:grindid_fake_netft_sensor>"
-  GRINDID_FASTDDS_TOOL="${FASTDDS_TOOL}")
+  GRINDID_FAKE_NETFT="$<TARGET_FILE:grindid_fake_netft_sensor>")
 add_dependencies(grindid_acquisition_socket_tests grindid_fake_netft_sensor)
 gtest_discover_tests(grindid_acquisition_socket_tests TEST_PREFIX "acquisition."
   PROPERTIES TIMEOUT 60)
 
 # The live bar: the stand-in sensor, grindid-acquisition and grindid-logger as processes (DDS).
 if(TARGET grindid-logger AND TARGET grindid_store)
-  add_executable(grindid_netft_bar_test
-    ${PROJECT_SOURCE_DIR}/tests/dds/support/child_process.cpp
-    netft_bar_test.cpp)
-  target_include_directories(grindid_netft_bar_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/dds/support)
-  target_link_libraries(grindid_netft_bar_test PRIVATE grindid_process grindid_store
+  add_executable(grindid_netft_bar_test netft_bar_test.cpp)
+  target_link_libraries(grindid_netft_bar_test PRIVATE grindid_test_process grindid_store
     GTest::gtest_main)
   target_compile_definitions(grindid_netft_bar_test PRIVATE
     GRINDID_FAKE_NETFT="$<TARGET_FILE:grindid_fake_netft_sensor>"
     GRINDID_ACQUISITION="$<TARGET_FILE:grindid-acquisition>"
-    GRINDID_LOGGER="$<TARGET_FILE:grindid-logger>"
-    GRINDID_FASTDDS_TOOL="${FASTDDS_TOOL}")
+    GRINDID_LOGGER="$<TARGET_FILE:grindid-logger>")
   add_dependencies(grindid_netft_bar_test grindid_fake_netft_sensor grindid-acquisition
     grindid-logger)
   gtest_discover_tests(grindid_netft_bar_test TEST_PREFIX "acquisition."

@@ -13,13 +13,13 @@
 #include <sstream>
 #include <thread>
 
-#include "child_process.hpp"
 #include "fake_netft_pattern.hpp"
 #include "grindid/config/input_mapping.hpp"
 #include "live_source.hpp"
 #include "netft_input.hpp"
 #include "sensor_files.hpp"
 #include "stream_input.hpp"
+#include "support/logged_process.hpp"
 #include "support/scratch_dir.hpp"
 
 namespace grindid::acquisition {
@@ -34,12 +34,12 @@ double motion_x(int i) {
 TEST(LiveAlignment, ForceFromNetftMotionFromAStreamStaleOnceTheStreamStops) {
   test::ScratchDir dir("live-alignment");
   const std::uint64_t records = 1500;
-  test::ChildProcess sensor(
+  test::LoggedProcess sensor(
       {GRINDID_FAKE_NETFT, "--port-file", dir.file("port"), "--summary", dir.file("summary"),
        "--rate", "1000", "--count", std::to_string(records), "--ft-step", "7", "--linger", "5"},
       dir.file("sensor.log"));
   const std::string port = test::wait_for_file(dir.file("port"), 5s);
-  ASSERT_FALSE(port.empty()) << sensor.output();
+  ASSERT_FALSE(port.empty()) << sensor.log();
 
   NetftConfig netft;
   netft.address = "127.0.0.1:" + std::to_string(std::stoi(port));
@@ -114,7 +114,7 @@ TEST(LiveAlignment, ForceFromNetftMotionFromAStreamStaleOnceTheStreamStops) {
   feed.join();
   const auto counters = source.counters();
   EXPECT_NE(source.failure().find("no record for"), std::string::npos) << source.failure();
-  ASSERT_TRUE(sensor.wait_for_exit(10s)) << sensor.output();
+  ASSERT_TRUE(sensor.wait(10s).has_value()) << sensor.log();
   std::printf("aligned %llu samples: %llu with motion, %llu force-only (stale %llu)\n",
               static_cast<unsigned long long>(published), static_cast<unsigned long long>(fresh),
               static_cast<unsigned long long>(force_only),

@@ -5,14 +5,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <csignal>
 #include <map>
 #include <thread>
 
-#include "child_process.hpp"
 #include "fake_netft_pattern.hpp"
 #include "grindid/store/database.hpp"
 #include "grindid/store/queries.hpp"
 #include "sensor_files.hpp"
+#include "support/logged_process.hpp"
 #include "support/scratch_dir.hpp"
 
 namespace grindid::acquisition {
@@ -59,38 +60,38 @@ TEST(NetftBar, StandInSensorThroughAcquisitionIntoTheLogger) {
   const std::string db_path = dir.file("bar.db");
   const std::string domain = std::to_string(kDomain);
 
-  test::ChildProcess logger({GRINDID_LOGGER, "--db", db_path, "--domain", domain},
-                            dir.file("logger.log"));
+  test::LoggedProcess logger({GRINDID_LOGGER, "--db", db_path, "--domain", domain},
+                             dir.file("logger.log"));
   // ft_step 7: the sensor's 7 kHz internal clock sampled every 7th tick, i.e. 1 kHz.
-  test::ChildProcess sensor(
+  test::LoggedProcess sensor(
       {GRINDID_FAKE_NETFT, "--port-file", dir.file("port"), "--summary", dir.file("summary"),
        "--rate", "1000", "--count", std::to_string(records), "--ft-step", "7", "--wait", "60",
        "--linger", "30"},
       dir.file("sensor.log"));
   const std::string port = test::wait_for_file(dir.file("port"), 10s);
-  ASSERT_FALSE(port.empty()) << sensor.output();
-  test::ChildProcess acquisition({GRINDID_ACQUISITION, "--source", "netft", "--netft-address",
-                                  "127.0.0.1:" + std::to_string(std::stoi(port)), "--wait-readers",
-                                  "1", "--wait-timeout", "30", "--domain", domain},
-                                 dir.file("acquisition.log"));
+  ASSERT_FALSE(port.empty()) << sensor.log();
+  test::LoggedProcess acquisition({GRINDID_ACQUISITION, "--source", "netft", "--netft-address",
+                                   "127.0.0.1:" + std::to_string(std::stoi(port)), "--wait-readers",
+                                   "1", "--wait-timeout", "30", "--domain", domain},
+                                  dir.file("acquisition.log"));
 
   // The sensor writes its summary once it has sent every record.
   const auto sent = test::read_summary(test::wait_for_file(dir.file("summary"), 60s));
-  ASSERT_EQ(sent.count("records"), 1u) << sensor.output() << acquisition.output();
+  ASSERT_EQ(sent.count("records"), 1u) << sensor.log() << acquisition.log();
   ASSERT_EQ(sent.at("records"), static_cast<double>(records));
   EXPECT_EQ(sent.at("send_errors"), 0.0);
   // A live source runs until it is told to stop: once everything has arrived, as an operator
   // would, with SIGTERM. It then publishes FINISHED and sends the sensor the stop command.
   wait_until_stored_count_settles(db_path, 1500ms, 30s);
-  acquisition.terminate();
-  ASSERT_TRUE(acquisition.wait_for_exit(30s)) << acquisition.output();
-  EXPECT_EQ(acquisition.exit_code(), 0) << acquisition.output();
-  ASSERT_TRUE(sensor.wait_for_exit(40s)) << sensor.output();
+  acquisition.send(SIGTERM);
+  ASSERT_TRUE(acquisition.wait(30s).has_value()) << acquisition.log();
+  EXPECT_EQ(acquisition.exit_code(), 0) << acquisition.log();
+  ASSERT_TRUE(sensor.wait(40s).has_value()) << sensor.log();
   const auto after = test::read_summary(test::wait_for_file(dir.file("summary"), 1s));
   EXPECT_EQ(after.at("stop_received"), 1.0) << "the acquisition did not send the stop command";
-  logger.terminate();
-  ASSERT_TRUE(logger.wait_for_exit(30s)) << logger.output();
-  EXPECT_EQ(logger.exit_code(), 0) << logger.output();
+  logger.send(SIGTERM);
+  ASSERT_TRUE(logger.wait(30s).has_value()) << logger.log();
+  EXPECT_EQ(logger.exit_code(), 0) << logger.log();
 
   // Which record a force came from: the pattern gives every record its own Fz.
   std::map<double, std::uint64_t> record_of_force;
@@ -127,7 +128,7 @@ TEST(NetftBar, StandInSensorThroughAcquisitionIntoTheLogger) {
       static_cast<unsigned long long>(records), sent.at("seconds"), rows.size(),
       100.0 * stored_fraction, static_cast<unsigned long long>(unknown_force),
       static_cast<unsigned long long>(out_of_order), static_cast<unsigned long long>(wrong_time));
-  EXPECT_GE(stored_fraction, 0.98) << acquisition.output();
+  EXPECT_GE(stored_fraction, 0.98) << acquisition.log();
   EXPECT_LE(rows.size(), records);
   EXPECT_EQ(unknown_force, 0u);
   EXPECT_EQ(out_of_order, 0u);

@@ -6,11 +6,11 @@
 
 #include <cmath>
 
-#include "child_process.hpp"
 #include "fake_netft_pattern.hpp"
 #include "live_source.hpp"
 #include "netft_input.hpp"
 #include "sensor_files.hpp"
+#include "support/logged_process.hpp"
 #include "support/scratch_dir.hpp"
 
 namespace grindid::acquisition {
@@ -21,13 +21,13 @@ using namespace std::chrono_literals;
 TEST(NetftFakeSensor, SevenKilohertzForTenSecondsWithFaultsBalancesAndPublishesExactForces) {
   test::ScratchDir dir("netft-sensor");
   const std::uint64_t records = 70000;
-  test::ChildProcess sensor(
+  test::LoggedProcess sensor(
       {GRINDID_FAKE_NETFT, "--port-file", dir.file("port"), "--summary", dir.file("summary"),
        "--rate", "7000", "--count", std::to_string(records), "--inject-every", "100", "--ft-step",
        "1", "--linger", "5"},
       dir.file("sensor.log"));
   const std::string port = test::wait_for_file(dir.file("port"), 5s);
-  ASSERT_FALSE(port.empty()) << sensor.output();
+  ASSERT_FALSE(port.empty()) << sensor.log();
 
   NetftConfig config;
   config.address = "127.0.0.1:" + std::to_string(std::stoi(port));
@@ -64,7 +64,7 @@ TEST(NetftFakeSensor, SevenKilohertzForTenSecondsWithFaultsBalancesAndPublishesE
     EXPECT_EQ(out_of_order, 0u);
   }  // the input sends the stop command here
   EXPECT_NE(failure.find("no record for"), std::string::npos) << failure;
-  ASSERT_TRUE(sensor.wait_for_exit(10s)) << sensor.output();
+  ASSERT_TRUE(sensor.wait(10s).has_value()) << sensor.log();
   const auto sent = test::read_summary(test::wait_for_file(dir.file("summary"), 1s));
   ASSERT_EQ(sent.at("records"), records);
   const auto count = [&](const char* key) { return static_cast<std::uint64_t>(sent.at(key)); };
@@ -105,12 +105,12 @@ using namespace std::chrono_literals;
 
 TEST(NetftFakeSensor, UnderOnBadInputStopTheFirstFaultEndsTheStreamWithItsReason) {
   test::ScratchDir dir("netft-stop");
-  test::ChildProcess sensor(
+  test::LoggedProcess sensor(
       {GRINDID_FAKE_NETFT, "--port-file", dir.file("port"), "--summary", dir.file("summary"),
        "--rate", "2000", "--count", "1000", "--inject-every", "100", "--linger", "1"},
       dir.file("sensor.log"));
   const std::string port = test::wait_for_file(dir.file("port"), 5s);
-  ASSERT_FALSE(port.empty()) << sensor.output();
+  ASSERT_FALSE(port.empty()) << sensor.log();
   NetftConfig config;
   config.address = "127.0.0.1:" + std::to_string(std::stoi(port));
   InputPolicy policy;
@@ -129,7 +129,7 @@ TEST(NetftFakeSensor, UnderOnBadInputStopTheFirstFaultEndsTheStreamWithItsReason
       << source.failure();
   EXPECT_NE(source.failure().find("on_bad_input: stop"), std::string::npos) << source.failure();
   EXPECT_EQ(source.counters().lost, 1u);
-  EXPECT_TRUE(sensor.wait_for_exit(10s));
+  EXPECT_TRUE(sensor.wait(10s).has_value());
 }
 
 }  // namespace

@@ -67,8 +67,9 @@ std::vector<std::string> command_line(const std::string& executable,
 
 Process& PipelineTest::start(const std::string& name, const std::string& executable,
                              std::vector<std::string> args, int domain) {
-  processes_.push_back(std::make_unique<Process>(name, command_line(bin(executable), args, domain),
-                                                 scratch(name + ".log")));
+  processes_.push_back(std::make_unique<Process>(command_line(bin(executable), args, domain),
+                                                 scratch(name + ".log"), Process::Log::kAppend,
+                                                 name));
   return *processes_.back();
 }
 
@@ -80,7 +81,8 @@ Process& PipelineTest::start_with_stdin(const std::string& name, const std::stri
                                 stdin_path};
   const auto command = command_line(bin(executable), args, domain);
   argv.insert(argv.end(), command.begin(), command.end());
-  processes_.push_back(std::make_unique<Process>(name, argv, scratch(name + ".log")));
+  processes_.push_back(
+      std::make_unique<Process>(argv, scratch(name + ".log"), Process::Log::kAppend, name));
   return *processes_.back();
 }
 

@@ -10,11 +10,14 @@
 #include <string>
 #include <vector>
 
-#include "process.hpp"
+#include "support/logged_process.hpp"
 
 namespace grindid::pipeline_test {
 
 using namespace std::chrono_literals;
+
+// A service the fixture started; its log is appended to, so a name used again keeps both runs.
+using Process = test::LoggedProcess;
 
 class PipelineTest : public ::testing::Test {
  protected:

@@ -9,7 +9,6 @@
 #   217 dead participant (lease)   201 --speed 0 acknowledgement window (small history)
 # 140-169: tests/security 140-149, tests/multihost 150-159, tests/install 160, benchmarks 165-166.
 grindid_require_targets(tests/dds grindid-acquisition grindid-estimator)
-find_program(FASTDDS_TOOL fastdds REQUIRED)
 
 add_executable(grindid_dds_unit_tests
   test_checked_helpers.cpp
@@ -32,17 +31,15 @@ gtest_discover_tests(grindid_dds_unit_tests TEST_PREFIX "dds." DISCOVERY_TIMEOUT
   PROPERTIES TIMEOUT 30)
 
 add_executable(grindid_dds_blackbox_tests
-  support/child_process.cpp
   support/stream_collector.cpp
   test_dead_participant.cpp
   test_pipeline_blackbox.cpp)
 target_include_directories(grindid_dds_blackbox_tests PRIVATE support .)
-target_link_libraries(grindid_dds_blackbox_tests PRIVATE grindid_dds grindid_process grindid_sim
-  GTest::gtest_main)
+target_link_libraries(grindid_dds_blackbox_tests PRIVATE grindid_dds grindid_test_process
+  grindid_sim GTest::gtest_main)
 target_compile_definitions(grindid_dds_blackbox_tests PRIVATE
   GRINDID_ACQUISITION_EXE="$<TARGET_FILE:grindid-acquisition>"
   GRINDID_ESTIMATOR_EXE="$<TARGET_FILE:grindid-estimator>"
-  GRINDID_FASTDDS_TOOL="${FASTDDS_TOOL}"
   GRINDID_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(grindid_dds_blackbox_tests grindid-acquisition grindid-estimator)
 gtest_discover_tests(grindid_dds_blackbox_tests TEST_PREFIX "dds.blackbox." DISCOVERY_TIMEOUT 30

@@ -5,10 +5,10 @@
 
 #include <thread>
 
-#include "child_process.hpp"
 #include "grindid/dds/participant.hpp"
 #include "grindid/dds/qos_profiles.hpp"
 #include "grindid/dds/typed_writer.hpp"
+#include "support/logged_process.hpp"
 #include "support/scratch_dir.hpp"
 #include "test_domains.hpp"
 
@@ -29,10 +29,10 @@ TEST(DeadParticipant, AKilledReaderIsUnmatchedWithinTheLease) {
   dds::TypedWriter<dds::ContactSampleMsg> samples(participant, dds::kSamplesWriterProfile);
 
   // The estimator's samples reader is the peer; it never sees a sample, it only has to exist.
-  ChildProcess reader(
+  LoggedProcess reader(
       {GRINDID_ESTIMATOR_EXE, "--domain", std::to_string(domain), "--id", "lease-probe"},
       process_scratch_dir().file("lease_probe.log"));
-  ASSERT_TRUE(samples.wait_for_readers(1, 20s)) << reader.output();
+  ASSERT_TRUE(samples.wait_for_readers(1, 20s)) << reader.log();
   // A little traffic first, so the peer is a live reliable reader, not only discovered.
   dds::ContactSampleMsg sample;
   sample.source_id("lease-test");
@@ -44,7 +44,7 @@ TEST(DeadParticipant, AKilledReaderIsUnmatchedWithinTheLease) {
 
   reader.kill();
   const auto killed_at = Clock::now();
-  ASSERT_TRUE(reader.wait_for_exit(5s));
+  ASSERT_TRUE(reader.wait(5s).has_value());
   while (samples.matched_readers() > 0 && Clock::now() - killed_at < 30s) {
     std::this_thread::sleep_for(10ms);
   }

@@ -5,12 +5,12 @@
 #include <memory>
 #include <thread>
 
-#include "child_process.hpp"
 #include "grindid/dds/qos_profiles.hpp"
 #include "grindid/estimation/estimator.hpp"
 #include "grindid/sim/grinding_simulator.hpp"
 #include "grindid/sim/simulation_csv.hpp"
 #include "stream_collector.hpp"
+#include "support/logged_process.hpp"
 #include "support/scratch_dir.hpp"
 #include "test_domains.hpp"
 
@@ -34,8 +34,8 @@ class PipelineBlackbox : public ::testing::Test {
     if (killed) clean_fastdds_shm();
   }
 
-  ChildProcess& start(const std::string& exe, std::vector<std::string> args,
-                      const std::string& log_name) {
+  LoggedProcess& start(const std::string& exe, std::vector<std::string> args,
+                       const std::string& log_name) {
     if (exe == GRINDID_ESTIMATOR_EXE) {
       // Checkpoints in this test's own folder, never the working directory's.
       args.push_back("--checkpoint-dir");
@@ -43,21 +43,21 @@ class PipelineBlackbox : public ::testing::Test {
     }
     args.insert(args.begin(), exe);
     const std::string log = grindid::test::process_scratch_dir().file(log_name + ".log");
-    children_.push_back(std::make_unique<ChildProcess>(args, log));
+    children_.push_back(std::make_unique<LoggedProcess>(args, log));
     return *children_.back();
   }
 
   // Waits for a clean exit; on failure the child's log explains why.
-  void expect_clean_exit(ChildProcess& child, std::chrono::milliseconds timeout,
+  void expect_clean_exit(LoggedProcess& child, std::chrono::milliseconds timeout,
                          const std::string& what) {
-    const bool exited = child.wait_for_exit(timeout);
-    EXPECT_TRUE(exited) << what << " still running; log:\n" << child.output();
+    const bool exited = child.wait(timeout).has_value();
+    EXPECT_TRUE(exited) << what << " still running; log:\n" << child.log();
     if (exited) {
-      EXPECT_EQ(child.exit_code(), 0) << what << " log:\n" << child.output();
+      EXPECT_EQ(child.exit_code(), 0) << what << " log:\n" << child.log();
     }
   }
 
-  std::vector<std::unique_ptr<ChildProcess>> children_;
+  std::vector<std::unique_ptr<LoggedProcess>> children_;
 };
 
 TEST_F(PipelineBlackbox, TwoEstimatorsAnswerEverySampleExactlyOnce) {
@@ -170,7 +170,7 @@ TEST_F(PipelineBlackbox, SecondEstimatorJoinsMidRun) {
   while (collector.sample_seqs().size() < 500 && std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(10ms);
   }
-  ASSERT_GE(collector.sample_seqs().size(), 500u) << acquisition.output();
+  ASSERT_GE(collector.sample_seqs().size(), 500u) << acquisition.log();
   auto& late = start(GRINDID_ESTIMATOR_EXE,
                      {"--domain", d, "--id", "late", "--algorithm", "rls", "--exit-when-finished",
                       "--wait-readers", "1"},
@@ -184,7 +184,7 @@ TEST_F(PipelineBlackbox, SecondEstimatorJoinsMidRun) {
   const std::uint64_t n = finished->samples_published();
   EXPECT_TRUE(is_contiguous(collector.estimate_seqs("early"), 0, n - 1));
   const auto late_seqs = collector.estimate_seqs("late");
-  ASSERT_FALSE(late_seqs.empty()) << late.output();
+  ASSERT_FALSE(late_seqs.empty()) << late.log();
   // It joined after 500 samples, but the samples' durable history gave it those as well.
   EXPECT_EQ(late_seqs.front(), 0u);
   EXPECT_TRUE(is_contiguous(late_seqs, 0, n - 1));
@@ -216,7 +216,7 @@ TEST_F(PipelineBlackbox, ReplayPublishesTheCsvRows) {
                             "replay_acquisition");
   expect_clean_exit(acquisition, 30s, "grindid-acquisition");
   const auto finished = collector.finished("replay-grindid_replay_run");
-  ASSERT_TRUE(finished) << acquisition.output();
+  ASSERT_TRUE(finished) << acquisition.log();
   ASSERT_EQ(finished->samples_published(), expected.size());
   EXPECT_EQ(finished->source_kind(), "replay");
   const auto samples = collector.samples();
@@ -247,8 +247,8 @@ TEST_F(PipelineBlackbox, SpeedZeroWaitsForAcknowledgementsInsteadOfOverwriting) 
                             "window_acquisition");
   expect_clean_exit(acquisition, 60s, "grindid-acquisition");
   expect_clean_exit(rls, 20s, "grindid-estimator rls-w");
-  EXPECT_NE(acquisition.output().find("readers acknowledge every 32 samples"), std::string::npos)
-      << acquisition.output();
+  EXPECT_NE(acquisition.log().find("readers acknowledge every 32 samples"), std::string::npos)
+      << acquisition.log();
 
   const auto finished = collector.finished("window");
   ASSERT_TRUE(finished) << "no FINISHED status";

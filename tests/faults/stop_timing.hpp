@@ -6,7 +6,7 @@
 #include <chrono>
 #include <string>
 
-#include "process.hpp"
+#include "pipeline_fixture.hpp"
 
 namespace grindid::faults_test {
 
