@@ -78,6 +78,15 @@ int LoggerApp::run(const app::StopSignal* signal) {
         "implausible seqs: not stored",
         origin_filter_.foreign(), origin_filter_.implausible());
   }
+  if (const auto held = held_samples_.size() + held_estimates_.size(); held > 0) {
+    spdlog::warn(
+        "{} row(s) from a new participant were still held at the stop, their stream's owner "
+        "still matched: not stored",
+        held);
+  }
+  if (const auto full = held_samples_.overflowed() + held_estimates_.overflowed(); full > 0) {
+    spdlog::warn("{} row(s) did not fit the hold for a stream's new participant: refused", full);
+  }
   if (lost() > 0) spdlog::warn("the middleware reported {} lost samples", lost());
   spdlog::info("run {} closed in {}", writer_->run_id(), config_.db_path);
   return 0;
@@ -101,30 +110,66 @@ std::size_t LoggerApp::take_all() {
   const auto status_writer_matched = [this](const dds::WriterId& w) {
     return estimator_status_->writer_matched(w);
   };
+  const auto store_sample = [&](const dds::ContactSampleMsg& m, const dds::WriterId& from) {
+    const std::string source_id = m.source_id().to_string();
+    const auto owner = source_owner(source_id, m.epoch());
+    if (origin_filter_.admit("sample", owner, owner, m.seq(), from, sample_writer_matched) !=
+        Refusal::kNone) {
+      return;
+    }
+    source_watchdog_.on_sample(source_id, now);
+    follower_watch_.on_source(source_id, now);
+    if (auto& epoch = current_epochs_[source_id]; epoch != m.epoch()) epoch = m.epoch();
+    writer.add(to_row(m));
+  };
+  const auto estimate_owner = [](const dds::EstimateMsg& m) {
+    return estimator_owner(m.estimator_id().to_string());
+  };
+  const auto store_estimate = [&](const dds::EstimateMsg& m, const dds::WriterId& from) {
+    const std::string estimator_id = m.estimator_id().to_string();
+    if (origin_filter_.admit(
+            "estimate", estimator_owner(estimator_id),
+            estimator_id + " of " + source_owner(m.source_id().to_string(), m.epoch()), m.seq(),
+            from, estimate_writer_matched) != Refusal::kNone) {
+      return;
+    }
+    writer.add(to_row(m));
+  };
+  // Held rows first, so that a stream's rows keep their order.
+  held_samples_.release(
+      now,
+      [&](const auto& e) {
+        return origin_filter_.waits_for_owner(
+            source_owner(e.msg.source_id().to_string(), e.msg.epoch()), e.writer,
+            sample_writer_matched);
+      },
+      [&](const auto& e) { store_sample(e.msg, e.writer); });
+  held_estimates_.release(
+      now,
+      [&](const auto& e) {
+        return origin_filter_.waits_for_owner(estimate_owner(e.msg), e.writer,
+                                              estimate_writer_matched);
+      },
+      [&](const auto& e) { store_estimate(e.msg, e.writer); });
   taken += samples_->take(
       [&](const auto& m, const auto& info) {
-        const std::string source_id = m.source_id().to_string();
-        const auto owner = source_owner(source_id, m.epoch());
-        if (origin_filter_.admit("sample", owner, owner, m.seq(), dds::writer_of(info),
-                                 sample_writer_matched) != Refusal::kNone) {
+        const auto from = dds::writer_of(info);
+        if (origin_filter_.waits_for_owner(source_owner(m.source_id().to_string(), m.epoch()), from,
+                                           sample_writer_matched) &&
+            held_samples_.hold(m, from, now)) {
           return;
         }
-        source_watchdog_.on_sample(source_id, now);
-        follower_watch_.on_source(source_id, now);
-        if (auto& epoch = current_epochs_[source_id]; epoch != m.epoch()) epoch = m.epoch();
-        writer.add(to_row(m));
+        store_sample(m, from);
       },
       kTakeBatch);
   taken += estimates_->take(
       [&](const auto& m, const auto& info) {
-        const std::string estimator_id = m.estimator_id().to_string();
-        if (origin_filter_.admit(
-                "estimate", estimator_owner(estimator_id),
-                estimator_id + " of " + source_owner(m.source_id().to_string(), m.epoch()), m.seq(),
-                dds::writer_of(info), estimate_writer_matched) != Refusal::kNone) {
+        const auto from = dds::writer_of(info);
+        if (origin_filter_.waits_for_owner(estimate_owner(m), from, estimate_writer_matched) &&
+            held_estimates_.hold(m, from, now)) {
           return;
         }
-        writer.add(to_row(m));
+        store_estimate(m, from);
       },
       kTakeBatch);
   taken += estimator_status_->take([&](const auto& m, const auto& info) {

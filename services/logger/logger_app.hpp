@@ -16,6 +16,7 @@
 #include "grindid/dds/source_watchdog.hpp"
 #include "grindid/dds/typed_reader.hpp"
 #include "grindid/store/record_writer.hpp"
+#include "held_rows.hpp"
 #include "logger_config.hpp"
 #include "origin_filter.hpp"
 #include "progress_log.hpp"
@@ -77,6 +78,13 @@ class LoggerApp {
   std::map<std::string, std::uint64_t> current_epochs_;
   dds::SourceWatchdog source_watchdog_;
   OriginFilter origin_filter_;
+  // Samples and estimates of a stream from a new participant while its owner is still matched
+  // (held_rows.hpp): 3 s is the 1.5 s lease with room for a late announcement and a loaded
+  // host; 65536 rows are 2 min of a 512 Hz stream.
+  static constexpr std::size_t kHeldRows = 65536;
+  static constexpr std::chrono::milliseconds kMaxHold{3000};
+  HeldRows<dds::ContactSampleMsg> held_samples_{kHeldRows, kMaxHold};
+  HeldRows<dds::EstimateMsg> held_estimates_{kHeldRows, kMaxHold};
   FollowerWatch follower_watch_;
   std::atomic<bool> stop_requested_{false};
 };

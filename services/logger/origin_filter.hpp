@@ -35,6 +35,15 @@ class OriginFilter {
   // decide who the source is): true from the owner's participant, or while owner has none.
   bool speaks_for(const std::string& what, const std::string& owner, const dds::WriterId& writer);
 
+  // Whether a row of owner from writer would be refused only because the owner's writer is
+  // still matched (another participant, owner alive): held_rows.hpp may hold it until it is not.
+  bool waits_for_owner(const std::string& owner, const dds::WriterId& writer,
+                       const dds::StreamOrigins::StillMatched& matched) const {
+    const auto participant = origins_.owner(owner);
+    return participant && *participant != dds::participant_of(writer) &&
+           origins_.owner_alive(owner, matched);
+  }
+
   std::uint64_t foreign() const { return foreign_; }
   std::uint64_t implausible() const { return implausible_; }
 

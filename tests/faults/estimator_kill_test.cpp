@@ -1,15 +1,15 @@
-// The ukf estimator killed with SIGKILL at a moment of a real-time run and restarted 2 s later
+// The ukf estimator killed with SIGKILL at a moment of a real-time run and restarted at once
 // with the same id and checkpoint folder: it resumes from its checkpoint and answers what it
 // missed from the samples' durable history, so the file ends with every sample once and an
 // estimate of every sample from each estimator; no process stood still for more than 2 s on the
 // way, and each exits within 2 s of SIGTERM.
 //
-// Why 2 s (systemd's RestartSec=2 in deploy/systemd): the logger stores an estimator's estimates
-// only from the participant that first published them until that one's writer is unmatched
-// (dds/stream_origin.hpp), which for a killed one is its 1.5 s lease. A process restarted sooner
-// answers the history within a few hundred ms, and the logger refuses those answers as foreign
-// and never gets them again (seen here with an immediate restart: "estimate of estimator ukf
-// refused (foreign writer)", 237 rows, 174 in-contact samples left unanswered in the file).
+// At once, not after systemd's RestartSec=2: the logger stores an estimator's estimates only
+// from the participant that first published them while that one's writer is matched
+// (dds/stream_origin.hpp), which for a killed one lasts its 1.5 s lease. The restarted process
+// answers the history within a few hundred ms; the logger holds those answers until the dead
+// writer is dropped (services/logger/held_rows.hpp). Before that hold, they were refused as
+// foreign and never came again (an immediate restart left 174 in-contact samples unanswered).
 #include <csignal>
 #include <filesystem>
 #include <iostream>
@@ -57,7 +57,6 @@ TEST_P(EstimatorKilledAndRestarted, ResumesFromItsCheckpointAndAnswersEverySampl
   std::this_thread::sleep_for(kill_after);
   ASSERT_TRUE(acquisition.running()) << "the stream ended before the kill";
   kill(*ukf);
-  std::this_thread::sleep_for(2s);
   const bool stream_still_running = acquisition.running();
   const double restarted_utc = utc_now_s();
   ukf = &start_estimator(domain, "estimator_ukf.yaml", {}, "ukf-restarted");
