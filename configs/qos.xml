@@ -32,15 +32,43 @@
     60 s) times the stream's rate (service.history_rate_hz, default the simulation's
     sample_rate_hz); 30720 is 60 s at 512 Hz for other programs using this profile. Between the
     sensor loop and this writer the acquisition has a bounded queue (service.queue_s, 30 s)
-    drained by a writer thread, so the sensor loop never blocks on DDS: sending the history to a
-    restarted reader still holds the writer up for seconds (2.5-5.5 s, 7-16 s measured in
-    tests/faults/bar_run.sh; Fast DDS's delivery, not the history's size limit), and the queue
-    absorbs that. --speed 0 replay, which
+    drained by a writer thread, so the sensor loop never blocks on DDS. Sending the history to a
+    restarted reader held the writer up for 2.5-16 s until the whole history was allocated up
+    front (next point); since then the longest write in tests/faults/bar_run.sh is 0.1-0.2 s,
+    and the queue absorbs whatever stall is left. Replay at speed 0, which
     has no real time to keep and must lose nothing, is paced explicitly instead: every N/2
     samples the writer waits for every reader's acknowledgements, at most
     service.ack_stall_timeout_s (10 s), after which a silent reader no longer holds it back.
-  - Writer histories grow on demand (PREALLOCATED_WITH_REALLOC): a history is allocated for its
-    usual depth, not for its largest samples (the ids are string<64>).
+  - The samples and estimates writers allocate their whole history up front (allocated_samples =
+    max_samples; grindid-acquisition sets it along with the depth). Fast DDS 2.9 keeps, per
+    matched reliable reader, a list of the samples that reader has not acknowledged yet
+    (ReaderProxy::changes_for_reader_). Its capacity starts at allocated_samples and grows one
+    entry at a time up to max_samples (ReaderProxy's constructor passes a growth step of 0,
+    i.e. 1, to resource_limits_from_history; ResourceLimitedVector::ensure_capacity), unless
+    the two are equal: then it is reserved once. A reader that joins a full history
+    (StatefulWriter::matched_reader_add puts every sample of it on that list) reallocated and
+    copied the list once per sample: quadratic, seconds for 12-30 k samples, in the thread that
+    discovered the reader and under the writer's mutex. The participant's single event thread,
+    which sends the heartbeats, the NACK responses and the participant's own announcements,
+    waited on that mutex (send_periodic_heartbeat), so the source stopped announcing itself and
+    its other readers dropped it on the 1.5 s lease: in bar_run.sh rls sometimes never heard from
+    the source again. The estimators' estimates writers did the same whenever the logger came
+    back. Measured with the bar's restarts: longest samples write 10.5 s before, 0.13 s after;
+    in-process (tests/faults history_burst_test.cpp, 30720 samples) 16.8 s and a dropped third
+    reader before, 10-150 ms after. The same growth slowed replay at speed 0, where a reader is
+    up to half a history behind: the five-level demo went from 1600-1900 samples/s, with 2560
+    samples not published at the deadline, to 2500-3000 samples/s with every sample stored
+    (2-core machine shared with other builds). The memory is
+    what a full history holds anyway (a TRANSIENT_LOCAL history is full after history_s, or
+    65536 estimates); the estimator's resident size is ~66 MB from the start instead of growing
+    from ~29 MB. Pacing the resend (an asynchronous writer with a flow controller), socket
+    buffers or a separate participant do not help: the time goes before any sample is sent, and
+    the writer's participant is the one that stalls. Readers' histories still allocate on
+    demand (allocated_samples 1024): a reader behind grows them the same way, but allocating
+    them whole did not change the speed 0 throughput and would cost every reader its whole
+    history at start.
+  - The other histories grow on demand (PREALLOCATED_WITH_REALLOC): they are allocated for their
+    usual depth, not for their largest samples (the ids are string<64>).
   - Data sharing is OFF in every profile. The types are bounded (string<64> ids), so Fast DDS
     would otherwise deliver between processes of one host through its data-sharing segments in
     /dev/shm, whose interprocess mutexes a SIGKILLed process can leave locked: the next process
@@ -102,7 +130,8 @@
     </participant>
 
     <!-- rt/grindid/contact_samples: reliable, KEEP_LAST of the last 60 s, TRANSIENT_LOCAL, 10 ms
-         heartbeat (depth and max_samples: see above, set in code by grindid-acquisition).
+         heartbeat (depth, max_samples and allocated_samples, all equal: see above, set in code by
+         grindid-acquisition).
          max_blocking_time bounds a write held up by the writer's lock (a KEEP_LAST write never
          waits for room). -->
     <data_writer profile_name="grindid_samples_writer">
@@ -115,7 +144,7 @@
           <max_samples>30720</max_samples>
           <max_instances>1</max_instances>
           <max_samples_per_instance>30720</max_samples_per_instance>
-          <allocated_samples>1024</allocated_samples>
+          <allocated_samples>30720</allocated_samples>
         </resourceLimitsQos>
       </topic>
       <qos>
@@ -166,7 +195,8 @@
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
 
-    <!-- rt/grindid/estimates: reliable, KEEP_ALL, TRANSIENT_LOCAL (one per sample per estimator) -->
+    <!-- rt/grindid/estimates: reliable, KEEP_ALL, TRANSIENT_LOCAL (one per sample per estimator);
+         the writer's history is allocated whole (see above) -->
     <data_writer profile_name="grindid_estimates_writer">
       <topic>
         <historyQos>
@@ -176,7 +206,7 @@
           <max_samples>65536</max_samples>
           <max_instances>1</max_instances>
           <max_samples_per_instance>65536</max_samples_per_instance>
-          <allocated_samples>1024</allocated_samples>
+          <allocated_samples>65536</allocated_samples>
         </resourceLimitsQos>
       </topic>
       <qos>

@@ -110,6 +110,21 @@ TEST(QueuedPublisher, DrainStopsAtTheDeadlineAndCountsWhatWasLeft) {
   EXPECT_EQ(queued.unpublished(), 4u);  // the one in the stalled write and the three queued
 }
 
+TEST(QueuedPublisher, RecordsTheLongestHoldUpOfTheWriter) {
+  HeldWriter writer;
+  QueuedPublisher queued(writer.publish_fn(), 4, WhenQueueFull::kDrop);
+  EXPECT_EQ(queued.longest_publish().count(), 0);
+  ASSERT_TRUE(queued.offer(sample_at(0), {}));
+  writer.wait_until_entered();
+  std::this_thread::sleep_for(60ms);  // the first write stays held at least this long
+  writer.release();
+  ASSERT_TRUE(queued.offer(sample_at(1), {}));
+  auto deadline = deadline_in(10s);
+  queued.drain(deadline);
+  ASSERT_EQ(writer.published().size(), 2u);
+  EXPECT_GE(queued.longest_publish().count(), 60);
+}
+
 TEST(QueuedPublisher, AWriterErrorReachesTheSensorLoop) {
   QueuedPublisher queued(
       [](const SourceSample&, const dds::KeepWaiting&) -> bool {

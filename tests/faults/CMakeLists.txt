@@ -5,7 +5,9 @@
 #   173     SigtermStopsEveryProcessWhileADeadReaderHoldsUnacknowledgedData
 #   177     AHostilePublisherCanNeitherForgeRowsNorEndTheStream
 #   200     AReaderThatNeverAcknowledgesDoesNotHoldTheSourceHostage
-# Range reserved for these tests: 170-179 and 200-204 (domain ids end at 232: Fast DDS's port arithmetic).
+#   122     AReaderJoiningAFullHistoryDoesNotCutTheWriterOffFromTheOthers
+# Range reserved for these tests: 170-179, 200-204 and 120-129 (domain ids end at 232: Fast DDS's
+# port arithmetic).
 # The suite runs on UDP loopback (GRINDID_SHARED_MEMORY=false in every process it starts). With
 # Fast DDS 2.9's SHM transport a logger restarted after a SIGKILL received nothing at all in 2 of
 # 33 restarts, then 2 of 21 more: the dead logger held its SHM port's mutex, the writers marked
@@ -16,6 +18,7 @@ set(_faults_executables grindid-logger grindid-acquisition grindid-estimator)
 grindid_require_targets(tests/faults ${_faults_executables} grindid_blackbox)
 
 add_executable(grindid_faults_tests
+  history_burst_test.cpp
   hostile_publisher_test.cpp
   logger_restart_test.cpp
   reader_hostage_test.cpp

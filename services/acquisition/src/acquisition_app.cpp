@@ -225,11 +225,11 @@ int AcquisitionApp::run() {
   const double until_acknowledged = seconds_between(started, Clock::now());
   spdlog::info(
       "finished: {} samples in {:.2f} s ({:.0f} samples/s), {} in {:.2f} s ({:.0f}/s); from the "
-      "source {}, queue overflows {}, unpublished at the end {}",
+      "source {}, queue overflows {}, unpublished at the end {}, longest write {} ms",
       publisher.published(), elapsed, mean_rate,
       acknowledged ? "all acknowledged" : "NOT all acknowledged", until_acknowledged,
       until_acknowledged > 0.0 ? publisher.published() / until_acknowledged : 0.0, from_source,
-      queued.overflows(), queued.unpublished());
+      queued.overflows(), queued.unpublished(), queued.longest_publish().count());
   return failure.empty() ? 0 : 1;
 }
 

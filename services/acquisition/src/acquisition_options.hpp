@@ -53,10 +53,9 @@ struct AcquisitionOptions {
   double history_s = 60.0;
   double history_rate_hz = 0.0;
   // Seconds of the stream (at the same rate) the queue between the source and the DDS writer
-  // holds: a writer stall shorter than this loses nothing (a restarted reader being sent the
-  // history stalled it 2.5-5.5 s, and 7-16 s in tests/faults/bar_run.sh on a loaded 2-core
-  // machine). Live and real-time paced sources drop (and count) what does not fit; --speed 0
-  // waits for room instead.
+  // holds: a writer stall shorter than this loses nothing (configs/qos.xml: what held the writer
+  // up, and for how long). Live and real-time paced sources drop (and count) what does not fit;
+  // --speed 0 waits for room instead.
   double queue_s = 30.0;
   // --speed 0 only: the writer waits for every reader to acknowledge each half history of
   // samples (so none is overwritten before a slow reader has it), but at most this long; a

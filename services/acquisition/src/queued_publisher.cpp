@@ -61,8 +61,13 @@ void QueuedPublisher::run() {
     while (!abandon_ && !queue_.done()) {
       auto sample = queue_.pop(kPopWait);
       if (!sample) continue;
+      const auto started = std::chrono::steady_clock::now();
       // Abandoned mid-write (the drain's deadline passed): that sample was not published.
       if (!publish_(*sample, keep_going)) ++unpublished_;
+      const auto took = std::chrono::duration_cast<std::chrono::milliseconds>(
+                            std::chrono::steady_clock::now() - started)
+                            .count();
+      if (took > longest_publish_ms_) longest_publish_ms_ = took;
     }
   } catch (...) {
     std::lock_guard<std::mutex> lock(error_mutex_);

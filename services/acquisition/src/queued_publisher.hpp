@@ -6,6 +6,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <exception>
 #include <functional>
@@ -51,6 +52,11 @@ class QueuedPublisher {
   // Samples queued but never published (left when the drain's deadline passed).
   std::uint64_t unpublished() const { return unpublished_; }
   std::size_t capacity() const { return queue_.capacity(); }
+  // The longest single publish so far: how long a DDS stall held the writer thread up (at
+  // --speed 0 it includes the acknowledgement-window waits).
+  std::chrono::milliseconds longest_publish() const {
+    return std::chrono::milliseconds(longest_publish_ms_.load());
+  }
 
  private:
   void run();
@@ -62,6 +68,7 @@ class QueuedPublisher {
   std::atomic<bool> abandon_{false};
   std::atomic<bool> writer_ended_{false};
   std::atomic<std::uint64_t> overflows_{0};
+  std::atomic<std::int64_t> longest_publish_ms_{0};
   std::uint64_t unpublished_ = 0;
   app::RateLimitedLog overflow_log_;  // the sensor loop's only
   std::mutex error_mutex_;

@@ -26,8 +26,9 @@ dds::WriterQosAdjustment history_of(std::size_t samples) {
     qos.history().depth = depth;  // KEEP_LAST (configs/qos.xml): the oldest is overwritten
     qos.resource_limits().max_samples = depth;
     qos.resource_limits().max_samples_per_instance = depth;
-    qos.resource_limits().allocated_samples =
-        std::min(qos.resource_limits().allocated_samples, depth);
+    // The whole history allocated up front: Fast DDS sizes each matched reader's bookkeeping from
+    // it, and one that has to grow does so one entry at a time (configs/qos.xml).
+    qos.resource_limits().allocated_samples = depth;
   };
 }
 
