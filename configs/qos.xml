@@ -34,7 +34,7 @@
     sensor loop and this writer the acquisition has a bounded queue (service.queue_s, 30 s)
     drained by a writer thread, so the sensor loop never blocks on DDS. Sending the history to a
     restarted reader held the writer up for 2.5-16 s until the whole history was allocated up
-    front (next point); since then the longest write in tests/faults/bar_run.sh is 0.1-0.2 s,
+    front (next point); since then the longest write in tests/faults/bar_run.sh is 0.03-0.15 s,
     and the queue absorbs whatever stall is left. Replay at speed 0, which
     has no real time to keep and must lose nothing, is paced explicitly instead: every N/2
     samples the writer waits for every reader's acknowledgements, at most
@@ -53,7 +53,7 @@
     waited on that mutex (send_periodic_heartbeat), so the source stopped announcing itself and
     its other readers dropped it on the 1.5 s lease: in bar_run.sh rls sometimes never heard from
     the source again. The estimators' estimates writers did the same whenever the logger came
-    back. Measured with the bar's restarts: longest samples write 10.5 s before, 0.13 s after;
+    back. Measured with the bar's restarts: longest samples write 10.5 s before, 0.03-0.15 s after;
     in-process (tests/faults history_burst_test.cpp, 30720 samples) 16.8 s and a dropped third
     reader before, 10-150 ms after. The same growth slowed replay at speed 0, where a reader is
     up to half a history behind: the five-level demo went from 1600-1900 samples/s, with 2560
