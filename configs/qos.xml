@@ -40,33 +40,35 @@
     samples the writer waits for every reader's acknowledgements, at most
     service.ack_stall_timeout_s (10 s), after which a silent reader no longer holds it back.
   - The samples and estimates writers allocate their whole history up front (allocated_samples =
-    max_samples; grindid-acquisition sets it along with the depth). Fast DDS 2.9 keeps, per
-    matched reliable reader, a list of the samples that reader has not acknowledged yet
+    max_samples; grindid-acquisition sets it along with the depth). Fast DDS 2.9 keeps, per matched
+    reliable reader, a list of the samples that reader has not acknowledged yet
     (ReaderProxy::changes_for_reader_). Its capacity starts at allocated_samples and grows one
-    entry at a time up to max_samples (ReaderProxy's constructor passes a growth step of 0,
-    i.e. 1, to resource_limits_from_history; ResourceLimitedVector::ensure_capacity), unless
-    the two are equal: then it is reserved once. A reader that joins a full history
+    entry at a time up to max_samples (ReaderProxy's constructor passes a growth step of 0, i.e. 1,
+    to resource_limits_from_history; ResourceLimitedVector::ensure_capacity), unless the two are
+    equal: then it is reserved once. A reader that joins a full history
     (StatefulWriter::matched_reader_add puts every sample of it on that list) reallocated and
     copied the list once per sample: quadratic, seconds for 12-30 k samples, in the thread that
     discovered the reader and under the writer's mutex. The participant's single event thread,
-    which sends the heartbeats, the NACK responses and the participant's own announcements,
-    waited on that mutex (send_periodic_heartbeat), so the source stopped announcing itself and
-    its other readers dropped it on the 1.5 s lease: in bar_run.sh rls sometimes never heard from
-    the source again. The estimators' estimates writers did the same whenever the logger came
-    back. Measured with the bar's restarts: longest samples write 10.5 s before, 0.03-0.15 s after;
-    in-process (tests/faults history_burst_test.cpp, 30720 samples) 16.8 s and a dropped third
-    reader before, 10-150 ms after. The same growth slowed replay at speed 0, where a reader is
-    up to half a history behind: the five-level demo went from 1600-1900 samples/s, with 2560
-    samples not published at the deadline, to 2500-3000 samples/s with every sample stored
-    (2-core machine shared with other builds). The memory is
-    what a full history holds anyway (a TRANSIENT_LOCAL history is full after history_s, or
-    65536 estimates); the estimator's resident size is ~66 MB from the start instead of growing
-    from ~29 MB. Pacing the resend (an asynchronous writer with a flow controller), socket
-    buffers or a separate participant do not help: the time goes before any sample is sent, and
-    the writer's participant is the one that stalls. Readers' histories still allocate on
-    demand (allocated_samples 1024): a reader behind grows them the same way, but allocating
-    them whole did not change the speed 0 throughput and would cost every reader its whole
-    history at start.
+    which sends the heartbeats, the NACK responses and the participant's own announcements, waited
+    on that mutex (send_periodic_heartbeat), so the source stopped announcing itself and its other
+    readers dropped it on the 1.5 s lease: in bar_run.sh rls sometimes never heard from the source
+    again. The estimators' estimates writers did the same whenever the logger came back. Measured
+    with the bar's restarts: longest samples write 10.5 s before, 0.03-0.15 s after; in-process
+    (tests/faults history_burst_test.cpp, 30720 samples) 16.8 s and a dropped third reader before,
+    10-150 ms after. The same growth slowed replay at speed 0, where a reader is up to half a
+    history behind: the five-level demo went from 1600-1900 samples/s, with 2560 samples not
+    published at the deadline, to 2500-3000 samples/s with every sample stored (2-core machine
+    shared with other builds). The memory is what a full history holds anyway (a TRANSIENT_LOCAL
+    history is full after history_s, or 65536 estimates); the estimator's resident size is ~66 MB
+    from the start instead of growing from ~29 MB. Each matched reader's list is reserved whole as
+    well: 72 bytes a sample, 2.2 MB per reader of 30720 samples, 4.7 MB per reader of estimates (a
+    7 kHz live source keeping 60 s: 30 MB per reader, which a reader catching up needed anyway,
+    copied quadratically). Pacing the resend (an asynchronous writer with a flow controller),
+    socket buffers or a separate participant do not help: the time goes before any sample is sent,
+    and the writer's participant is the one that stalls. Readers' histories still allocate on
+    demand (allocated_samples 1024): a reader behind grows them the same way, but allocating them
+    whole did not change the speed 0 throughput and would cost every reader its whole history at
+    start.
   - The other histories grow on demand (PREALLOCATED_WITH_REALLOC): they are allocated for their
     usual depth, not for their largest samples (the ids are string<64>).
   - Data sharing is OFF in every profile. The types are bounded (string<64> ids), so Fast DDS
