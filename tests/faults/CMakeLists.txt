@@ -7,8 +7,9 @@
 #   178-180 EstimatorKilledAndRestarted/seed7, seed42, seed13
 #   181-183 AcquisitionKilledAndRestarted/seed7, seed42, seed13
 #   200     AReaderThatNeverAcknowledgesDoesNotHoldTheSourceHostage
-# Range reserved for these tests: 170-186 and 200-204 (domain ids end at 232: Fast DDS's port
-# arithmetic); 184-186 are free.
+#   122     AReaderJoiningAFullHistoryDoesNotCutTheWriterOffFromTheOthers
+# Range reserved for these tests: 170-186, 200-204 and 120-129 (domain ids end at 232: Fast DDS's
+# port arithmetic); 184 is tests/pipeline's, 185-186 are free.
 # The suite runs on UDP loopback (GRINDID_SHARED_MEMORY=false in every process it starts). With
 # Fast DDS 2.9's SHM transport a logger restarted after a SIGKILL received nothing at all in 2 of
 # 33 restarts, then 2 of 21 more: the dead logger held its SHM port's mutex, the writers marked
@@ -21,6 +22,7 @@ grindid_require_targets(tests/faults ${_faults_executables} grindid_blackbox)
 add_executable(grindid_faults_tests
   acquisition_kill_test.cpp
   estimator_kill_test.cpp
+  history_burst_test.cpp
   hostile_publisher_test.cpp
   kill_restart_fixture.cpp
   logger_restart_test.cpp
