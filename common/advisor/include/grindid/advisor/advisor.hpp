@@ -1,0 +1,53 @@
+// The process advisor: every rule of advisor_rules.hpp on the samples and estimates of every
+// stream. Feed it what arrives; take the advisories it raised. Sample-time rules (power, drift,
+// disagreement, fit) decide on the data alone, so a replay at any speed gives the same
+// advisories; the silence rule runs on the wall clock passed to check().
+#pragma once
+
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "grindid/advisor/advisor_inputs.hpp"
+#include "grindid/advisor/advisor_rules.hpp"
+#include "grindid/advisor/advisory.hpp"
+#include "grindid/advisor/disagreement_check.hpp"
+#include "grindid/advisor/drift_check.hpp"
+#include "grindid/advisor/fit_check.hpp"
+#include "grindid/advisor/model_validity.hpp"
+#include "grindid/advisor/power_check.hpp"
+#include "grindid/advisor/silence_check.hpp"
+
+namespace grindid::advisor {
+
+class Advisor {
+ public:
+  using Clock = SilenceCheck::Clock;
+
+  explicit Advisor(AdvisorRules rules);
+
+  void on_sample(const SampleInput& sample, Clock::time_point arrived = Clock::now());
+  void on_estimate(const EstimateInput& input, Clock::time_point arrived = Clock::now());
+  void on_finished(const StreamKey& stream) { silence_.on_finished(stream); }
+  // The wall-clock rules.
+  void check(Clock::time_point now = Clock::now()) { silence_.check(now, pending_); }
+
+  // The advisories raised since the last call, in the order raised.
+  std::vector<Advisory> take();
+
+  const AdvisorRules& rules() const { return rules_; }
+
+ private:
+  AdvisorRules rules_;
+  PowerCheck power_;
+  DriftCheck drift_;
+  DisagreementCheck disagreement_;
+  FitCheck fit_;
+  SilenceCheck silence_;
+  std::map<std::pair<std::string, StreamKey>, ModelValidity> validity_;
+  std::map<StreamKey, double> power_w_;  // the latest set point of each stream
+  std::vector<Advisory> pending_;
+};
+
+}  // namespace grindid::advisor

@@ -1,0 +1,33 @@
+// What the advisor and the controller feed read: a sample of a stream and an estimate answering
+// one, as plain values (services/advisor converts the wire types).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <utility>
+
+#include "grindid/estimation/estimator.hpp"
+
+namespace grindid::advisor {
+
+// (source_id, epoch): one start of one source.
+using StreamKey = std::pair<std::string, std::uint64_t>;
+
+struct SampleInput {
+  StreamKey stream;
+  std::uint64_t seq = 0;
+  double stamp_s = 0.0;
+  double force_n = 0.0;
+  double power_w = 0.0;
+  bool in_contact = false;
+};
+
+struct EstimateInput {
+  std::string estimator_id;
+  StreamKey stream;
+  std::uint64_t seq = 0;
+  double stamp_s = 0.0;
+  estimation::Estimate estimate;  // h, b, n, their sds, innovation, flags
+};
+
+}  // namespace grindid::advisor

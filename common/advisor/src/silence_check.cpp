@@ -1,0 +1,65 @@
+#include "grindid/advisor/silence_check.hpp"
+
+#include <cstdio>
+
+namespace grindid::advisor {
+
+void SilenceCheck::on_sample(const SampleInput& sample, Clock::time_point arrived) {
+  auto& source = sources_[sample.stream];
+  source.at = arrived;
+  source.stamp_s = sample.stamp_s;
+  source.warned = false;
+}
+
+void SilenceCheck::on_estimate(const EstimateInput& input, Clock::time_point arrived) {
+  auto& heard = estimators_[std::pair(input.estimator_id, input.stream)];
+  heard.at = arrived;
+  heard.stamp_s = input.stamp_s;
+  heard.warned = false;
+}
+
+void SilenceCheck::on_finished(const StreamKey& stream) {
+  sources_[stream].finished = true;
+}
+
+bool SilenceCheck::quiet(const Heard& heard, Clock::time_point now) const {
+  return now - heard.at > std::chrono::duration<double>(rule_.silence_s);
+}
+
+void SilenceCheck::check(Clock::time_point now, std::vector<Advisory>& out) {
+  if (!rule_.enabled) return;
+  const auto advise = [&](const StreamKey& stream, const std::string& estimator, double stamp_s,
+                          const char* code, const std::string& message) {
+    Advisory a = advisory_about(stream.first, stream.second, stamp_s, Severity::kAlarm, code,
+                                message, estimator);
+    a.limit = rule_.silence_s;
+    a.value = rule_.silence_s;
+    out.push_back(std::move(a));
+  };
+  char message[256];
+  for (auto& [stream, source] : sources_) {
+    if (source.finished || source.warned || !quiet(source, now)) continue;
+    source.warned = true;
+    std::snprintf(message, sizeof message,
+                  "source %s silent for more than %.1f s without finishing (last sample at %.3f s)",
+                  stream.first.c_str(), rule_.silence_s, source.stamp_s);
+    advise(stream, "", source.stamp_s, "source_silent", message);
+  }
+  for (auto& [key, heard] : estimators_) {
+    const auto& [estimator, stream] = key;
+    const auto source = sources_.find(stream);
+    // Only while its source still publishes: an estimator has nothing to say otherwise.
+    if (heard.warned || source == sources_.end() || quiet(source->second, now) ||
+        !quiet(heard, now)) {
+      continue;
+    }
+    heard.warned = true;
+    std::snprintf(message, sizeof message,
+                  "estimator %s silent for more than %.1f s while %s publishes (last estimate at "
+                  "%.3f s)",
+                  estimator.c_str(), rule_.silence_s, stream.first.c_str(), heard.stamp_s);
+    advise(stream, estimator, heard.stamp_s, "estimator_silent", message);
+  }
+}
+
+}  // namespace grindid::advisor
