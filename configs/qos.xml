@@ -383,5 +383,144 @@
       </qos>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
+    <!-- rt/grindid/contact_model (grindid-advisor -> force controllers), at the sample rate.
+         Made for control: a controller wants the latest model, never an old one, and never to
+         slow the feed down. So KEEP_LAST 1 on both sides (a newer model replaces one not yet
+         read), VOLATILE (a model from before the controller started is stale), and a deadline:
+         the advisor promises one at least every 50 ms (at 512 Hz they are 2 ms apart: 50 ms
+         without one means the estimator or the advisor stalled), and a controller's reader asks
+         for one every 100 ms, so it hears on_requested_deadline_missed and falls back to its
+         nominal model when the feed stops. The writer is reliable, so a controller may choose:
+         grindid_contact_model_reader is best effort (the latest model, no repairs: what a
+         control loop wants), grindid_contact_model_reliable_reader gets every model in order
+         (a recorder). Out of contact the feed goes on with valid false. -->
+    <data_writer profile_name="grindid_contact_model_writer">
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>1</depth>
+        </historyQos>
+      </topic>
+      <qos>
+        <data_sharing>
+          <kind>OFF</kind>
+        </data_sharing>
+        <reliability>
+          <kind>RELIABLE</kind>
+        </reliability>
+        <durability>
+          <kind>VOLATILE</kind>
+        </durability>
+        <deadline>
+          <period>
+            <sec>0</sec>
+            <nanosec>50000000</nanosec>
+          </period>
+        </deadline>
+      </qos>
+      <times>
+        <heartbeatPeriod>
+          <sec>0</sec>
+          <nanosec>10000000</nanosec>
+        </heartbeatPeriod>
+      </times>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_writer>
+    <data_reader profile_name="grindid_contact_model_reader">
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>1</depth>
+        </historyQos>
+      </topic>
+      <qos>
+        <data_sharing>
+          <kind>OFF</kind>
+        </data_sharing>
+        <reliability>
+          <kind>BEST_EFFORT</kind>
+        </reliability>
+        <durability>
+          <kind>VOLATILE</kind>
+        </durability>
+        <deadline>
+          <period>
+            <sec>0</sec>
+            <nanosec>100000000</nanosec>
+          </period>
+        </deadline>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_reader>
+    <data_reader profile_name="grindid_contact_model_reliable_reader">
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>4096</depth>
+        </historyQos>
+      </topic>
+      <qos>
+        <data_sharing>
+          <kind>OFF</kind>
+        </data_sharing>
+        <reliability>
+          <kind>RELIABLE</kind>
+        </reliability>
+        <durability>
+          <kind>VOLATILE</kind>
+        </durability>
+        <deadline>
+          <period>
+            <sec>0</sec>
+            <nanosec>100000000</nanosec>
+          </period>
+        </deadline>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_reader>
+
+    <!-- rt/grindid/advisories (grindid-advisor -> logger, monitor, people): rare (one per
+         episode), every one matters, and a monitor started later should see the recent ones:
+         reliable, TRANSIENT_LOCAL, the last 256 kept. -->
+    <data_writer profile_name="grindid_advisories_writer">
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>256</depth>
+        </historyQos>
+      </topic>
+      <qos>
+        <data_sharing>
+          <kind>OFF</kind>
+        </data_sharing>
+        <reliability>
+          <kind>RELIABLE</kind>
+        </reliability>
+        <durability>
+          <kind>TRANSIENT_LOCAL</kind>
+        </durability>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_writer>
+    <data_reader profile_name="grindid_advisories_reader">
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>256</depth>
+        </historyQos>
+      </topic>
+      <qos>
+        <data_sharing>
+          <kind>OFF</kind>
+        </data_sharing>
+        <reliability>
+          <kind>RELIABLE</kind>
+        </reliability>
+        <durability>
+          <kind>TRANSIENT_LOCAL</kind>
+        </durability>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_reader>
   </profiles>
 </dds>

@@ -11,8 +11,7 @@ LoggerConfig parse_logger_config(const config::YamlDocument& document) {
   LoggerConfig config;
   config.origin = document.file();
   const config::MappingReader root(document, document.root(), "");
-  config.dds = dds::parse_dds_settings_of(root);
-  config.dds.qos_file = dds::resolve_config_path(document.file(), config.dds.qos_file);
+  config.dds = dds::parse_dds_settings_of(root, document.file());
   if (root.has("logger")) {
     const auto logger = root.child("logger");
     config.db_path = logger.optional<std::string>("db", config.db_path);

@@ -1,6 +1,6 @@
 // The silence rule on a clock the test drives: a source that stops without FINISHED is advised
 // once after silence_s, a finished one never; an estimator is advised only while its source
-// still publishes.
+// still publishes past its last estimate, never after the source finished.
 #include "grindid/advisor/silence_check.hpp"
 
 #include <gtest/gtest.h>
@@ -46,6 +46,18 @@ TEST(SilenceCheck, AFinishedSourceIsNotSilent) {
   check.on_sample(sample(1.0), t0);
   check.on_finished(kStream);
   check.check(t0 + 5s, out);
+  EXPECT_TRUE(out.empty());
+}
+
+TEST(SilenceCheck, AnEstimatorThatEndedWithItsFinishedSourceIsNotSilent) {
+  SilenceCheck check(SilenceRule{});
+  std::vector<Advisory> out;
+  const auto t0 = Clock::now();
+  check.on_estimate(estimate("rls", 4.9), t0);
+  // The source's last samples taken after the last estimate, then its FINISHED.
+  check.on_sample(sample(5.0), t0 + 500ms);
+  check.on_finished(kStream);
+  check.check(t0 + 1200ms, out);
   EXPECT_TRUE(out.empty());
 }
 

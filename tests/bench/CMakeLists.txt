@@ -9,3 +9,7 @@ endif()
 add_executable(grindid-dds-transport-bench dds_transport_bench.cpp)
 target_link_libraries(grindid-dds-transport-bench PRIVATE grindid_dds grindid_app CLI11::CLI11
   spdlog::spdlog)
+# Sample -> contact model latency through the estimator and grindid-advisor
+# (tests/bench/feed_latency.sh runs it).
+add_executable(grindid-feed-latency-bench feed_latency_bench.cpp)
+target_link_libraries(grindid-feed-latency-bench PRIVATE grindid_dds CLI11::CLI11)

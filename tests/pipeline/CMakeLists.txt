@@ -17,8 +17,9 @@
 #   191 TheSameRecordingReplayedTwiceIsStoredOnce
 #   192 StartupFailure.IdsLongerThanTheWireCarriesAreRefusedNamingTheirKey
 #   194 ASourceRestartedBeforeItsKilledPredecessorIsDroppedLosesNothing
+#   195 TheAdvisorAdvisesThePowersAbove2000WAndFeedsAValidModelAfterEachOnset
 set(_pipeline_executables grindid-logger grindid-launch grindid-summary grindid-acquisition
-  grindid-estimator grindid-offline)
+  grindid-estimator grindid-offline grindid-advisor)
 grindid_require_targets(tests/pipeline ${_pipeline_executables} grindid_blackbox)
 
 add_executable(grindid_pipeline_tests
@@ -30,10 +31,13 @@ add_executable(grindid_pipeline_tests
   launch_test.cpp
   estimator_restart_test.cpp
   startup_failure_test.cpp
-  stream_epoch_test.cpp)
+  stream_epoch_test.cpp
+  advisor_test.cpp)
 # The fixture (PipelineTest, Process, db_checks) is tests/blackbox's grindid_blackbox.
 target_link_libraries(grindid_pipeline_tests PRIVATE grindid_blackbox grindid_checkpoint grindid_process grindid_store
-  grindid_config grindid_sim grindid_io grindid_estimation GTest::gtest_main)
+  grindid_config grindid_sim grindid_io grindid_estimation grindid_dds GTest::gtest_main)
+target_compile_definitions(grindid_pipeline_tests PRIVATE
+  GRINDID_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
 # The tests run the executables, so they must be built first.
 add_dependencies(grindid_pipeline_tests ${_pipeline_executables})
 gtest_discover_tests(grindid_pipeline_tests PROPERTIES TIMEOUT 120 LABELS pipeline

@@ -1,5 +1,8 @@
 #include "grindid/advisor/advisor.hpp"
 
+#include <algorithm>
+#include <iterator>
+
 namespace grindid::advisor {
 
 Advisor::Advisor(AdvisorRules rules)
@@ -11,7 +14,11 @@ Advisor::Advisor(AdvisorRules rules)
       silence_(rules_.silence) {}
 
 void Advisor::on_sample(const SampleInput& sample, Clock::time_point arrived) {
-  power_w_[sample.stream] = sample.power_w;
+  auto& history = power_history_[sample.stream];
+  if (history.from_seq.empty() || history.from_seq.rbegin()->second != sample.power_w) {
+    history.from_seq[sample.seq] = sample.power_w;
+  }
+  history.last_seq = std::max(history.last_seq, sample.seq);
   power_.on_sample(sample, pending_);
   silence_.on_sample(sample, arrived);
 }
@@ -22,10 +29,19 @@ void Advisor::on_estimate(const EstimateInput& input, Clock::time_point arrived)
       validity_.try_emplace(std::pair(input.estimator_id, input.stream), rules_.validity)
           .first->second;
   const Validity v = validity.assess(input);
-  const auto power = power_w_.find(input.stream);
-  drift_.on_estimate(input, v, power == power_w_.end() ? 0.0 : power->second, pending_);
+  if (const auto power = power_of(input.stream, input.seq)) {
+    drift_.on_estimate(input, v, *power, pending_);
+  }
   disagreement_.on_estimate(input, v, pending_);
   fit_.on_estimate(input, v, pending_);
+}
+
+std::optional<double> Advisor::power_of(const StreamKey& stream, std::uint64_t seq) const {
+  const auto history = power_history_.find(stream);
+  if (history == power_history_.end() || seq > history->second.last_seq) return std::nullopt;
+  auto at = history->second.from_seq.upper_bound(seq);
+  if (at == history->second.from_seq.begin()) return std::nullopt;
+  return std::prev(at)->second;
 }
 
 std::vector<Advisory> Advisor::take() {

@@ -48,9 +48,12 @@ void SilenceCheck::check(Clock::time_point now, std::vector<Advisory>& out) {
   for (auto& [key, heard] : estimators_) {
     const auto& [estimator, stream] = key;
     const auto source = sources_.find(stream);
-    // Only while its source still publishes: an estimator has nothing to say otherwise.
-    if (heard.warned || source == sources_.end() || quiet(source->second, now) ||
-        !quiet(heard, now)) {
+    // Only while its source still publishes, and has published silence_s of sample time past
+    // the last estimate: an estimator has nothing to say otherwise (its source finished or fell
+    // silent, or this process took the source's last samples later than the estimates).
+    if (heard.warned || source == sources_.end() || source->second.finished ||
+        quiet(source->second, now) || !quiet(heard, now) ||
+        source->second.stamp_s - heard.stamp_s < rule_.silence_s) {
       continue;
     }
     heard.warned = true;

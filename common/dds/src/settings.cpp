@@ -48,9 +48,12 @@ DdsSettings parse_dds_settings(const config::MappingReader& node) {
   return settings;
 }
 
-DdsSettings parse_dds_settings_of(const config::MappingReader& root) {
-  if (!root.has("dds")) return default_dds_settings();
-  return parse_dds_settings(root.child("dds"));
+DdsSettings parse_dds_settings_of(const config::MappingReader& root,
+                                  const std::string& config_file) {
+  DdsSettings settings =
+      root.has("dds") ? parse_dds_settings(root.child("dds")) : default_dds_settings();
+  settings.qos_file = resolve_config_path(config_file, settings.qos_file);
+  return settings;
 }
 
 void use_deployment_of(const std::string& role, const app::DeploymentOptions& cli,

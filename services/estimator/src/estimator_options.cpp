@@ -80,8 +80,7 @@ EstimatorOptions load_options(const CommandLine& line) {
   if (!file.empty()) {
     const auto doc = config::YamlDocument::load(file);
     const config::MappingReader root(doc, doc.root(), "");
-    dds_settings = dds::parse_dds_settings_of(root);
-    dds_settings.qos_file = dds::resolve_config_path(file, dds_settings.qos_file);
+    dds_settings = dds::parse_dds_settings_of(root, file);
     if (root.has("estimator")) options.estimator = config::parse_estimator(root.child("estimator"));
     if (root.has("service")) read_service(root.child("service"), options);
     root.reject_unknown_keys();

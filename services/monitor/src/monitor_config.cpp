@@ -11,8 +11,7 @@ MonitorConfig load_monitor_config(const std::string& path) {
   const auto doc = config::YamlDocument::load(path);
   if (!doc.root() || doc.root().IsNull()) return c;
   const config::MappingReader root(doc, doc.root(), "");
-  c.dds = dds::parse_dds_settings_of(root);
-  c.dds.qos_file = dds::resolve_config_path(doc.file(), c.dds.qos_file);
+  c.dds = dds::parse_dds_settings_of(root, doc.file());
   if (const auto m = root.optional_child("monitor")) {
     c.refresh_hz = m->optional<double>("refresh_hz", c.refresh_hz);
     if (!(c.refresh_hz > 0.0 && c.refresh_hz <= 50.0)) m->fail("refresh_hz", "must be in (0, 50]");

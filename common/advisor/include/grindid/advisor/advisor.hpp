@@ -5,6 +5,7 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -46,7 +47,15 @@ class Advisor {
   FitCheck fit_;
   SilenceCheck silence_;
   std::map<std::pair<std::string, StreamKey>, ModelValidity> validity_;
-  std::map<StreamKey, double> power_w_;  // the latest set point of each stream
+  // The power set point of each stream by sample: where it changed, and the last seq seen. The
+  // estimates of a sample may arrive before or after it (two topics), so an estimate takes the
+  // power of its own sample, and none while that sample has not been seen.
+  struct PowerHistory {
+    std::map<std::uint64_t, double> from_seq;  // first seq of each set point
+    std::uint64_t last_seq = 0;
+  };
+  std::optional<double> power_of(const StreamKey& stream, std::uint64_t seq) const;
+  std::map<StreamKey, PowerHistory> power_history_;
   std::vector<Advisory> pending_;
 };
 

@@ -76,7 +76,8 @@ struct FitRule {
 };
 
 // A source that stopped without FINISHED, or an estimator that stopped answering a source that
-// still publishes, for silence_s of wall time.
+// still publishes, for silence_s of wall time (and, for an estimator, while the source's samples
+// have gone silence_s of sample time past its last estimate).
 struct SilenceRule {
   bool enabled = true;
   double silence_s = 1.0;

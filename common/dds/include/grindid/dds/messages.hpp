@@ -17,6 +17,8 @@ using EstimateMsg = msg::EstimateV2_;
 using EstimatorStatusMsg = msg::EstimatorStatusV3_;
 using SourceStatusMsg = msg::SourceStatusV3_;
 using SimTruthMsg = msg::SimTruthV2_;
+using ContactModelMsg = msg::ContactModel_;
+using AdvisoryMsg = msg::Advisory_;
 
 // The bounds of the IDL's strings (string<64>, string<256>): a longer string cannot be
 // serialised, and a reader refuses one when it deserialises.

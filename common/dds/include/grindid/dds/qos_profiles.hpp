@@ -17,6 +17,13 @@ inline constexpr const char* kSourceStatusWriterProfile = "grindid_source_status
 inline constexpr const char* kSourceStatusReaderProfile = "grindid_source_status_reader";
 inline constexpr const char* kSimTruthWriterProfile = "grindid_sim_truth_writer";
 inline constexpr const char* kSimTruthReaderProfile = "grindid_sim_truth_reader";
+inline constexpr const char* kContactModelWriterProfile = "grindid_contact_model_writer";
+// A controller picks: the latest model only (best effort) or every one (reliable).
+inline constexpr const char* kContactModelReaderProfile = "grindid_contact_model_reader";
+inline constexpr const char* kContactModelReliableReaderProfile =
+    "grindid_contact_model_reliable_reader";
+inline constexpr const char* kAdvisoriesWriterProfile = "grindid_advisories_writer";
+inline constexpr const char* kAdvisoriesReaderProfile = "grindid_advisories_reader";
 
 // Where the profiles file is looked for when neither --qos, dds.qos_file nor
 // FASTRTPS_DEFAULT_PROFILES_FILE names one, first found wins (<exe> = the executable's folder):

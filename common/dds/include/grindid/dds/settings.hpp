@@ -37,8 +37,10 @@ DdsSettings default_dds_settings();
 // Reads the node; ConfigError (file:line: dds.key: ...) on unknown keys or a domain outside 0..232.
 DdsSettings parse_dds_settings(const config::MappingReader& node);
 
-// The `dds:` child of root when present, else the defaults.
-DdsSettings parse_dds_settings_of(const config::MappingReader& root);
+// The `dds:` child of root when present, else the defaults; its qos_file resolved relative to
+// config_file (the file root was read from).
+DdsSettings parse_dds_settings_of(const config::MappingReader& root,
+                                  const std::string& config_file);
 
 // Resolves the settings of role (acquisition, estimator, logger, monitor) from the command line,
 // this config node and the environment, and keeps them for the participants the process creates.

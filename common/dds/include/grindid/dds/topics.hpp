@@ -13,6 +13,8 @@ inline constexpr const char* kEstimatesTopic = "rt/grindid/estimates";
 inline constexpr const char* kEstimatorStatusTopic = "rt/grindid/estimator_status";
 inline constexpr const char* kSourceStatusTopic = "rt/grindid/source_status";
 inline constexpr const char* kSimTruthTopic = "rt/grindid/sim_truth";
+inline constexpr const char* kContactModelTopic = "rt/grindid/contact_model";
+inline constexpr const char* kAdvisoriesTopic = "rt/grindid/advisories";
 
 // Maps a message type to its generated type support, with the number of ids that lead its
 // layout checked on the wire (id_checked_type.hpp), and its default topic.
@@ -43,6 +45,16 @@ template <>
 struct MessageTraits<SimTruthMsg> {
   using PubSubType = IdCheckedPubSubType<msg::SimTruthV2_PubSubType, 1>;
   static constexpr const char* topic = kSimTruthTopic;
+};
+template <>
+struct MessageTraits<ContactModelMsg> {
+  using PubSubType = IdCheckedPubSubType<msg::ContactModel_PubSubType, 2>;
+  static constexpr const char* topic = kContactModelTopic;
+};
+template <>
+struct MessageTraits<AdvisoryMsg> {
+  using PubSubType = IdCheckedPubSubType<msg::Advisory_PubSubType, 3>;
+  static constexpr const char* topic = kAdvisoriesTopic;
 };
 
 }  // namespace grindid::dds
