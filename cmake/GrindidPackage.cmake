@@ -14,7 +14,7 @@ set(CPACK_DEBIAN_PACKAGE_SECTION science)
 # Server (fastdds-tools) and openssl for the security set-up script.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS
-  "libfastrtps2.9, libfastcdr1, libspdlog1.10, libyaml-cpp0.7, libsqlite3-0, fastdds-tools, openssl")
+  "libfastrtps2.9, libfastcdr1, libspdlog1.10, libyaml-cpp0.7, libsqlite3-0, libpq5, fastdds-tools, openssl")
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "gnuplot-nox, sqlite3")
 set(_etc /etc/grindid)
 set(CPACK_DEBIAN_PACKAGE_CONFFILES_LIST

@@ -12,6 +12,7 @@ GRINDID_PACKAGES=(
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   libeigen3-dev libspdlog-dev libyaml-cpp-dev libcli11-dev
   libsqlite3-dev sqlite3
+  libpq-dev postgresql
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
   cyclonedds-dev cyclonedds-tools

@@ -49,11 +49,11 @@ LoggerApp::LoggerApp(const LoggerConfig& config, int domain_id)
   waiter_.watch(estimator_status_->get());
   waiter_.watch(source_status_->get());
   waiter_.watch(truth_->get());
-  spdlog::info("recording domain {} into {} (run {})", domain_id, config.db_path,
+  spdlog::info("recording domain {} into {} (run {})", domain_id, writer_->path(),
                writer_->run_id());
   if (const auto crashed = writer_->crashed_runs_closed(); crashed > 0) {
     spdlog::warn("{} earlier run(s) in {} were never closed (their logger died): marked crashed",
-                 crashed, config.db_path);
+                 crashed, writer_->path());
   }
 }
 
@@ -79,7 +79,7 @@ int LoggerApp::run(const app::StopSignal* signal) {
         origin_filter_.foreign(), origin_filter_.implausible());
   }
   if (lost() > 0) spdlog::warn("the middleware reported {} lost samples", lost());
-  spdlog::info("run {} closed in {}", writer_->run_id(), config_.db_path);
+  spdlog::info("run {} closed in {}", writer_->run_id(), writer_->path());
   return 0;
 }
 

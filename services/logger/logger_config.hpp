@@ -16,7 +16,8 @@ namespace grindid::logger {
 
 struct LoggerConfig {
   dds::DdsSettings dds = dds::default_dds_settings();  // dds: (qos_file relative to the file)
-  std::string db_path = "grindid.db";                  // relative to the working directory
+  std::string db_path =
+      "grindid.db";  // a store URI (store_uri.hpp); a file is relative to the working directory
   store::WriterOptions writer;
   std::chrono::milliseconds progress_interval{2000};
   // At stop, keep taking until every reader was quiet this long (samples still in flight) ...

@@ -12,7 +12,8 @@
 #include "grindid/report/report_options.hpp"
 #include "grindid/report/run_data.hpp"
 #include "grindid/report/run_report.hpp"
-#include "grindid/store/database.hpp"
+#include "grindid/store/store_reader.hpp"
+#include "grindid/store/store_uri.hpp"
 
 namespace {
 
@@ -28,28 +29,27 @@ struct Options {
   bool no_plots = false;
 };
 
-std::vector<std::int64_t> selected_runs(store::Database& db, const Options& options) {
+std::vector<std::int64_t> selected_runs(store::StoreReader& db, const Options& options) {
   const std::vector<std::int64_t> all = report::run_ids(db);
   if (options.run_id) {
     if (std::find(all.begin(), all.end(), *options.run_id) == all.end()) {
-      throw std::runtime_error(db.path() + ": no run " + std::to_string(*options.run_id) +
+      throw std::runtime_error(db.location() + ": no run " + std::to_string(*options.run_id) +
                                " (runs: " + std::to_string(all.size()) + ")");
     }
     return {*options.run_id};
   }
-  if (all.empty()) throw std::runtime_error(db.path() + ": the database holds no runs");
+  if (all.empty()) throw std::runtime_error(db.location() + ": the database holds no runs");
   return all;
 }
 
 int run(const Options& options) {
-  if (!fs::exists(options.db_file))
-    throw std::runtime_error("no such database: " + options.db_file);
   report::ReportOptions settings;
   if (!options.common.config_file.empty()) {
     settings = report::load_report_options(options.common.config_file);
   }
   if (options.no_plots) settings.plots.enabled = false;
-  store::Database db(options.db_file, store::Database::Mode::kReadOnly);
+  const auto store = store::open_store_reader(options.db_file);
+  store::StoreReader& db = *store;
   const auto runs = selected_runs(db, options);
 
   if (options.summary) {
@@ -61,7 +61,7 @@ int run(const Options& options) {
   if (options.out_dir.empty()) throw std::runtime_error("--out DIR is required (or use --summary)");
   std::vector<report::WrittenFiles> written;
   for (std::int64_t id : runs) {
-    spdlog::info("run {}: analysing {}", id, options.db_file);
+    spdlog::info("run {}: analysing {}", id, db.location());
     const report::RunReport analysed = report::analyse_run(db, id, settings.analysis);
     written.push_back(report::write_run_report(
         analysed, settings, options.out_dir, [](const std::string& m) { spdlog::info("{}", m); }));
@@ -82,7 +82,7 @@ int main(int argc, char** argv) {
       "grindid-report: compares the recorded estimators per power level (Table 2 and "
       "Figure 4 of the paper, generalised) and writes tables, plots and an HTML page"};
   app::add_common_options(cli, options.common, /*with_domain=*/false);
-  cli.add_option("--db", options.db_file, "SQLite database written by grindid-logger")->required();
+  cli.add_option("--db", options.db_file, store::kStoreHelp)->required();
   cli.add_option("--run", options.run_id, "run_id to report (default: every run)");
   cli.add_option("--out", options.out_dir, "output folder (run-<id>/report.html, tables, plots)");
   cli.add_flag("--summary", options.summary,

@@ -74,13 +74,13 @@ std::vector<analysis::SegmentTruth> truth_for(const std::vector<analysis::Segmen
 
 }  // namespace
 
-std::vector<SourceSummary> summarize(store::Database& db, const SummaryOptions& options) {
+std::vector<SourceSummary> summarize(store::StoreReader& db, const SummaryOptions& options) {
   store::RowFilter filter;
   filter.run_id = options.run_id;
   filter.source_id = options.source_id;
   std::vector<SourceSummary> summaries;
-  const auto truncated = store::truncated_sources(db, filter);
-  const auto streams = store::list_streams(db, filter);
+  const auto truncated = db.truncated_sources(filter);
+  const auto streams = db.list_streams(filter);
   for (const auto& stream : streams) {
     const auto& source = stream.source_id;
     store::RowFilter source_filter = filter;
@@ -93,27 +93,27 @@ std::vector<SourceSummary> summarize(store::Database& db, const SummaryOptions& 
                            return other.source_id == source;
                          }) > 1;
     summary.name = several ? source + " epoch " + std::to_string(stream.epoch) : source;
-    summary.samples = store::count_samples(db, source_filter);
-    summary.in_contact_samples = store::count_in_contact_samples(db, source_filter);
+    summary.samples = db.count_samples(source_filter);
+    summary.in_contact_samples = db.count_in_contact_samples(source_filter);
     for (const auto& last : truncated) {
       if (last.source_id == source && last.epoch == stream.epoch) {
         summary.cut_off = store::describe_truncation(last);
       }
     }
     summary.table.settled_fraction = options.settled_fraction;
-    const auto samples = store::read_samples(db, source_filter);
-    for (const auto& estimator : store::list_estimators(db, source_filter)) {
+    const auto samples = db.read_samples(source_filter);
+    for (const auto& estimator : db.list_estimators(source_filter)) {
       summary.estimators.emplace_back(estimator.estimator_id + " (" + estimator.algorithm + ")",
                                       estimator.estimates);
       const auto series = series_over_samples(
-          samples, store::read_estimate_series(db, estimator.estimator_id, source, options.run_id,
-                                               stream.epoch));
+          samples,
+          db.read_estimate_series(estimator.estimator_id, source, options.run_id, stream.epoch));
       summary.table.estimators.push_back(
           {estimator.estimator_id, analysis::settled_by_segment(series, options.settled_fraction)});
     }
     if (!summary.table.estimators.empty()) {
-      summary.table.truth = truth_for(summary.table.estimators.front().segments,
-                                      store::read_truth(db, source_filter));
+      summary.table.truth =
+          truth_for(summary.table.estimators.front().segments, db.read_truth(source_filter));
     }
     summaries.push_back(std::move(summary));
   }

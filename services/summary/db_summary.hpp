@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "grindid/analysis/settled_table.hpp"
-#include "grindid/store/database.hpp"
+#include "grindid/store/store_reader.hpp"
 
 namespace grindid::summary {
 
@@ -31,7 +31,7 @@ struct SummaryOptions {
   double settled_fraction = analysis::kDefaultSettledFraction;
 };
 
-std::vector<SourceSummary> summarize(store::Database& db, const SummaryOptions& options);
+std::vector<SourceSummary> summarize(store::StoreReader& db, const SummaryOptions& options);
 
 // The printed form: a header per stream, then the table.
 std::string format_summary(const std::vector<SourceSummary>& summaries);

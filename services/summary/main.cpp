@@ -8,6 +8,8 @@
 #include "grindid/app/cli.hpp"
 #include "grindid/app/logging.hpp"
 #include "grindid/app/main_guard.hpp"
+#include "grindid/store/store_reader.hpp"
+#include "grindid/store/store_uri.hpp"
 #include "summary_config.hpp"
 
 // Distinct from 1 (an error): the database was read, but a settled value is missing.
@@ -24,7 +26,7 @@ int main(int argc, char** argv) {
   std::optional<std::int64_t> run_id;
   std::optional<std::string> source_id;
   std::optional<double> settled_fraction;
-  cli.add_option("--db", db_path, "SQLite database written by grindid-logger")->required();
+  cli.add_option("--db", db_path, grindid::store::kStoreHelp)->required();
   cli.add_option("--run", run_id, "only this run (default: every run)");
   cli.add_option("--source", source_id, "only this source id (default: every source)");
   cli.add_option("--settled-fraction", settled_fraction,
@@ -42,8 +44,8 @@ int main(int argc, char** argv) {
     if (run_id) options.run_id = run_id;
     if (source_id) options.source_id = source_id;
     if (settled_fraction) options.settled_fraction = *settled_fraction;
-    grindid::store::Database db(db_path, grindid::store::Database::Mode::kReadOnly);
-    const auto summaries = grindid::summary::summarize(db, options);
+    const auto db = grindid::store::open_store_reader(db_path);
+    const auto summaries = grindid::summary::summarize(*db, options);
     std::cout << grindid::summary::format_summary(summaries) << std::flush;
     for (const auto& line : grindid::summary::cut_off_streams(summaries)) spdlog::warn("{}", line);
     const auto missing = grindid::summary::segments_without_settled_value(summaries);

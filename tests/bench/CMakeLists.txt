@@ -9,3 +9,7 @@ endif()
 add_executable(grindid-dds-transport-bench dds_transport_bench.cpp)
 target_link_libraries(grindid-dds-transport-bench PRIVATE grindid_dds grindid_app CLI11::CLI11
   spdlog::spdlog)
+# Rows/s into SQLite and PostgreSQL (--local starts a private server with support/pg_server.hpp).
+add_executable(grindid-store-bench store_bench.cpp)
+target_include_directories(grindid-store-bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(grindid-store-bench PRIVATE grindid_store CLI11::CLI11 GTest::gtest)

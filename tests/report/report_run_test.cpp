@@ -90,7 +90,8 @@ class ReportRun : public ::testing::Test {
     store::Database db(db_path_, store::Database::Mode::kReadOnly);
     AnalysisOptions options;
     options.settled_fraction = 0.2;
-    return analyse_run(db, run, options);
+    store::SqliteReader reader(db);
+    return analyse_run(reader, run, options);
   }
 
   // Direct SQL: segments as islands of consecutive in-contact seqs, the settled window as the
@@ -171,7 +172,8 @@ TEST_F(ReportRun, SettledValuesAgreeWithDirectSql) {
 
 TEST_F(ReportRun, SettledValuesAgreeWithTheAnalysisLibrary) {
   store::Database db(db_path_, store::Database::Mode::kReadOnly);
-  const RunReport r = analyse_run(db, truth_run_, AnalysisOptions{});
+  store::SqliteReader reader(db);
+  const RunReport r = analyse_run(reader, truth_run_, AnalysisOptions{});
   for (const std::string id : {"ukf-a", "rls-b"}) {
     std::vector<analysis::SeriesPoint> series;
     for (const auto& row : store::read_estimate_series(db, id, "sim-7", truth_run_)) {

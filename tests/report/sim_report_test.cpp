@@ -114,7 +114,8 @@ class SimulatedRun : public ::testing::Test {
   }
   static RunReport analyse() {
     store::Database db(db_path_, store::Database::Mode::kReadOnly);
-    return analyse_run(db, 1, AnalysisOptions{});
+    store::SqliteReader reader(db);
+    return analyse_run(reader, 1, AnalysisOptions{});
   }
   static inline std::string db_path_;
 };

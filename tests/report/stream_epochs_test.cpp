@@ -38,7 +38,8 @@ TEST(RunData, TwoEpochsOfOneSourceAreTwoStreamsNamedWithTheirEpoch) {
     writer.add(other);
   }
   store::Database db(path, store::Database::Mode::kReadOnly);
-  const auto data = load_run(db, run_id);
+  store::SqliteReader reader(db);
+  const auto data = load_run(reader, run_id);
   ASSERT_EQ(data.sources.size(), 3u);
   EXPECT_EQ(data.sources[0].name, "live-1 epoch 7");
   EXPECT_EQ(data.sources[1].name, "live-1 epoch 9");

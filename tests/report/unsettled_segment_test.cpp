@@ -25,7 +25,8 @@ TEST(UnsettledSegments, IncompleteAndUpdatelessSegmentsHaveNoSettledValue) {
     testing::fill_run_with_unsettled_segments(db, db.add_run("2024-05-01T00:00:00Z"));
   });
   store::Database db(path, store::Database::Mode::kReadOnly);
-  const RunReport r = analyse_run(db, 1, AnalysisOptions{});
+  store::SqliteReader reader(db);
+  const RunReport r = analyse_run(reader, 1, AnalysisOptions{});
   ASSERT_EQ(r.analyses.size(), 1u);
   const SourceAnalysis& a = r.analyses[0];
   ASSERT_EQ(a.segments.size(), 3u);

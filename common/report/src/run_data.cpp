@@ -4,14 +4,15 @@
 #include <map>
 #include <stdexcept>
 
-#include "grindid/store/queries.hpp"
+#include "grindid/store/store_reader.hpp"
 
 namespace grindid::report {
 
-RunData load_run(store::Database& db, std::int64_t run_id) {
+RunData load_run(store::StoreReader& db, std::int64_t run_id) {
   RunData data;
-  const auto run = store::find_run(db, run_id);
-  if (!run) throw std::runtime_error(db.path() + ": no run with run_id " + std::to_string(run_id));
+  const auto run = db.find_run(run_id);
+  if (!run)
+    throw std::runtime_error(db.location() + ": no run with run_id " + std::to_string(run_id));
   data.run = *run;
 
   store::RowFilter filter;
@@ -24,20 +25,20 @@ RunData load_run(store::Database& db, std::int64_t run_id) {
     s.epoch = epoch;
     return s;
   };
-  for (auto& row : store::read_samples(db, filter))
+  for (auto& row : db.read_samples(filter))
     source(row.source_id, row.epoch).samples.push_back(std::move(row));
-  for (auto& row : store::read_truth(db, filter))
+  for (auto& row : db.read_truth(filter))
     source(row.source_id, row.epoch).truth.push_back(std::move(row));
   // Estimates arrive ordered by (estimator_id, source_id, epoch, seq): consecutive rows of one
   // estimator form a series.
-  for (auto& row : store::read_estimates(db, filter)) {
+  for (auto& row : db.read_estimates(filter)) {
     auto& series_list = source(row.source_id, row.epoch).estimators;
     if (series_list.empty() || series_list.back().estimator_id != row.estimator_id) {
       series_list.push_back(EstimatorSeries{row.estimator_id, row.algorithm, {}});
     }
     series_list.back().rows.push_back(std::move(row));
   }
-  for (const auto& last : store::truncated_sources(db, filter)) {
+  for (const auto& last : db.truncated_sources(filter)) {
     if (const auto it = by_source.find({last.source_id, last.epoch}); it != by_source.end()) {
       it->second.cut_off = store::describe_truncation(last);
     }
@@ -57,13 +58,13 @@ RunData load_run(store::Database& db, std::int64_t run_id) {
               [](const auto& a, const auto& b) { return a.estimator_id < b.estimator_id; });
     data.sources.push_back(std::move(s));
   }
-  data.status = store::read_status(db, filter);
+  data.status = db.read_status(filter);
   return data;
 }
 
-std::vector<std::int64_t> run_ids(store::Database& db) {
+std::vector<std::int64_t> run_ids(store::StoreReader& db) {
   std::vector<std::int64_t> ids;
-  for (const auto& run : store::list_runs(db)) ids.push_back(run.run_id);
+  for (const auto& run : db.list_runs()) ids.push_back(run.run_id);
   std::sort(ids.begin(), ids.end());
   return ids;
 }

@@ -79,7 +79,7 @@ std::string percent_text(double fraction) {
 
 }  // namespace
 
-RunReport analyse_run(store::Database& db, std::int64_t run_id, const AnalysisOptions& options) {
+RunReport analyse_run(store::StoreReader& db, std::int64_t run_id, const AnalysisOptions& options) {
   RunReport report;
   auto data = std::make_unique<RunData>(load_run(db, run_id));
   report.data = std::move(data);

@@ -9,6 +9,7 @@
 namespace grindid::store {
 
 bool StoreError::transient() const {
+  if (transient_) return true;
   switch (sqlite_code_ & 0xff) {  // the primary code of an extended one
     case SQLITE_FULL:
     case SQLITE_IOERR:

@@ -3,13 +3,12 @@
 #include <map>
 
 #include "grindid/store/schema.hpp"
+#include "row_mapping.hpp"
 
 namespace grindid::store {
 namespace {
 
-std::uint64_t as_uint(std::int64_t value) {
-  return static_cast<std::uint64_t>(value);
-}
+using mapping::as_uint;
 
 std::int64_t as_int(std::uint64_t value) {
   return static_cast<std::int64_t>(value);
@@ -53,30 +52,10 @@ Statement prepare_filtered(Database& db, const std::string& sql, const RowFilter
   return statement;
 }
 
-std::optional<std::int64_t> optional_int(const Statement& row, int column) {
-  if (row.is_null(column)) return std::nullopt;
-  return row.column_int64(column);
-}
-
 std::int64_t count(Database& db, const std::string& sql, const RowFilter& filter) {
   auto statement = prepare_filtered(db, sql, filter);
   if (!statement.step()) return 0;
   return statement.column_int64(0);
-}
-
-RunRow run_from(const Statement& row) {
-  RunRow run;
-  run.run_id = row.column_int64(0);
-  run.started_utc = row.column_text(1);
-  if (!row.is_null(2)) run.ended_utc = row.column_text(2);
-  if (auto domain = optional_int(row, 3)) run.domain_id = static_cast<int>(*domain);
-  run.host = row.column_text(4);
-  run.logger_config = row.column_text(5);
-  run.samples_stored = optional_int(row, 6);
-  run.estimates_stored = optional_int(row, 7);
-  run.duplicates_ignored = optional_int(row, 8);
-  if (!row.is_null(9)) run.end_state = row.column_text(9);
-  return run;
 }
 
 // A file written before runs.end_state existed is read with that column as NULL.
@@ -94,37 +73,12 @@ std::string estimate_columns(Database& db) {
          "e.predicted_force_n, e.innovation_n, e.nis, e.flags, e.update_ns, " +
          epoch_of(db, "estimates", "e.");
 }
-constexpr int kEstimateColumnCount = 18;
-
-EstimateRow estimate_from(const Statement& row) {
-  EstimateRow e;
-  e.run_id = row.column_int64(0);
-  e.estimator_id = row.column_text(1);
-  e.algorithm = row.column_text(2);
-  e.source_id = row.column_text(3);
-  e.seq = as_uint(row.column_int64(4));
-  e.stamp_s = row.column_double(5);
-  e.stiffness = row.column_double(6);
-  e.damping = row.column_double(7);
-  e.exponent = row.column_double(8);
-  e.stiffness_sd = row.column_double(9);
-  e.damping_sd = row.column_double(10);
-  e.exponent_sd = row.column_double(11);
-  e.predicted_force_n = row.column_double(12);
-  e.innovation_n = row.column_double(13);
-  e.nis = row.column_double(14);
-  e.flags = static_cast<std::uint32_t>(row.column_int64(15));
-  e.update_ns = static_cast<std::uint32_t>(row.column_int64(16));
-  e.epoch = as_uint(row.column_int64(17));
-  return e;
-}
-
 }  // namespace
 
 std::vector<RunRow> list_runs(Database& db) {
   auto statement = db.prepare(select_runs(db) + " ORDER BY run_id");
   std::vector<RunRow> runs;
-  while (statement.step()) runs.push_back(run_from(statement));
+  while (statement.step()) runs.push_back(mapping::run_from(statement));
   return runs;
 }
 
@@ -132,7 +86,7 @@ std::optional<RunRow> find_run(Database& db, std::int64_t run_id) {
   auto statement = db.prepare(select_runs(db) + " WHERE run_id = ?1");
   statement.bind(1, run_id);
   if (!statement.step()) return std::nullopt;
-  return run_from(statement);
+  return mapping::run_from(statement);
 }
 
 std::vector<SampleRow> read_samples(Database& db, const RowFilter& filter) {
@@ -148,21 +102,7 @@ std::vector<SampleRow> read_samples(Database& db, const RowFilter& filter) {
           epoch + ", seq",
       filter);
   std::vector<SampleRow> rows;
-  while (statement.step()) {
-    SampleRow s;
-    s.run_id = statement.column_int64(0);
-    s.source_id = statement.column_text(1);
-    s.seq = as_uint(statement.column_int64(2));
-    s.stamp_s = statement.column_double(3);
-    s.penetration_m = statement.column_double(4);
-    s.velocity_mps = statement.column_double(5);
-    s.force_n = statement.column_double(6);
-    s.power_setpoint_w = statement.column_double(7);
-    s.in_contact = statement.column_int64(8) != 0;
-    s.utc_s = statement.column_double(9);
-    s.epoch = as_uint(statement.column_int64(10));
-    rows.push_back(std::move(s));
-  }
+  while (statement.step()) rows.push_back(mapping::sample_from(statement));
   return rows;
 }
 
@@ -175,7 +115,7 @@ std::vector<EstimateRow> read_estimates(Database& db, const RowFilter& filter) {
                            " ORDER BY e.estimator_id, e.source_id, " + epoch + ", e.seq",
                        filter);
   std::vector<EstimateRow> rows;
-  while (statement.step()) rows.push_back(estimate_from(statement));
+  while (statement.step()) rows.push_back(mapping::estimate_from(statement));
   return rows;
 }
 
@@ -191,22 +131,7 @@ std::vector<StatusRow> read_status(Database& db, const RowFilter& filter) {
           reopened_column + " FROM status" + where.sql + " ORDER BY rowid",
       filter);
   std::vector<StatusRow> rows;
-  while (statement.step()) {
-    StatusRow s;
-    s.run_id = statement.column_int64(0);
-    s.received_utc = statement.column_text(1);
-    s.estimator_id = statement.column_text(2);
-    s.algorithm = statement.column_text(3);
-    s.updates = as_uint(statement.column_int64(4));
-    s.skipped = as_uint(statement.column_int64(5));
-    s.rejected = as_uint(statement.column_int64(6));
-    s.repaired = as_uint(statement.column_int64(7));
-    s.samples_received = as_uint(statement.column_int64(8));
-    s.config_summary = statement.column_text(9);
-    s.finished = statement.column_int64(10) != 0;
-    if (!statement.is_null(11)) s.reopened = as_uint(statement.column_int64(11));
-    rows.push_back(std::move(s));
-  }
+  while (statement.step()) rows.push_back(mapping::status_from(statement));
   return rows;
 }
 
@@ -220,19 +145,7 @@ std::vector<TruthRow> read_truth(Database& db, const RowFilter& filter) {
                                         " ORDER BY source_id, " + epoch + ", seq_begin",
                                     filter);
   std::vector<TruthRow> rows;
-  while (statement.step()) {
-    TruthRow t;
-    t.run_id = statement.column_int64(0);
-    t.source_id = statement.column_text(1);
-    t.seq_begin = as_uint(statement.column_int64(2));
-    t.stamp_s = statement.column_double(3);
-    t.power_setpoint_w = statement.column_double(4);
-    t.stiffness = statement.column_double(5);
-    t.damping = statement.column_double(6);
-    t.exponent = statement.column_double(7);
-    t.epoch = as_uint(statement.column_int64(8));
-    rows.push_back(std::move(t));
-  }
+  while (statement.step()) rows.push_back(mapping::truth_from(statement));
   return rows;
 }
 
@@ -249,27 +162,18 @@ std::vector<SourceStatusRow> read_source_status(Database& db, const RowFilter& f
           epoch + ", " + overflows + " FROM source_status" + where.sql + " ORDER BY rowid",
       filter);
   std::vector<SourceStatusRow> rows;
-  while (statement.step()) {
-    SourceStatusRow s;
-    s.run_id = statement.column_int64(0);
-    s.received_utc = statement.column_text(1);
-    s.source_id = statement.column_text(2);
-    s.source_kind = statement.column_text(3);
-    s.state = statement.column_text(4);
-    s.origin = statement.column_text(5);
-    if (!statement.is_null(6)) s.samples_published = as_uint(statement.column_int64(6));
-    s.quiet_s = statement.column_double(7);
-    s.epoch = as_uint(statement.column_int64(8));
-    if (!statement.is_null(9)) s.queue_overflows = as_uint(statement.column_int64(9));
-    rows.push_back(std::move(s));
-  }
+  while (statement.step()) rows.push_back(mapping::source_status_from(statement));
   return rows;
 }
 
 std::vector<SourceStatusRow> truncated_sources(Database& db, const RowFilter& filter) {
+  return truncated_sources(read_source_status(db, filter));
+}
+
+std::vector<SourceStatusRow> truncated_sources(std::vector<SourceStatusRow> source_status) {
   // Per stream: an epoch cut off stays cut off when its source restarts as a new epoch.
   std::map<std::pair<std::string, std::uint64_t>, SourceStatusRow> last;
-  for (auto& row : read_source_status(db, filter)) {
+  for (auto& row : source_status) {
     last[{row.source_id, row.epoch}] = std::move(row);
   }
   std::vector<SourceStatusRow> truncated;
@@ -368,10 +272,10 @@ std::vector<EstimateWithSample> read_estimate_series(Database& db, const std::st
   std::vector<EstimateWithSample> series;
   while (statement.step()) {
     EstimateWithSample point;
-    point.estimate = estimate_from(statement);
-    point.power_setpoint_w = statement.column_double(kEstimateColumnCount);
-    point.in_contact = statement.column_int64(kEstimateColumnCount + 1) != 0;
-    point.has_sample = statement.column_int64(kEstimateColumnCount + 2) != 0;
+    point.estimate = mapping::estimate_from(statement);
+    point.power_setpoint_w = statement.column_double(mapping::kEstimateColumnCount);
+    point.in_contact = statement.column_int64(mapping::kEstimateColumnCount + 1) != 0;
+    point.has_sample = statement.column_int64(mapping::kEstimateColumnCount + 2) != 0;
     series.push_back(std::move(point));
   }
   return series;

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "grindid/store/database.hpp"
 #include "grindid/store/rows.hpp"
+#include "grindid/store/store_reader.hpp"
 
 namespace grindid::report {
 
@@ -37,10 +37,10 @@ struct RunData {
   std::vector<store::StatusRow> status;  // as received
 };
 
-// Loads a run; throws std::runtime_error when the run does not exist.
-RunData load_run(store::Database& db, std::int64_t run_id);
+// Loads a run from any store; throws std::runtime_error when the run does not exist.
+RunData load_run(store::StoreReader& db, std::int64_t run_id);
 
 // Run ids present in the database, ascending.
-std::vector<std::int64_t> run_ids(store::Database& db);
+std::vector<std::int64_t> run_ids(store::StoreReader& db);
 
 }  // namespace grindid::report

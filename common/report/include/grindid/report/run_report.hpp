@@ -21,7 +21,7 @@ struct RunReport {
   std::vector<std::vector<Table>> tables;  // per source (aligned with analyses), report order
 };
 
-RunReport analyse_run(store::Database& db, std::int64_t run_id, const AnalysisOptions& options);
+RunReport analyse_run(store::StoreReader& db, std::int64_t run_id, const AnalysisOptions& options);
 
 struct WrittenFiles {
   std::filesystem::path folder;

@@ -10,21 +10,29 @@ struct sqlite3_stmt;
 
 namespace grindid::store {
 
-// Every SQLite failure, with the database path and SQLite's own message.
+// Every store failure, with the database's location and the store's own message.
 class StoreError : public std::runtime_error {
  public:
   explicit StoreError(const std::string& what, int sqlite_code = 0)
       : std::runtime_error(what), sqlite_code_(sqlite_code) {}
+  // A failure of a store other than SQLite (a lost server connection) that may pass.
+  static StoreError transient_failure(const std::string& what) {
+    StoreError error(what);
+    error.transient_ = true;
+    return error;
+  }
 
   // SQLite's extended result code (e.g. SQLITE_FULL, SQLITE_IOERR_WRITE); 0 when the error
   // did not come from SQLite.
   int sqlite_code() const { return sqlite_code_; }
-  // A full disk, an I/O error, a locked or busy file, no memory: the same write may succeed
-  // later, so a recorder keeps its rows and retries instead of giving up.
+  // A full disk, an I/O error, a locked or busy file, no memory, a server restarting or out of
+  // reach: the same write may succeed later, so a recorder keeps its rows and retries instead of
+  // giving up.
   bool transient() const;
 
  private:
   int sqlite_code_ = 0;
+  bool transient_ = false;
 };
 
 class Statement;

@@ -77,6 +77,8 @@ std::vector<EstimateWithSample> read_estimate_series(Database& db, const std::st
 
 // Streams whose last recorded state is silent or lost: cut off, not finished.
 std::vector<SourceStatusRow> truncated_sources(Database& db, const RowFilter& filter = {});
+// The same, of source_status rows in insertion order (read_source_status), for any store.
+std::vector<SourceStatusRow> truncated_sources(std::vector<SourceStatusRow> source_status);
 // "stream cut off: the source went lost without FINISHED (514 published by its last status)".
 std::string describe_truncation(const SourceStatusRow& last);
 

@@ -18,12 +18,13 @@
 #include <cstdint>
 #include <deque>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
-#include <variant>
 
 #include "grindid/store/database.hpp"
 #include "grindid/store/rows.hpp"
+#include "grindid/store/store_writer.hpp"
 
 namespace grindid::store {
 
@@ -40,44 +41,6 @@ struct WriterOptions {
   std::chrono::milliseconds retry_initial{100};
   // ... up to this.
   std::chrono::milliseconds retry_max{5000};
-};
-
-// What the run row records about the recorder.
-struct RunStart {
-  std::optional<int> domain_id;
-  std::string host;           // empty: the writer asks the system
-  std::string logger_config;  // e.g. the config file name and its text
-};
-
-struct WriterCounters {
-  std::uint64_t samples_stored = 0;
-  std::uint64_t estimates_stored = 0;
-  std::uint64_t status_stored = 0;
-  std::uint64_t truth_stored = 0;
-  std::uint64_t source_status_stored = 0;
-  std::uint64_t sample_duplicates = 0;
-  std::uint64_t estimate_duplicates = 0;
-  std::uint64_t truth_duplicates = 0;
-  std::uint64_t transactions = 0;  // commits so far
-  // Rows refused because the backlog was full while the store was failing, or still uncommitted
-  // when the run was closed.
-  std::uint64_t samples_dropped = 0;
-  std::uint64_t estimates_dropped = 0;
-  std::uint64_t status_dropped = 0;
-  std::uint64_t truth_dropped = 0;
-  std::uint64_t source_status_dropped = 0;
-  std::uint64_t failed_writes = 0;  // transactions rolled back by a transient error
-
-  std::uint64_t rows_stored() const {
-    return samples_stored + estimates_stored + status_stored + truth_stored + source_status_stored;
-  }
-  std::uint64_t rows_dropped() const {
-    return samples_dropped + estimates_dropped + status_dropped + truth_dropped +
-           source_status_dropped;
-  }
-  std::uint64_t duplicates() const {
-    return sample_duplicates + estimate_duplicates + truth_duplicates;
-  }
 };
 
 // An INSERT OR IGNORE that hit an existing unique key. table: "samples", "estimates" or "truth";
@@ -110,7 +73,8 @@ using StorageFaultSink = std::function<void(const StorageFault&)>;
 class RecordWriter {
  public:
   // Opens (creating if needed) the database, sets up the schema and opens a run row.
-  RecordWriter(const std::string& path, const RunStart& run, WriterOptions options = {},
+  // store: a store URI (parse_store_uri): an SQLite file or a PostgreSQL database.
+  RecordWriter(const std::string& store, const RunStart& run, WriterOptions options = {},
                DuplicateSink on_duplicate = {}, StorageFaultSink on_fault = {});
   // Closes the run if close() was not called; never throws.
   ~RecordWriter();
@@ -141,36 +105,26 @@ class RecordWriter {
   std::size_t pending_rows() const { return pending_.size(); }
   // Whether the last write failed (rows are being retained for a retry).
   bool failing() const { return failing_; }
-  const std::string& path() const { return db_.path(); }
-  // The connection, for per-connection settings (e.g. PRAGMA max_page_count as a quota).
-  Database& database() { return db_; }
+  // The store as logs may show it (a file path, or a PostgreSQL URI without a password).
+  const std::string& path() const { return store_->location(); }
+  // The SQLite connection, for per-connection settings (e.g. PRAGMA max_page_count as a quota);
+  // throws StoreError for another store.
+  Database& database();
 
  private:
-  using Row = std::variant<SampleRow, EstimateRow, StatusRow, TruthRow, SourceStatusRow>;
-  struct BatchTally;
+  using Row = StoredRow;
 
   void enqueue(Row row, const char* table, std::uint64_t& dropped);
   bool write_pending();
   void write_batch(std::size_t rows);
-  bool insert(const SampleRow& row, BatchTally& tally);
-  bool insert(const EstimateRow& row, BatchTally& tally);
-  bool insert(const StatusRow& row, BatchTally& tally);
-  bool insert(const TruthRow& row, BatchTally& tally);
-  bool insert(const SourceStatusRow& row, BatchTally& tally);
-  void abandon_transaction();
   void on_write_failed(const StoreError& error);
   void report(StorageFault fault) const;
 
-  Database db_;
+  std::unique_ptr<StoreWriter> store_;
   WriterOptions options_;
   DuplicateSink on_duplicate_;
   StorageFaultSink on_fault_;
-  Statement insert_sample_;
-  Statement insert_estimate_;
-  Statement insert_status_;
-  Statement insert_truth_;
   std::int64_t crashed_runs_closed_ = 0;
-  Statement insert_source_status_;
   std::int64_t run_id_ = 0;
   WriterCounters counters_;
   std::deque<Row> pending_;  // in arrival order, not yet committed

@@ -1,0 +1,20 @@
+// The recording schema in PostgreSQL: the SQLite tables (schema.hpp) with the same columns,
+// units and unique keys, plus a schema_version table that says which migrations have run.
+#pragma once
+
+#include "pg_connection.hpp"
+
+namespace grindid::store {
+
+// The version create_pg_schema brings a database to.
+int pg_schema_version();
+
+// Creates the tables of an empty database or runs the migrations an older one lacks, in one
+// transaction under an advisory lock (loggers starting together do not race), then checks the
+// columns. Throws StoreError for a database of a newer grindid or with foreign tables.
+void create_pg_schema(PgConnection& db);
+
+// Throws StoreError unless every table exists with the expected columns.
+void check_pg_schema(PgConnection& db);
+
+}  // namespace grindid::store
