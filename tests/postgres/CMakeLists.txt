@@ -1,7 +1,7 @@
 # The PostgreSQL store against a real server: each test binary run starts one private server
 # (support/pg_server.hpp) and stops it at the end, so the tests are registered as ONE ctest
 # test per binary instead of one per gtest case (each would start its own server). Without the
-# server binaries every test skips, saying so. DDS domains 110-112 (pg_pipeline_test.cpp).
+# server binaries every test skips, saying so. DDS domains 110-113 (pg_pipeline_test.cpp).
 set(_pg_executables grindid-logger grindid-report grindid-summary grindid-acquisition
   grindid-estimator)
 grindid_require_targets(tests/postgres ${_pg_executables} grindid_blackbox)

@@ -1,13 +1,14 @@
 // The real executables with --db postgresql://... on the test binary's own server: the demo
 // pipeline stores every sample once and both estimators' estimates of every in-contact sample,
 // two cells' loggers share one database, and grindid-report and grindid-summary print the same
-// tables from PostgreSQL as from SQLite for the same run. DDS domains 110-112 (tests/pipeline
-// keeps the table of the others).
+// tables from PostgreSQL as from SQLite for the same run, and a server restart under a real-time
+// run loses nothing. DDS domains 110-113 (tests/pipeline keeps the table of the others).
 #include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
+#include <thread>
 
 #include "grindid/store/store_reader.hpp"
 #include "pipeline_fixture.hpp"
@@ -19,6 +20,7 @@ namespace {
 constexpr int kBothStoresDomain = 110;
 constexpr int kCell1Domain = 111;
 constexpr int kCell2Domain = 112;
+constexpr int kRestartDomain = 113;
 
 class PgPipeline : public PipelineTest {
  protected:
@@ -181,6 +183,38 @@ TEST_F(PgPipeline, TwoCellsLoggersWriteTheirSourcesIntoOneDatabase) {
   EXPECT_EQ(domains, (std::set<int>{kCell1Domain, kCell2Domain}));
   expect_complete(recorded(*db, "sim-7"), simulated_samples(test_config("short_sim.yaml")), {});
   expect_complete(recorded(*db, "sim-8"), simulated_samples(second_config), {});
+}
+
+TEST_F(PgPipeline, AServerRestartUnderARealTimeRunLosesNothingAndRaisesTheAlarm) {
+  auto& logger = start_pg_logger("logger-pg", kRestartDomain);
+  auto& acquisition = start_sim(kRestartDomain, 1, "1");  // real time: about 5 s
+  const auto deadline = std::chrono::steady_clock::now() + 20s;
+  // The logger has set up the tables once it says where it records.
+  while (logger.log().find("recording domain") == std::string::npos &&
+         std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(20ms);
+  }
+  const auto db = store::open_store_reader(uri_);
+  while (db->count_samples({}) < 300 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(20ms);
+  }
+  ASSERT_GE(db->count_samples({}), 300) << logger.log();
+  test::shared_pg_server()->stop();
+  std::this_thread::sleep_for(1500ms);  // the logger keeps recording into its backlog
+  test::shared_pg_server()->start();
+  ASSERT_EQ(acquisition.wait_or_kill(60s), 0);
+  logger.send(SIGTERM);
+  ASSERT_EQ(logger.wait_or_kill(30s), 0);
+
+  const auto log = logger.log();
+  EXPECT_NE(log.find("STORAGE FAULT"), std::string::npos) << log;
+  EXPECT_NE(log.find("storage recovered"), std::string::npos) << log;
+  const auto after = store::open_store_reader(uri_);
+  expect_complete(recorded(*after, "sim-7"), short_sim_samples(), {});
+  const auto runs = after->list_runs();
+  ASSERT_EQ(runs.size(), 1u);
+  EXPECT_EQ(runs[0].end_state, std::string(store::kRunStopped));
+  EXPECT_EQ(runs[0].samples_stored, static_cast<std::int64_t>(short_sim_samples()));
 }
 
 }  // namespace

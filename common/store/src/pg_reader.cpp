@@ -71,8 +71,8 @@ class PgReader : public StoreReader {
  public:
   explicit PgReader(const StoreUri& uri) : db_(uri, "grindid-reader") {
     check_pg_schema(db_);
-    // A reader sees one consistent state of the store while recorders keep writing.
-    db_.exec("SET SESSION CHARACTERISTICS AS TRANSACTION ISOLATION LEVEL REPEATABLE READ");
+    // Each query sees what was committed when it ran, as with SQLite: a reader may watch a run
+    // being recorded.
   }
 
   const std::string& location() const override { return db_.location(); }
