@@ -2,10 +2,12 @@
 // by the postgres user when the tests run as root: PostgreSQL refuses to run as root), a free
 // TCP port on 127.0.0.1, the socket inside the folder, trust authentication for user postgres.
 // One server per test binary (shared_pg_server()), stopped and removed when the process ends,
-// also after failed tests. Tests skip with a clear message when the server binaries are absent.
+// also after failed tests, and by a watchdog process when the test binary crashes or is killed.
+// Tests skip with a clear message when the server binaries are absent.
 #pragma once
 
 #include <arpa/inet.h>
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <netinet/in.h>
 #include <pwd.h>
@@ -59,14 +61,13 @@ class PgTestServer {
     run(as_user_ + bin_dir() + "/initdb -D " + data_dir() +
             " -A trust -U postgres -E UTF8 --no-sync > " + dir_.file("initdb.log") + " 2>&1",
         "initdb");
+    start_watchdog();
     start();
   }
 
   ~PgTestServer() {
-    // Immediate: nothing of a test database is worth a checkpoint.
-    std::system((as_user_ + bin_dir() + "/pg_ctl -D " + data_dir() +
-                 " -m immediate -w stop > /dev/null 2>&1")
-                    .c_str());
+    std::system(stop_command().c_str());
+    ::close(watchdog_pipe_);  // the watchdog finds nothing left to do
   }
 
   PgTestServer(const PgTestServer&) = delete;
@@ -111,6 +112,35 @@ class PgTestServer {
  private:
   std::string data_dir() const { return dir_.file("data"); }
 
+  // Immediate: nothing of a test database is worth a checkpoint.
+  std::string stop_command() const {
+    return as_user_ + bin_dir() + "/pg_ctl -D " + data_dir() +
+           " -m immediate -w stop > /dev/null 2>&1";
+  }
+
+  // A test binary that crashes or is killed (a ctest timeout) runs no destructor: a child
+  // process waits for the end of a pipe only this process holds open, then stops the server and
+  // removes its folder. Everything it runs is prepared before the fork.
+  void start_watchdog() {
+    const std::string cleanup = stop_command() + "; rm -rf " + dir_.path().string();
+    int fds[2];
+    // Close-on-exec: the server and the tests' programs must not hold the pipe open.
+    if (::pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error("pipe for the PostgreSQL watchdog");
+    const pid_t pid = ::fork();
+    if (pid < 0) throw std::runtime_error("fork for the PostgreSQL watchdog");
+    if (pid == 0) {
+      ::close(fds[1]);
+      ::setsid();  // not killed with the test's process group
+      char byte;
+      while (::read(fds[0], &byte, 1) > 0) {
+      }
+      ::execl("/bin/sh", "sh", "-c", cleanup.c_str(), static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    ::close(fds[0]);
+    watchdog_pipe_ = fds[1];
+  }
+
   static void run(const std::string& command, const std::string& what) {
     if (std::system(command.c_str()) != 0) throw std::runtime_error(what + " failed: " + command);
   }
@@ -135,6 +165,7 @@ class PgTestServer {
   int port_;
   std::string fsync_;
   std::string as_user_;
+  int watchdog_pipe_ = -1;
 };
 
 // The test binary's server, started by the first test that asks; nullptr (after a skip message
