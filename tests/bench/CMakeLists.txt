@@ -13,3 +13,7 @@ target_link_libraries(grindid-dds-transport-bench PRIVATE grindid_dds grindid_ap
 # (tests/bench/feed_latency.sh runs it).
 add_executable(grindid-feed-latency-bench feed_latency_bench.cpp)
 target_link_libraries(grindid-feed-latency-bench PRIVATE grindid_dds CLI11::CLI11)
+# Rows/s into SQLite and PostgreSQL (--local starts a private server with support/pg_server.hpp).
+add_executable(grindid-store-bench store_bench.cpp)
+target_include_directories(grindid-store-bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(grindid-store-bench PRIVATE grindid_store CLI11::CLI11 GTest::gtest)
