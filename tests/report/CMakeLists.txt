@@ -15,7 +15,8 @@ target_link_libraries(grindid_report_tests PRIVATE grindid_report grindid_report
 gtest_discover_tests(grindid_report_tests TEST_PREFIX "report." DISCOVERY_TIMEOUT 30)
 
 add_executable(grindid_report_cli_tests report_cli_test.cpp)
-target_link_libraries(grindid_report_cli_tests PRIVATE grindid_report_test_support GTest::gtest_main)
+target_link_libraries(grindid_report_cli_tests PRIVATE grindid_report_test_support grindid_process
+  GTest::gtest_main)
 target_compile_definitions(grindid_report_cli_tests PRIVATE
   GRINDID_REPORT_EXE="$<TARGET_FILE:grindid-report>"
   GRINDID_REPORT_CONFIG="${GRINDID_CONFIG_DIR}/report.yaml")
@@ -25,7 +26,7 @@ gtest_discover_tests(grindid_report_cli_tests TEST_PREFIX "report.cli." DISCOVER
 if(TARGET grindid-summary)
   add_executable(grindid_summary_cli_tests summary_cli_test.cpp)
   target_link_libraries(grindid_summary_cli_tests PRIVATE grindid_report_test_support
-    GTest::gtest_main)
+    grindid_process GTest::gtest_main)
   target_compile_definitions(grindid_summary_cli_tests PRIVATE
     GRINDID_SUMMARY_EXE="$<TARGET_FILE:grindid-summary>")
   add_dependencies(grindid_summary_cli_tests grindid-summary)
