@@ -4,8 +4,8 @@
 #   once, both estimators answer every in-contact sample; meanwhile
 #   - a Cyclone DDS subscriber without credentials receives 0 samples,
 #   - a Cyclone DDS publisher without credentials injects 0 samples,
-#   - a logger with a certificate from another CA records 0 samples, and an acquisition with
-#     such a certificate injects 0,
+#   - a logger with a certificate from another CA records 0 samples of the secure stream, and an
+#     acquisition with such a certificate injects 0,
 #   - an acquisition running on the estimator's certificate cannot create its sample writer,
 #   - a logger whose permissions file was tampered with stops at start with a clear error.
 # usage: run_secure_pipeline.sh BIN_DIR SETUP_SH CYCLONE_SUBSCRIBER CYCLONE_PUBLISHER SIM_CONFIG DOMAIN
@@ -119,8 +119,10 @@ check "the Cyclone publisher without credentials did publish (a real attempt)" \
 check "the Cyclone subscriber without credentials is on the domain" \
   'grep -q "FINISHED from '"'intruder'"'" "$work/cyclone_subscriber.log"'
 check "... and received 0 grindid samples" 'grep -q "received 0 of" "$work/cyclone_subscriber.log"'
-other_ca_rows=$(sql "$work/foreign.db" "SELECT count(*) FROM samples")
-check "a logger with another CA's certificate recorded 0 samples ($other_ca_rows)" \
+# The other CA's logger may well record the other CA's own acquisition (they trust each other):
+# what it must not get is the secure stream.
+other_ca_rows=$(sql "$work/foreign.db" "SELECT count(*) FROM samples WHERE source_id = 'secure'")
+check "a logger with another CA's certificate recorded 0 secure samples ($other_ca_rows)" \
   '[ "$other_ca_rows" = 0 ]'
 check "the estimator's certificate cannot publish samples (exit $wrong_role_rc)" \
   '[ "$wrong_role_rc" -ne 0 ]'
