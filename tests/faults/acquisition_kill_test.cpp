@@ -146,15 +146,24 @@ TEST_P(AcquisitionKilledAndRestarted, TheRestartIsANewEpochAndWhatWasPublishedIs
   EXPECT_LE(longest_gap_s(status_received_utc_s(db, "rls")), status_period_s + kMaxBlockedSeconds);
   EXPECT_LE(longest_gap_s(log_line_times_s(logger.log(), "] stored ")), 0.5 + kMaxBlockedSeconds);
 
-  // Both estimators answered every stored sample of both epochs.
+  // Both estimators answered every stored sample of both epochs. Of the killed epoch an
+  // estimator may also have answered a sample or two the logger never got: the source died
+  // between sending its last datagram to one reader and to the other.
+  constexpr std::int64_t kLastDatagramSamples = 16;
   for (const std::string estimator : {"ukf", "rls"}) {
     SCOPED_TRACE(estimator);
     EXPECT_EQ(pipeline_test::unanswered_in_contact(db, estimator, kSource), 0);
     for (const auto& stream : {killed, restarted}) {
       auto filter = stream_filter(stream);
       filter.estimator_id = estimator;
-      EXPECT_EQ(store::count_estimates(db, filter), store::count_samples(db, stream_filter(stream)))
-          << "epoch " << stream.epoch;
+      const auto answered = store::count_estimates(db, filter);
+      const auto stored = store::count_samples(db, stream_filter(stream));
+      if (stream.epoch == restarted.epoch) {
+        EXPECT_EQ(answered, stored) << "epoch " << stream.epoch;
+      } else {
+        EXPECT_GE(answered, stored) << "epoch " << stream.epoch;
+        EXPECT_LE(answered, stored + kLastDatagramSamples) << "epoch " << stream.epoch;
+      }
     }
   }
   EXPECT_NE(ukf.log().find(std::string("source ") + kSource + " started again"), std::string::npos)
