@@ -11,6 +11,7 @@
 grindid_require_targets(tests/dds grindid-acquisition grindid-estimator)
 
 add_executable(grindid_dds_unit_tests
+  test_batches.cpp
   test_checked_helpers.cpp
   test_conversions.cpp
   test_id_checked_type.cpp

@@ -12,8 +12,13 @@ namespace grindid::dds {
 
 namespace msg = ::grindid::msg::dds_;
 
-using ContactSampleMsg = msg::ContactSampleV3_;
-using EstimateMsg = msg::EstimateV2_;
+using ContactSampleMsg = msg::ContactSampleV3_;  // one sample, as the services handle it
+using ContactPointMsg = msg::ContactPoint_;
+using ContactBatchMsg = msg::ContactBatch_;  // on the wire
+using EstimateMsg = msg::EstimateV2_;        // one estimate, as the services handle it
+using EstimatePointMsg = msg::EstimatePoint_;
+using SkippedRunMsg = msg::SkippedRun_;
+using EstimateBatchMsg = msg::EstimateBatch_;  // on the wire
 using EstimatorStatusMsg = msg::EstimatorStatusV3_;
 using SourceStatusMsg = msg::SourceStatusV3_;
 using SimTruthMsg = msg::SimTruthV2_;

@@ -27,6 +27,16 @@ struct MessageTraits<ContactSampleMsg> {
   static constexpr const char* topic = kContactSamplesTopic;
 };
 template <>
+struct MessageTraits<ContactBatchMsg> {
+  using PubSubType = IdCheckedPubSubType<msg::ContactBatch_PubSubType, 1>;
+  static constexpr const char* topic = kContactSamplesTopic;
+};
+template <>
+struct MessageTraits<EstimateBatchMsg> {
+  using PubSubType = IdCheckedPubSubType<msg::EstimateBatch_PubSubType, 3>;
+  static constexpr const char* topic = kEstimatesTopic;
+};
+template <>
 struct MessageTraits<EstimateMsg> {
   using PubSubType = IdCheckedPubSubType<msg::EstimateV2_PubSubType, 3>;
   static constexpr const char* topic = kEstimatesTopic;
