@@ -69,8 +69,22 @@
     demand (allocated_samples 1024): a reader behind grows them the same way, but allocating them
     whole did not change the speed 0 throughput and would cost every reader its whole history at
     start.
-  - The other histories grow on demand (PREALLOCATED_WITH_REALLOC): they are allocated for their
-    usual depth, not for their largest samples (the ids are string<64>).
+  - Samples and estimates travel in batches (ContactBatch_ up to 256 samples, EstimateBatch_),
+    and every history above counts batches. Their types are bounded, and Fast DDS 2.9 turns
+    PREALLOCATED_WITH_REALLOC of a bounded type into PREALLOCATED at the largest size
+    (DataWriterImpl::get_payload_pool): 30720 batches of up to 16.5 KB would be 500 MB reserved
+    at start. Their four profiles are DYNAMIC_REUSABLE instead: a payload is allocated at the size
+    its batch needs and reused. What a history holds is then bounded by how full its batches are:
+    - samples in real time (paced, live): a batch holds what queued while the previous write went
+      out, at most 16 (grindid-acquisition batch_plan.hpp), usually 1: 30720 batches still hold
+      at least 60 s, in a few MB (32 MB if every batch were full);
+    - samples at speed 0: batches of 256 and a depth of history_samples / 256 batches (set in
+      code), so the same samples fit in the same memory; the acknowledgement window counts
+      batches, so no unacknowledged batch is overwritten however full the batches are;
+    - estimates: an estimator answers at most 16 samples per batch (skipped runs aside), so its
+      30720 batches stay within about 50 MB however fast the samples come, and flat once full.
+  - The other histories are small: PREALLOCATED_WITH_REALLOC (PREALLOCATED for these bounded
+    types) at their largest size costs little.
   - Data sharing is OFF in every profile. The types are bounded (string<64> ids), so Fast DDS
     would otherwise deliver between processes of one host through its data-sharing segments in
     /dev/shm, whose interprocess mutexes a SIGKILLed process can leave locked: the next process
@@ -169,7 +183,7 @@
           <nanosec>10000000</nanosec>
         </heartbeatPeriod>
       </times>
-      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+      <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
     </data_writer>
     <data_reader profile_name="grindid_samples_reader">
       <topic>
@@ -194,21 +208,22 @@
           <kind>TRANSIENT_LOCAL</kind>
         </durability>
       </qos>
-      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+      <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
     </data_reader>
 
-    <!-- rt/grindid/estimates: reliable, KEEP_ALL, TRANSIENT_LOCAL (one per sample per estimator);
-         the writer's history is allocated whole (see above) -->
+    <!-- rt/grindid/estimates: reliable, KEEP_ALL, TRANSIENT_LOCAL, one EstimateBatch_ per batch of
+         samples per estimator (at most 16 estimates: see above); 30720 batches are 60 s at
+         512 Hz in real time. The writer's history is allocated whole (see above). -->
     <data_writer profile_name="grindid_estimates_writer">
       <topic>
         <historyQos>
           <kind>KEEP_ALL</kind>
         </historyQos>
         <resourceLimitsQos>
-          <max_samples>65536</max_samples>
+          <max_samples>30720</max_samples>
           <max_instances>1</max_instances>
-          <max_samples_per_instance>65536</max_samples_per_instance>
-          <allocated_samples>65536</allocated_samples>
+          <max_samples_per_instance>30720</max_samples_per_instance>
+          <allocated_samples>30720</allocated_samples>
         </resourceLimitsQos>
       </topic>
       <qos>
@@ -231,7 +246,7 @@
           <nanosec>10000000</nanosec>
         </heartbeatPeriod>
       </times>
-      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+      <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
     </data_writer>
     <data_reader profile_name="grindid_estimates_reader">
       <topic>
@@ -239,9 +254,9 @@
           <kind>KEEP_ALL</kind>
         </historyQos>
         <resourceLimitsQos>
-          <max_samples>65536</max_samples>
+          <max_samples>32768</max_samples>
           <max_instances>1</max_instances>
-          <max_samples_per_instance>65536</max_samples_per_instance>
+          <max_samples_per_instance>32768</max_samples_per_instance>
           <allocated_samples>1024</allocated_samples>
         </resourceLimitsQos>
       </topic>
@@ -256,7 +271,7 @@
           <kind>TRANSIENT_LOCAL</kind>
         </durability>
       </qos>
-      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+      <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
     </data_reader>
 
     <!-- rt/grindid/estimator_status: reliable, KEEP_LAST 1, TRANSIENT_LOCAL, ~1 Hz -->

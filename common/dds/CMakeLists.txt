@@ -7,6 +7,7 @@ target_include_directories(grindid_source_watchdog PUBLIC include)
 # create_* helpers, topic names, typed writers/readers, conversions to the estimation types.
 add_library(grindid_dds
   src/ack_deadline.cpp
+  src/batch_readers.cpp
   src/batches.cpp
   src/checked.cpp
   src/conversions.cpp

@@ -4,6 +4,7 @@ grindid_require_targets(services/acquisition grindid_config grindid_dds grindid_
 add_library(grindid_acquisition_service STATIC
   src/acquisition_app.cpp
   src/acquisition_options.cpp
+  src/batch_plan.cpp
   src/input_aligner.cpp
   src/live_options.cpp
   src/live_source.cpp

@@ -7,6 +7,7 @@
 #include "grindid/advisor/advisor.hpp"
 #include "grindid/advisor/contact_model_feed.hpp"
 #include "grindid/config/duration.hpp"
+#include "grindid/dds/batch_readers.hpp"
 #include "grindid/dds/data_waiter.hpp"
 #include "grindid/dds/participant.hpp"
 #include "grindid/dds/qos_profiles.hpp"
@@ -20,7 +21,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 namespace msg = dds::msg;
 
-// Bounds one batch so advisories and stop requests are handled under a continuous stream.
+// Bounds one round of taking so advisories and stop requests are handled under a continuous stream.
 constexpr std::size_t kMaxBatch = 512;
 
 void log_advisory(const advisor::Advisory& a) {
@@ -45,8 +46,8 @@ int AdvisorApp::run() {
       dds::ParticipantOptions{options_.domain_id, options_.participant_profile, "grindid-advisor"});
   dds::TypedWriter<dds::ContactModelMsg> models(participant, dds::kContactModelWriterProfile);
   dds::TypedWriter<dds::AdvisoryMsg> advisories(participant, dds::kAdvisoriesWriterProfile);
-  dds::TypedReader<dds::ContactSampleMsg> samples(participant, dds::kSamplesReaderProfile);
-  dds::TypedReader<dds::EstimateMsg> estimates(participant, dds::kEstimatesReaderProfile);
+  dds::ContactSampleReader samples(participant, dds::kSamplesReaderProfile);
+  dds::EstimateReader estimates(participant, dds::kEstimatesReaderProfile);
   dds::TypedReader<dds::SourceStatusMsg> sources(participant, dds::kSourceStatusReaderProfile);
   dds::DataWaiter waiter;
   waiter.watch(samples.get());
@@ -86,14 +87,15 @@ int AdvisorApp::run() {
     // Samples first (an estimate takes the power of its sample), then the estimates, then the
     // samples that came meanwhile: the silence rule compares arrival times with the clock, and
     // a long batch of estimates must not make the source look silent. One clock read per batch.
-    const auto drain = [&](auto& reader, const auto& handler) {
+    const auto drain = [&](const auto& take_some) {
       do {
         taken_at = Clock::now();
-      } while (reader.take(handler, kMaxBatch) == kMaxBatch && !stop_requested());
+      } while (take_some() >= kMaxBatch && !stop_requested());
     };
-    drain(samples, on_sample);
-    drain(estimates, on_estimate);
-    drain(samples, on_sample);
+    const auto take_samples = [&] { return samples.take(on_sample, kMaxBatch); };
+    drain(take_samples);
+    drain([&] { return estimates.take(on_estimate, {}, kMaxBatch); });
+    drain(take_samples);
     advisor.check(Clock::now());
     for (const auto& a : advisor.take()) {
       log_advisory(a);

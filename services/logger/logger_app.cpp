@@ -34,10 +34,8 @@ LoggerApp::LoggerApp(const LoggerConfig& config, int domain_id)
           [this](const store::StorageFault& f) { storage_alarm_.on_fault(f); })),
       participant_(participant_options(config, domain_id)),
       progress_(config.progress_interval) {
-  samples_ = std::make_unique<dds::TypedReader<dds::ContactSampleMsg>>(participant_,
-                                                                       dds::kSamplesReaderProfile);
-  estimates_ = std::make_unique<dds::TypedReader<dds::EstimateMsg>>(participant_,
-                                                                    dds::kEstimatesReaderProfile);
+  samples_ = std::make_unique<dds::ContactSampleReader>(participant_, dds::kSamplesReaderProfile);
+  estimates_ = std::make_unique<dds::EstimateReader>(participant_, dds::kEstimatesReaderProfile);
   estimator_status_ = std::make_unique<dds::TypedReader<dds::EstimatorStatusMsg>>(
       participant_, dds::kEstimatorStatusReaderProfile);
   source_status_ = std::make_unique<dds::TypedReader<dds::SourceStatusMsg>>(
@@ -170,6 +168,16 @@ std::size_t LoggerApp::take_all() {
           return;
         }
         store_estimate(m, from);
+      },
+      [&](const dds::EstimateBatchMsg& batch, const dds::SkippedRunMsg& run, const auto&) {
+        unstored_skips_ += run.count();
+        skip_log_.warn(
+            "skipped run",
+            fmt::format("{}: a run of {} samples of {} answered without an update "
+                        "(seq {}): this logger does not store skipped runs ({} samples "
+                        "so far)",
+                        batch.estimator_id().to_string(), run.count(),
+                        batch.source_id().to_string(), run.first_seq(), unstored_skips_));
       },
       kTakeBatch);
   taken += estimator_status_->take([&](const auto& m, const auto& info) {

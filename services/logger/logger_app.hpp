@@ -11,6 +11,7 @@
 #include <string>
 
 #include "follower_watch.hpp"
+#include "grindid/dds/batch_readers.hpp"
 #include "grindid/dds/data_waiter.hpp"
 #include "grindid/dds/participant.hpp"
 #include "grindid/dds/source_watchdog.hpp"
@@ -62,8 +63,8 @@ class LoggerApp {
   dds::Participant participant_;
   // Members die in reverse order: the waiter before the readers it watches, the readers
   // before the participant, and the writer (run row already closed by run()) last.
-  std::unique_ptr<dds::TypedReader<dds::ContactSampleMsg>> samples_;
-  std::unique_ptr<dds::TypedReader<dds::EstimateMsg>> estimates_;
+  std::unique_ptr<dds::ContactSampleReader> samples_;
+  std::unique_ptr<dds::EstimateReader> estimates_;
   std::unique_ptr<dds::TypedReader<dds::EstimatorStatusMsg>> estimator_status_;
   std::unique_ptr<dds::TypedReader<dds::SourceStatusMsg>> source_status_;
   std::unique_ptr<dds::TypedReader<dds::SimTruthMsg>> truth_;
@@ -78,6 +79,10 @@ class LoggerApp {
   std::map<std::string, std::uint64_t> current_epochs_;
   dds::SourceWatchdog source_watchdog_;
   OriginFilter origin_filter_;
+  // Runs of samples an estimator answered without an update (EstimateBatch_ skipped): the store
+  // has no table for them yet, so they are counted and logged, not recorded.
+  std::uint64_t unstored_skips_ = 0;
+  app::RateLimitedLog skip_log_{std::chrono::seconds(10), 1};
   // Samples and estimates of a stream from a new participant while its owner is still matched
   // (held_rows.hpp): 3 s is the 1.5 s lease with room for a late announcement and a loaded
   // host; 65536 rows are 2 min of a 512 Hz stream.

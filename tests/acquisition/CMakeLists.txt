@@ -10,6 +10,7 @@ add_executable(grindid_fake_netft_sensor fake_netft_sensor.cpp)
 target_link_libraries(grindid_fake_netft_sensor PRIVATE grindid_netft CLI11::CLI11)
 
 add_executable(grindid_acquisition_unit_tests
+  batch_plan_test.cpp
   bounded_queue_test.cpp
   input_aligner_test.cpp
   live_options_test.cpp

@@ -26,14 +26,15 @@ SourceSample sample_at(double time_s) {
 class HeldWriter {
  public:
   QueuedPublisher::PublishFn publish_fn() {
-    return [this](const SourceSample& s, const dds::KeepWaiting& keep_waiting) {
+    return [this](const std::vector<SourceSample>& batch, const dds::KeepWaiting& keep_waiting) {
       entered_ = true;
       while (held_) {
         if (keep_waiting && !keep_waiting()) return false;
         std::this_thread::sleep_for(1ms);
       }
       std::lock_guard<std::mutex> lock(mutex_);
-      published_.push_back(s.time_s);
+      for (const auto& s : batch) published_.push_back(s.time_s);
+      batch_sizes_.push_back(batch.size());
       return true;
     };
   }
@@ -46,12 +47,17 @@ class HeldWriter {
     std::lock_guard<std::mutex> lock(mutex_);
     return published_;
   }
+  std::vector<std::size_t> batch_sizes() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return batch_sizes_;
+  }
 
  private:
   std::atomic<bool> held_{true};
   std::atomic<bool> entered_{false};
   std::mutex mutex_;
   std::vector<double> published_;
+  std::vector<std::size_t> batch_sizes_;
 };
 
 dds::AckDeadline deadline_in(std::chrono::milliseconds time) {
@@ -83,6 +89,29 @@ TEST(QueuedPublisher, WaitModeLosesNothing) {
   ASSERT_EQ(published.size(), 200u);
   for (int i = 0; i < 200; ++i) EXPECT_EQ(published[i], i);
   EXPECT_EQ(queued.overflows(), 0u);
+}
+
+TEST(QueuedPublisher, ABacklogGoesOutInBatchesAndAnIdleWriterSendsEachSampleAtOnce) {
+  HeldWriter writer;
+  QueuedPublisher queued(writer.publish_fn(), 16, WhenQueueFull::kDrop, 4);
+  ASSERT_TRUE(queued.offer(sample_at(0), {}));
+  writer.wait_until_entered();  // sample 0 alone in the stalled write
+  for (int i = 1; i <= 10; ++i) ASSERT_TRUE(queued.offer(sample_at(i), {}));
+  writer.release();
+  while (writer.published().size() < 11) std::this_thread::sleep_for(1ms);
+  // The writer now keeps up: one sample, one batch, without waiting for more.
+  for (int i = 11; i <= 13; ++i) {
+    ASSERT_TRUE(queued.offer(sample_at(i), {}));
+    while (writer.published().size() < static_cast<std::size_t>(i + 1)) {
+      std::this_thread::sleep_for(1ms);
+    }
+  }
+  auto deadline = deadline_in(10s);
+  queued.drain(deadline);
+  std::vector<double> expected;
+  for (int i = 0; i <= 13; ++i) expected.push_back(i);
+  EXPECT_EQ(writer.published(), expected);
+  EXPECT_EQ(writer.batch_sizes(), (std::vector<std::size_t>{1, 4, 4, 2, 1, 1, 1}));
 }
 
 TEST(QueuedPublisher, WaitModeGivesUpWhenToldToStop) {
@@ -127,7 +156,7 @@ TEST(QueuedPublisher, RecordsTheLongestHoldUpOfTheWriter) {
 
 TEST(QueuedPublisher, AWriterErrorReachesTheSensorLoop) {
   QueuedPublisher queued(
-      [](const SourceSample&, const dds::KeepWaiting&) -> bool {
+      [](const std::vector<SourceSample>&, const dds::KeepWaiting&) -> bool {
         throw std::runtime_error("write failed");
       },
       4, WhenQueueFull::kDrop);

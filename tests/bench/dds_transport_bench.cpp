@@ -40,15 +40,16 @@ int run_reader(int domain, std::size_t count, double timeout_s) {
   latencies.reserve(count);
   std::atomic<std::size_t> received{0};
   double first = 0.0, last = 0.0;
-  gdds::TypedReader<gdds::ContactSampleMsg> reader(participant, gdds::kSamplesReaderProfile,
-                                                   [&](const auto& sample, const auto&) {
-                                                     const double t = now_s();
-                                                     const std::lock_guard<std::mutex> lock(mutex);
-                                                     if (latencies.empty()) first = t;
-                                                     last = t;
-                                                     latencies.push_back(t - sample.stamp_s());
-                                                     ++received;
-                                                   });
+  gdds::TypedReader<gdds::ContactBatchMsg> reader(participant, gdds::kSamplesReaderProfile,
+                                                  [&](const auto& batch, const auto&) {
+                                                    const double t = now_s();
+                                                    const std::lock_guard<std::mutex> lock(mutex);
+                                                    if (latencies.empty()) first = t;
+                                                    last = t;
+                                                    for (const auto& point : batch.points())
+                                                      latencies.push_back(t - point.stamp_s());
+                                                    received += batch.points().size();
+                                                  });
   const auto until = Clock::now() + std::chrono::duration<double>(timeout_s);
   while (received < count && Clock::now() < until)
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
@@ -71,24 +72,26 @@ int run_reader(int domain, std::size_t count, double timeout_s) {
 
 int run_writer(int domain, std::size_t count, double rate_hz, double wait_s) {
   gdds::Participant participant(gdds::ParticipantOptions{domain});
-  gdds::TypedWriter<gdds::ContactSampleMsg> writer(participant, gdds::kSamplesWriterProfile);
+  gdds::TypedWriter<gdds::ContactBatchMsg> writer(participant, gdds::kSamplesWriterProfile);
   if (!writer.wait_for_readers(1, std::chrono::milliseconds(static_cast<long long>(wait_s * 1000)),
                                [] { return true; })) {
     std::printf("no reader matched\n");
     return 1;
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(500));  // let discovery settle
-  gdds::ContactSampleMsg sample;
+  // One sample per write, as the acquisition sends them in real time.
+  gdds::ContactBatchMsg sample;
   sample.source_id("bench");
+  sample.points().resize(1);
   const auto start = Clock::now();
   for (std::size_t i = 0; i < count; ++i) {
     if (rate_hz > 0) {
       std::this_thread::sleep_until(start + std::chrono::duration_cast<Clock::duration>(
                                                 std::chrono::duration<double>(i / rate_hz)));
     }
-    sample.seq(i);
-    sample.force_n(static_cast<double>(i));
-    sample.stamp_s(now_s());
+    sample.first_seq(i);
+    sample.points()[0].force_n(static_cast<double>(i));
+    sample.points()[0].stamp_s(now_s());
     const auto give_up = Clock::now() + std::chrono::seconds(10);
     while (!writer.try_write(sample)) {
       if (Clock::now() > give_up) {

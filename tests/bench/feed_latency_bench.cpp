@@ -46,12 +46,14 @@ int main(int argc, char** argv) {
   std::vector<double> latencies_us;
   grindid::dds::Participant participant(
       grindid::dds::ParticipantOptions{domain, grindid::dds::kParticipantProfile, "feed-latency"});
-  grindid::dds::TypedReader<grindid::dds::ContactSampleMsg> samples(
+  grindid::dds::TypedReader<grindid::dds::ContactBatchMsg> samples(
       participant, grindid::dds::kSamplesReaderProfile,
-      [&](const grindid::dds::ContactSampleMsg& s, const auto&) {
+      [&](const grindid::dds::ContactBatchMsg& batch, const auto&) {
         const auto now = Clock::now();
         std::lock_guard lock(mutex);
-        sample_arrival.emplace(s.seq(), now);
+        for (std::size_t i = 0; i < batch.points().size(); ++i) {
+          sample_arrival.emplace(batch.first_seq() + i, now);
+        }
       });
   grindid::dds::TypedReader<grindid::dds::ContactModelMsg> models(
       participant, grindid::dds::kContactModelReaderProfile,

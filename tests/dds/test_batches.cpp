@@ -137,6 +137,14 @@ TEST(EstimateBatches, AnswersOfAnotherStreamOrAnOlderSeqStartANewBatch) {
   EXPECT_EQ(batcher.batch().estimator_id(), "rls");
 }
 
+TEST(EstimateBatches, SkipsCanTravelAsEstimates) {
+  EstimateBatcher batcher(8, EstimateBatcher::Skips::kAsEstimates);
+  for (std::uint64_t seq = 0; seq < 4; ++seq) ASSERT_TRUE(batcher.add(estimate(seq, kSkip)));
+  EXPECT_TRUE(batcher.batch().skipped().empty());
+  ASSERT_EQ(batcher.batch().estimates().size(), 4u);
+  EXPECT_EQ(answers_of(batcher.batch()).estimates[3], estimate(3, kSkip));
+}
+
 TEST(EstimateBatches, HostileBatchesAreNamed) {
   EstimateBatchMsg batch;
   EXPECT_TRUE(batch_problem(batch)) << "empty";

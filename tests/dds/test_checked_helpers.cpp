@@ -48,16 +48,16 @@ TEST_F(CheckedHelpers, DomainOutOfRange) {
 
 TEST_F(CheckedHelpers, UnknownWriterAndReaderProfiles) {
   Participant participant(ParticipantOptions{test::domains::kCheckedHelpers});
-  expect_error_naming([&] { TypedWriter<ContactSampleMsg> writer(participant, "no_such_writer"); },
+  expect_error_naming([&] { TypedWriter<ContactBatchMsg> writer(participant, "no_such_writer"); },
                       {"no_such_writer", "rt/grindid/contact_samples"});
-  expect_error_naming([&] { TypedReader<EstimateMsg> reader(participant, "no_such_reader"); },
+  expect_error_naming([&] { TypedReader<EstimateBatchMsg> reader(participant, "no_such_reader"); },
                       {"no_such_reader", "rt/grindid/estimates"});
 }
 
 TEST_F(CheckedHelpers, TopicClashNamesTheTopic) {
   Participant participant(ParticipantOptions{test::domains::kCheckedHelpers});
   // A topic's type cannot change: creating one under another type's name must fail clearly.
-  participant.topic<ContactSampleMsg>("rt/grindid/test_topic");
+  participant.topic<ContactBatchMsg>("rt/grindid/test_topic");
   expect_error_naming(
       [&] {
         create_topic_checked(participant.get(), "rt/grindid/test_topic",

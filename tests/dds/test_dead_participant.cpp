@@ -5,6 +5,7 @@
 
 #include <thread>
 
+#include "grindid/dds/batches.hpp"
 #include "grindid/dds/participant.hpp"
 #include "grindid/dds/qos_profiles.hpp"
 #include "grindid/dds/typed_writer.hpp"
@@ -26,7 +27,7 @@ TEST(DeadParticipant, AKilledReaderIsUnmatchedWithinTheLease) {
   dds::load_qos_profiles(dds::default_qos_file());
   const int domain = domains::kDeadParticipant;
   dds::Participant participant(dds::ParticipantOptions{domain});
-  dds::TypedWriter<dds::ContactSampleMsg> samples(participant, dds::kSamplesWriterProfile);
+  dds::TypedWriter<dds::ContactBatchMsg> samples(participant, dds::kSamplesWriterProfile);
 
   // The estimator's samples reader is the peer; it never sees a sample, it only has to exist.
   LoggedProcess reader(
@@ -38,7 +39,7 @@ TEST(DeadParticipant, AKilledReaderIsUnmatchedWithinTheLease) {
   sample.source_id("lease-test");
   for (std::uint64_t seq = 0; seq < 100; ++seq) {
     sample.seq(seq);
-    ASSERT_TRUE(samples.write(sample));
+    ASSERT_TRUE(samples.write(dds::batch_of(sample)));
   }
   std::this_thread::sleep_for(300ms);
 

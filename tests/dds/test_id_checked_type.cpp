@@ -26,24 +26,24 @@ void lengthen_first_id(SerializedPayload_t& payload, std::uint32_t chars) {
 }
 
 TEST(IdCheckedType, AnIdOfSixtyFourFitsAndOneCharacterMoreIsRefused) {
-  ContactSampleMsg sample;
-  sample.source_id(std::string(64, 's'));
-  auto payload = serialized(sample);
+  ContactBatchMsg batch;
+  batch.source_id(std::string(64, 's'));
+  auto payload = serialized(batch);
   ASSERT_EQ(payload.data[1], 1);  // little-endian CDR, as the test below patches it
   EXPECT_TRUE(leading_ids_fit(payload, 1, kMaxIdLength));
   lengthen_first_id(payload, 65);
   EXPECT_FALSE(leading_ids_fit(payload, 1, kMaxIdLength));
 
   // Through the type support the readers use: the sample is not delivered, and counted.
-  typename MessageTraits<ContactSampleMsg>::PubSubType type;
-  ContactSampleMsg out;
+  typename MessageTraits<ContactBatchMsg>::PubSubType type;
+  ContactBatchMsg out;
   const auto refused_before = refused_for_long_ids();
   EXPECT_FALSE(type.deserialize(&payload, &out));
   EXPECT_EQ(refused_for_long_ids(), refused_before + 1);
 }
 
 TEST(IdCheckedType, EveryLeadingIdIsChecked) {
-  EstimateMsg estimate;
+  EstimateBatchMsg estimate;
   estimate.estimator_id("ukf-1");
   estimate.algorithm("ukf");
   estimate.source_id(std::string(64, 'x'));
@@ -52,8 +52,8 @@ TEST(IdCheckedType, EveryLeadingIdIsChecked) {
   EXPECT_TRUE(leading_ids_fit(payload, 3, kMaxIdLength));
   EXPECT_FALSE(leading_ids_fit(payload, 3, 63));  // the third id is 64 long
   EXPECT_TRUE(leading_ids_fit(payload, 2, 63));
-  typename MessageTraits<EstimateMsg>::PubSubType type;
-  EstimateMsg out;
+  typename MessageTraits<EstimateBatchMsg>::PubSubType type;
+  EstimateBatchMsg out;
   ASSERT_TRUE(type.deserialize(&payload, &out));
   EXPECT_EQ(out.source_id().size(), 64u);
   EXPECT_EQ(out.epoch(), 7u);

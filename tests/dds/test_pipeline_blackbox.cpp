@@ -230,9 +230,10 @@ TEST_F(PipelineBlackbox, ReplayPublishesTheCsvRows) {
   }
 }
 
-// --speed 0 is paced by the readers, not by a blocking history: with a 64-sample KEEP_LAST
-// history the acquisition waits for every reader's acknowledgements each 32 samples, so neither
-// the estimator nor this test's reader misses a sample of a stream ~40 times the history.
+// --speed 0 is paced by the readers, not by a blocking history: with a 64-sample history (two
+// KEEP_LAST batches of up to 256) the acquisition waits for every reader's acknowledgements after
+// each batch, so neither the estimator nor this test's reader misses a sample of a stream ~40
+// times the history.
 TEST_F(PipelineBlackbox, SpeedZeroWaitsForAcknowledgementsInsteadOfOverwriting) {
   const int domain = domains::kSpeedZeroAckWindow;
   StreamCollector collector(domain);
@@ -247,7 +248,8 @@ TEST_F(PipelineBlackbox, SpeedZeroWaitsForAcknowledgementsInsteadOfOverwriting) 
                             "window_acquisition");
   expect_clean_exit(acquisition, 60s, "grindid-acquisition");
   expect_clean_exit(rls, 20s, "grindid-estimator rls-w");
-  EXPECT_NE(acquisition.log().find("readers acknowledge every 32 samples"), std::string::npos)
+  EXPECT_NE(acquisition.log().find("readers acknowledge every 1 batch(es) of up to 256 samples"),
+            std::string::npos)
       << acquisition.log();
 
   const auto finished = collector.finished("window");

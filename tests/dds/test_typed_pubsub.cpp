@@ -1,5 +1,5 @@
-// TypedWriter/TypedReader/DataWaiter in one process: matching, back-pressure free delivery of a
-// burst larger than the writer history, and both ways of consuming (poll and listener).
+// TypedWriter/TypedReader/DataWaiter and the batch readers in one process: matching, reliable
+// in-order delivery of a burst, and both ways of consuming (poll and listener).
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -7,6 +7,8 @@
 #include <thread>
 #include <vector>
 
+#include "grindid/dds/batch_readers.hpp"
+#include "grindid/dds/batches.hpp"
 #include "grindid/dds/data_waiter.hpp"
 #include "grindid/dds/participant.hpp"
 #include "grindid/dds/typed_reader.hpp"
@@ -18,7 +20,7 @@ namespace {
 
 using namespace std::chrono_literals;
 
-// More than the samples writer history (8192): the writer must wait for acknowledgements.
+// Samples, one batch each.
 constexpr std::uint64_t kBurst = 20000;
 
 ContactSampleMsg sample(std::uint64_t seq) {
@@ -38,8 +40,8 @@ class TypedPubSub : public ::testing::Test {
 TEST_F(TypedPubSub, PollingReaderGetsEveryReliableSampleInOrder) {
   Participant pub_side(ParticipantOptions{test::domains::kTypedPubSub, kParticipantProfile, "pub"});
   Participant sub_side(ParticipantOptions{test::domains::kTypedPubSub, kParticipantProfile, "sub"});
-  TypedWriter<ContactSampleMsg> writer(pub_side, kSamplesWriterProfile);
-  TypedReader<ContactSampleMsg> reader(sub_side, kSamplesReaderProfile);
+  TypedWriter<ContactBatchMsg> writer(pub_side, kSamplesWriterProfile);
+  ContactSampleReader reader(sub_side, kSamplesReaderProfile);
   ASSERT_TRUE(writer.wait_for_readers(1, 5s));
   ASSERT_TRUE(reader.wait_for_writers(1, 5s));
 
@@ -54,7 +56,7 @@ TEST_F(TypedPubSub, PollingReaderGetsEveryReliableSampleInOrder) {
           [&](const ContactSampleMsg& s, const fdds::SampleInfo&) { received.push_back(s.seq()); });
     }
   });
-  for (std::uint64_t seq = 0; seq < kBurst; ++seq) ASSERT_TRUE(writer.write(sample(seq)));
+  for (std::uint64_t seq = 0; seq < kBurst; ++seq) ASSERT_TRUE(writer.write(batch_of(sample(seq))));
   EXPECT_TRUE(writer.wait_for_acknowledgments(10s));
   consumer.join();
 
@@ -66,27 +68,28 @@ TEST_F(TypedPubSub, PollingReaderGetsEveryReliableSampleInOrder) {
 TEST_F(TypedPubSub, ListenerReaderAndLateTransientLocalReader) {
   Participant pub_side(ParticipantOptions{test::domains::kListenerReader});
   Participant sub_side(ParticipantOptions{test::domains::kListenerReader});
-  TypedWriter<EstimateMsg> writer(pub_side, kEstimatesWriterProfile);
+  TypedWriter<EstimateBatchMsg> writer(pub_side, kEstimatesWriterProfile);
 
   std::mutex mutex;
   std::vector<std::uint64_t> live;
-  TypedReader<EstimateMsg> listener(sub_side, kEstimatesReaderProfile,
-                                    [&](const EstimateMsg& e, const fdds::SampleInfo&) {
-                                      std::lock_guard<std::mutex> lock(mutex);
-                                      live.push_back(e.seq());
-                                    });
+  TypedReader<EstimateBatchMsg> listener(
+      sub_side, kEstimatesReaderProfile, [&](const EstimateBatchMsg& b, const fdds::SampleInfo&) {
+        std::lock_guard<std::mutex> lock(mutex);
+        for_each_answer(
+            b, [&](const EstimateMsg& e) { live.push_back(e.seq()); }, [](const auto&) {});
+      });
   ASSERT_TRUE(writer.wait_for_readers(1, 5s));
   constexpr std::uint64_t kCount = 3000;
   for (std::uint64_t seq = 0; seq < kCount; ++seq) {
     EstimateMsg e;
     e.estimator_id("ukf-1");
     e.seq(seq);
-    ASSERT_TRUE(writer.write(e));
+    ASSERT_TRUE(writer.write(batch_of(e)));
   }
   EXPECT_TRUE(writer.wait_for_acknowledgments(10s));
 
   // TRANSIENT_LOCAL: a reader created after the fact still receives the history.
-  TypedReader<EstimateMsg> late(sub_side, kEstimatesReaderProfile);
+  EstimateReader late(sub_side, kEstimatesReaderProfile);
   std::vector<std::uint64_t> history;
   const auto deadline = std::chrono::steady_clock::now() + 10s;
   while (history.size() < kCount && std::chrono::steady_clock::now() < deadline) {

@@ -25,8 +25,8 @@ TEST(WireNames, TopicNamesFollowTheRos2Convention) {
 }
 
 TEST(WireNames, GeneratedTypesRegisterRos2TypeNames) {
-  EXPECT_EQ(registered_type_name<ContactSampleMsg>(), "grindid::msg::dds_::ContactSampleV3_");
-  EXPECT_EQ(registered_type_name<EstimateMsg>(), "grindid::msg::dds_::EstimateV2_");
+  EXPECT_EQ(registered_type_name<ContactBatchMsg>(), "grindid::msg::dds_::ContactBatch_");
+  EXPECT_EQ(registered_type_name<EstimateBatchMsg>(), "grindid::msg::dds_::EstimateBatch_");
   EXPECT_EQ(registered_type_name<EstimatorStatusMsg>(), "grindid::msg::dds_::EstimatorStatusV3_");
   EXPECT_EQ(registered_type_name<SourceStatusMsg>(), "grindid::msg::dds_::SourceStatusV3_");
   EXPECT_EQ(registered_type_name<SimTruthMsg>(), "grindid::msg::dds_::SimTruthV2_");
@@ -34,8 +34,8 @@ TEST(WireNames, GeneratedTypesRegisterRos2TypeNames) {
 
 TEST(WireNames, KeylessTypes) {
   // No @key: one instance per topic, so KEEP_ALL limits apply to the whole stream.
-  EXPECT_FALSE(MessageTraits<ContactSampleMsg>::PubSubType().m_isGetKeyDefined);
-  EXPECT_FALSE(MessageTraits<EstimateMsg>::PubSubType().m_isGetKeyDefined);
+  EXPECT_FALSE(MessageTraits<ContactBatchMsg>::PubSubType().m_isGetKeyDefined);
+  EXPECT_FALSE(MessageTraits<EstimateBatchMsg>::PubSubType().m_isGetKeyDefined);
 }
 
 TEST(WireNames, ParticipantTopicsCarryTheirTypes) {
@@ -45,10 +45,10 @@ TEST(WireNames, ParticipantTopicsCarryTheirTypes) {
     EXPECT_EQ(topic->get_name(), name);
     EXPECT_EQ(topic->get_type_name(), type);
   };
-  check(participant.topic<ContactSampleMsg>(), "rt/grindid/contact_samples",
-        "grindid::msg::dds_::ContactSampleV3_");
-  check(participant.topic<EstimateMsg>(), "rt/grindid/estimates",
-        "grindid::msg::dds_::EstimateV2_");
+  check(participant.topic<ContactBatchMsg>(), "rt/grindid/contact_samples",
+        "grindid::msg::dds_::ContactBatch_");
+  check(participant.topic<EstimateBatchMsg>(), "rt/grindid/estimates",
+        "grindid::msg::dds_::EstimateBatch_");
   check(participant.topic<EstimatorStatusMsg>(), "rt/grindid/estimator_status",
         "grindid::msg::dds_::EstimatorStatusV3_");
   check(participant.topic<SourceStatusMsg>(), "rt/grindid/source_status",
@@ -56,7 +56,7 @@ TEST(WireNames, ParticipantTopicsCarryTheirTypes) {
   check(participant.topic<SimTruthMsg>(), "rt/grindid/sim_truth",
         "grindid::msg::dds_::SimTruthV2_");
   // Asking again returns the same topic instead of failing on a duplicate.
-  EXPECT_EQ(participant.topic<EstimateMsg>(), participant.topic<EstimateMsg>());
+  EXPECT_EQ(participant.topic<EstimateBatchMsg>(), participant.topic<EstimateBatchMsg>());
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include <optional>
 #include <thread>
 
+#include "grindid/dds/batches.hpp"
 #include "grindid/dds/messages.hpp"
 #include "grindid/dds/participant.hpp"
 #include "grindid/dds/qos_profiles.hpp"
@@ -34,25 +35,26 @@ constexpr auto kWatchAfterJoin = 3s;
 // Writes while the history is sent: about 512 Hz, as the acquisition writes.
 constexpr auto kWritePeriod = 2ms;
 
-dds::ContactSampleMsg sample_with_seq(std::uint64_t seq) {
+// One sample per batch, as the acquisition sends them in real time.
+dds::ContactBatchMsg sample_with_seq(std::uint64_t seq) {
   dds::ContactSampleMsg sample;
   sample.source_id("history-burst");
   sample.seq(seq);
-  return sample;
+  return dds::batch_of(sample);
 }
 
 TEST_F(PipelineTest, AReaderJoiningAFullHistoryDoesNotCutTheWriterOffFromTheOthers) {
   constexpr int kDomain = 122;
   dds::load_qos_profiles(dds::default_qos_file());
   dds::Participant source(dds::ParticipantOptions{kDomain});
-  dds::TypedWriter<dds::ContactSampleMsg> samples(source, dds::kSamplesWriterProfile);
+  dds::TypedWriter<dds::ContactBatchMsg> samples(source, dds::kSamplesWriterProfile);
   const auto history = static_cast<std::uint64_t>(samples.get()->get_qos().history().depth);
 
   dds::Participant other(dds::ParticipantOptions{kDomain});
   std::atomic<std::uint64_t> received{0};
-  dds::TypedReader<dds::ContactSampleMsg> third(
+  dds::TypedReader<dds::ContactBatchMsg> third(
       other, dds::kSamplesReaderProfile,
-      [&](const dds::ContactSampleMsg&, const dds::fdds::SampleInfo&) { ++received; });
+      [&](const dds::ContactBatchMsg&, const dds::fdds::SampleInfo&) { ++received; });
   ASSERT_TRUE(third.wait_for_writers(1, 20s));
   ASSERT_TRUE(samples.wait_for_readers(1, 20s));
 

@@ -14,6 +14,8 @@
 #include <thread>
 
 #include "db_checks.hpp"
+#include "grindid/dds/batch_readers.hpp"
+#include "grindid/dds/batches.hpp"
 #include "grindid/dds/participant.hpp"
 #include "grindid/dds/qos_profiles.hpp"
 #include "grindid/dds/topics.hpp"
@@ -40,8 +42,8 @@ TEST_F(PipelineTest, AHostilePublisherCanNeitherForgeRowsNorEndTheStream) {
   // The hostile side listens first, to learn the stream's epoch and where it stands.
   std::optional<std::uint64_t> epoch;
   std::uint64_t last_real_seq = 0;
-  dds::TypedReader<dds::ContactSampleMsg> spy(hostile, dds::kSamplesReaderProfile);
-  dds::TypedWriter<dds::ContactSampleMsg> forged_samples(hostile, dds::kSamplesWriterProfile);
+  dds::ContactSampleReader spy(hostile, dds::kSamplesReaderProfile);
+  dds::TypedWriter<dds::ContactBatchMsg> forged_samples(hostile, dds::kSamplesWriterProfile);
   dds::TypedWriter<dds::SourceStatusMsg> forged_status(hostile, dds::kSourceStatusWriterProfile);
 
   auto& logger = start_logger(kDomain, db_path);
@@ -74,10 +76,10 @@ TEST_F(PipelineTest, AHostilePublisherCanNeitherForgeRowsNorEndTheStream) {
   for (std::uint64_t seq = last_real_seq + 100; seq < last_real_seq + 600; ++seq) {
     forged.seq(seq);
     forged.stamp_s(static_cast<double>(seq) / 512.0);
-    ASSERT_TRUE(forged_samples.write(forged));
+    ASSERT_TRUE(forged_samples.write(dds::batch_of(forged)));
   }
   forged.seq(std::numeric_limits<std::uint64_t>::max());
-  ASSERT_TRUE(forged_samples.write(forged));
+  ASSERT_TRUE(forged_samples.write(dds::batch_of(forged)));
   dds::SourceStatusMsg finished;
   finished.source_id(source);
   finished.source_kind("sim");

@@ -45,7 +45,7 @@ class HostageReader {
     qos.resource_limits().max_samples = kHostageSamples;
     qos.resource_limits().max_samples_per_instance = kHostageSamples;
     qos.resource_limits().allocated_samples = kHostageSamples;
-    reader_ = subscriber->create_datareader(participant.topic<dds::ContactSampleMsg>(), qos);
+    reader_ = subscriber->create_datareader(participant.topic<dds::ContactBatchMsg>(), qos);
     if (reader_ == nullptr) throw std::runtime_error("could not create the hostage reader");
   }
   ~HostageReader() { participant_.subscriber()->delete_datareader(reader_); }

@@ -14,6 +14,8 @@
 
 #include "grindid.h"
 
+#define BATCH 16
+
 static dds_entity_t make_writer(dds_entity_t participant, const dds_topic_descriptor_t* type,
                                 const char* name, int transient_local) {
   const dds_entity_t topic = dds_create_topic(participant, type, name, NULL, NULL);
@@ -58,7 +60,7 @@ int main(int argc, char** argv) {
     fprintf(stderr, "dds_create_participant: %s\n", dds_strretcode(-participant));
     return 1;
   }
-  const dds_entity_t samples = make_writer(participant, &grindid_msg_dds__ContactSampleV3__desc,
+  const dds_entity_t samples = make_writer(participant, &grindid_msg_dds__ContactBatch__desc,
                                            "rt/grindid/contact_samples", 1);
   const dds_entity_t status = make_writer(participant, &grindid_msg_dds__SourceStatusV3__desc,
                                           "rt/grindid/source_status", 1);
@@ -76,23 +78,34 @@ int main(int argc, char** argv) {
 
   const double rate_hz = 512.0, h = 1.64e4, b = 222.2;
   int failures = 0;
-  for (long i = 0; i < count; ++i) {
-    const double t = (double)i / rate_hz;
-    /* Penetration 1 mm with a 40 Hz, 0.2 mm vibration: x-dot excites the damping term. */
-    const double w = 2.0 * M_PI * 40.0;
-    const double x = 1.0e-3 + 2.0e-4 * sin(w * t);
-    const double v = 2.0e-4 * w * cos(w * t);
-    grindid_msg_dds__ContactSampleV3_ s = {0};
-    snprintf(s.source_id, sizeof s.source_id, "%s", source_id);
-    s.epoch = epoch;
-    s.seq = (unsigned long long)i;
-    s.stamp_s = t;
-    s.penetration_m = x;
-    s.velocity_mps = v;
-    s.force_n = h * x + b * x * v;
-    s.power_setpoint_w = 500.0;
-    s.in_contact = true;
-    if (dds_write(samples, &s) < 0) ++failures;
+  /* Batches of up to BATCH samples, as grindid's acquisition sends them at speed 0. */
+  grindid_msg_dds__ContactPoint_ points[BATCH];
+  for (long first = 0; first < count; first += BATCH) {
+    const long n = count - first < BATCH ? count - first : BATCH;
+    for (long k = 0; k < n; ++k) {
+      const double t = (double)(first + k) / rate_hz;
+      /* Penetration 1 mm with a 40 Hz, 0.2 mm vibration: x-dot excites the damping term. */
+      const double w = 2.0 * M_PI * 40.0;
+      const double x = 1.0e-3 + 2.0e-4 * sin(w * t);
+      const double v = 2.0e-4 * w * cos(w * t);
+      grindid_msg_dds__ContactPoint_ p = {0};
+      p.stamp_s = t;
+      p.penetration_m = x;
+      p.velocity_mps = v;
+      p.force_n = h * x + b * x * v;
+      p.power_setpoint_w = 500.0;
+      p.in_contact = true;
+      points[k] = p;
+    }
+    grindid_msg_dds__ContactBatch_ batch = {0};
+    snprintf(batch.source_id, sizeof batch.source_id, "%s", source_id);
+    batch.epoch = epoch;
+    batch.first_seq = (unsigned long long)first;
+    batch.points._maximum = BATCH;
+    batch.points._length = (uint32_t)n;
+    batch.points._buffer = points;
+    batch.points._release = false;
+    if (dds_write(samples, &batch) < 0) ++failures;
   }
   grindid_msg_dds__SourceStatusV3_ st = {0};
   snprintf(st.source_id, sizeof st.source_id, "%s", source_id);

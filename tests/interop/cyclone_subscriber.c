@@ -1,9 +1,9 @@
-/* A Cyclone DDS subscriber of grindid's samples and source status, its types compiled by
+/* A Cyclone DDS subscriber of grindid's sample batches and source status, its types compiled by
  * Cyclone's idlc from the same idl/grindid.idl. Receiving grindid-acquisition's (Fast DDS) stream
  * proves the topic and type names and the CDR layout agree across vendors.
  * Usage: grindid_cyclone_subscriber DOMAIN TIMEOUT_S
  * Exit 0 once the source's FINISHED status arrived and all its samples_published samples
- * arrived before it, with seq 0, 1, ... in order. */
+ * arrived before it, with seq 0, 1, ... in order (batch by batch, first_seq + i). */
 #include <dds/dds.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -46,17 +46,18 @@ int main(int argc, char** argv) {
     fprintf(stderr, "dds_create_participant: %s\n", dds_strretcode(-participant));
     return 1;
   }
-  const dds_entity_t samples_reader = make_reader(
-      participant, &grindid_msg_dds__ContactSampleV3__desc, "rt/grindid/contact_samples", 0);
+  const dds_entity_t samples_reader = make_reader(participant, &grindid_msg_dds__ContactBatch__desc,
+                                                  "rt/grindid/contact_samples", 0);
   const dds_entity_t status_reader = make_reader(
       participant, &grindid_msg_dds__SourceStatusV3__desc, "rt/grindid/source_status", 1);
   printf("cyclone subscriber ready on domain %d, type %s\n", (int)domain,
-         grindid_msg_dds__ContactSampleV3__desc.m_typename);
+         grindid_msg_dds__ContactBatch__desc.m_typename);
   fflush(stdout);
 
   void* buffers[MAX_BATCH] = {NULL};
   dds_sample_info_t infos[MAX_BATCH];
   unsigned long long received = 0;
+  unsigned long long batches = 0;
   long long total = -1; /* samples_published of the FINISHED status, once seen */
   int in_order = 1;
   char source_id[128] = "";
@@ -68,10 +69,11 @@ int main(int argc, char** argv) {
     }
     for (dds_return_t i = 0; i < n; ++i) {
       if (!infos[i].valid_data) continue;
-      const grindid_msg_dds__ContactSampleV3_* s = buffers[i];
-      if (s->seq != received) in_order = 0;
-      if (received == 0) snprintf(source_id, sizeof source_id, "%s", s->source_id);
-      ++received;
+      const grindid_msg_dds__ContactBatch_* b = buffers[i];
+      if (b->first_seq != received) in_order = 0;
+      if (received == 0) snprintf(source_id, sizeof source_id, "%s", b->source_id);
+      received += b->points._length;
+      ++batches;
     }
     if (n > 0) dds_return_loan(samples_reader, buffers, n);
     const int idle = n == 0;
@@ -89,8 +91,8 @@ int main(int argc, char** argv) {
     if (n > 0) dds_return_loan(status_reader, buffers, n);
     if (idle) dds_sleepfor(DDS_MSECS(5));
   }
-  printf("received %llu of %lld samples from '%s'%s\n", received, total, source_id,
-         in_order ? "" : " (out of order)");
+  printf("received %llu of %lld samples in %llu batches from '%s'%s\n", received, total, batches,
+         source_id, in_order ? "" : " (out of order)");
   dds_delete(participant);
   return total > 0 && (long long)received == total && in_order ? 0 : 1;
 }

@@ -9,6 +9,7 @@
 #include <thread>
 #include <vector>
 
+#include "grindid/dds/batches.hpp"
 #include "grindid/dds/messages.hpp"
 #include "grindid/dds/participant.hpp"
 #include "grindid/dds/qos_profiles.hpp"
@@ -23,7 +24,7 @@ using Clock = std::chrono::steady_clock;
 struct FakeEstimator {
   std::string id;
   std::string algorithm;
-  std::unique_ptr<gd::TypedWriter<gd::EstimateMsg>> estimates;
+  std::unique_ptr<gd::TypedWriter<gd::EstimateBatchMsg>> estimates;
   std::unique_ptr<gd::TypedWriter<gd::EstimatorStatusMsg>> status;
   std::uint64_t published = 0;
 };
@@ -45,7 +46,7 @@ void publish_estimate(FakeEstimator& e, const std::string& source, std::uint64_t
   m.stiffness_sd(12.0);
   m.damping_sd(1.5);
   m.flags(1);
-  e.estimates->try_write(m);
+  e.estimates->try_write(gd::batch_of(m));
   ++e.published;
 }
 
@@ -92,8 +93,8 @@ int main(int argc, char** argv) {
       const auto colon = spec.find(':');
       e.id = spec.substr(0, colon);
       e.algorithm = colon == std::string::npos ? "ukf" : spec.substr(colon + 1);
-      e.estimates = std::make_unique<gd::TypedWriter<gd::EstimateMsg>>(participant,
-                                                                       gd::kEstimatesWriterProfile);
+      e.estimates = std::make_unique<gd::TypedWriter<gd::EstimateBatchMsg>>(
+          participant, gd::kEstimatesWriterProfile);
       e.status = std::make_unique<gd::TypedWriter<gd::EstimatorStatusMsg>>(
           participant, gd::kEstimatorStatusWriterProfile);
       return e;

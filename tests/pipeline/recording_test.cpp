@@ -1,6 +1,7 @@
 // (a) every published sample is in the database exactly once, (b) both estimators answered every
 // in-contact sample, and a stream recorded twice is stored once with the duplicates counted.
 #include <csignal>
+#include <thread>
 
 #include "db_checks.hpp"
 #include "grindid/store/queries.hpp"
@@ -67,6 +68,10 @@ TEST_F(PipelineTest, AStreamRecordedTwiceIsStoredOnceAndTheDuplicatesCounted) {
   for (int pass = 0; pass < 2; ++pass) {
     auto& acquisition = start_sim(kDomain, 1);
     ASSERT_EQ(acquisition.wait_or_kill(60s), 0) << "pass " << pass;
+    // Until the logger has seen the first pass's participant leave: a second writer of the same
+    // stream while the first is still matched is refused as foreign (that restart is the fault
+    // suite's subject), and its truth and status would then count as refused, not duplicates.
+    if (pass == 0) std::this_thread::sleep_for(1s);
   }
   logger.send(SIGTERM);
   ASSERT_EQ(logger.wait_or_kill(30s), 0);

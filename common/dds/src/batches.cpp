@@ -48,6 +48,21 @@ ContactPointMsg to_point(const ContactSampleMsg& sample) {
   return point;
 }
 
+ContactBatchMsg batch_of(const ContactSampleMsg& sample) {
+  ContactBatchMsg batch;
+  batch.source_id(sample.source_id());
+  batch.epoch(sample.epoch());
+  batch.first_seq(sample.seq());
+  batch.points().push_back(to_point(sample));
+  return batch;
+}
+
+EstimateBatchMsg batch_of(const EstimateMsg& estimate) {
+  EstimateBatcher batcher(1, EstimateBatcher::Skips::kAsEstimates);
+  batcher.add(estimate);
+  return batcher.batch();
+}
+
 bool is_skip(const EstimateMsg& estimate) {
   return (estimate.flags() & estimation::kSkippedNoContact) != 0 &&
          (estimate.flags() & estimation::kUpdated) == 0;
@@ -106,8 +121,9 @@ void estimate_at(const EstimateBatchMsg& batch, std::size_t i, EstimateMsg& out)
   out.update_ns(point.update_ns());
 }
 
-EstimateBatcher::EstimateBatcher(std::size_t capacity)
-    : capacity_(capacity == 0 || capacity > kMaxBatchPoints ? kMaxBatchPoints : capacity) {
+EstimateBatcher::EstimateBatcher(std::size_t capacity, Skips skips)
+    : capacity_(capacity == 0 || capacity > kMaxBatchPoints ? kMaxBatchPoints : capacity),
+      skips_(skips) {
   batch_.estimates().reserve(capacity_);
 }
 
@@ -118,7 +134,7 @@ void EstimateBatcher::clear() {
 }
 
 bool EstimateBatcher::extends_last_run(const EstimateMsg& estimate) const {
-  if (batch_.skipped().empty() || !is_skip(estimate)) return false;
+  if (batch_.skipped().empty()) return false;
   const auto& run = batch_.skipped().back();
   // Seqs only grow (add refuses a smaller one), so a run ending just before this seq is the last
   // answer of the batch.
@@ -137,10 +153,11 @@ bool EstimateBatcher::add(const EstimateMsg& estimate) {
              estimate.algorithm() != batch_.algorithm()) {
     return false;
   }
-  if (extends_last_run(estimate)) {
+  const bool as_run = skips_ == Skips::kAsRuns && is_skip(estimate);
+  if (as_run && extends_last_run(estimate)) {
     auto& run = batch_.skipped().back();
     run.count(run.count() + 1);
-  } else if (is_skip(estimate)) {
+  } else if (as_run) {
     if (batch_.skipped().size() == capacity_) return false;
     SkippedRunMsg run;
     run.first_seq(estimate.seq());

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "batch_plan.hpp"
 #include "grindid/config/duration.hpp"
 #include "grindid/dds/qos_profiles.hpp"
 #include "grindid/dds/wire_ids.hpp"
@@ -118,32 +119,35 @@ int AcquisitionApp::run() {
   const auto history = history_samples(options_);
   // Real-time streams never wait for a reader; --speed 0 is paced by the readers' acks.
   const bool real_time = source->live() || options_.speed > 0.0;
+  const BatchPlan batches = plan_batches(history, real_time);
   AckWindow ack_window;
-  if (!real_time) {
-    ack_window.window = std::max<std::size_t>(1, history / 2);
-    ack_window.stall_timeout = config::milliseconds_from_seconds(options_.ack_stall_timeout_s);
-  }
+  ack_window.window = batches.ack_window;
+  ack_window.stall_timeout = config::milliseconds_from_seconds(options_.ack_stall_timeout_s);
   StreamPublisher publisher(options_.domain_id, options_.participant_profile, identity,
-                            source->has_truth(), history, ack_window);
+                            source->has_truth(), batches.history_batches, ack_window);
   const auto keep_waiting = [this] { return !stop_requested(); };
   spdlog::info("source {} ({}) epoch {}, domain {}, speed {}, QoS {}", identity.source_id,
                identity.source_kind, identity.epoch, options_.domain_id,
                options_.speed > 0.0 ? fmt::format("x{:g}", options_.speed)
                                     : std::string("0 (as fast as readers allow)"),
                options_.qos_file);
-  spdlog::info("samples history: the last {} samples ({:g} s) for late and restarted readers",
-               history, options_.history_s);
+  spdlog::info(
+      "samples history: the last {} batches of up to {} samples (at least {} samples, {:g} s) "
+      "for late and restarted readers",
+      batches.history_batches, batches.max_batch, history, options_.history_s);
   QueuedPublisher queued(
-      [&publisher](const SourceSample& sample, const dds::KeepWaiting& keep_waiting) {
-        return publisher.publish(sample, keep_waiting);
+      [&publisher](const std::vector<SourceSample>& samples, const dds::KeepWaiting& keep_waiting) {
+        return publisher.publish(samples, keep_waiting);
       },
-      queue_samples(options_), real_time ? WhenQueueFull::kDrop : WhenQueueFull::kWait);
-  spdlog::info("queue to the writer: {} samples ({:g} s); when full: {}", queued.capacity(),
-               options_.queue_s,
-               real_time ? "drop and count (the sensor loop never waits)"
-                         : fmt::format("wait (readers acknowledge every {} samples, stall timeout "
-                                       "{:g} s)",
-                                       ack_window.window, options_.ack_stall_timeout_s));
+      queue_samples(options_), real_time ? WhenQueueFull::kDrop : WhenQueueFull::kWait,
+      batches.max_batch);
+  spdlog::info(
+      "queue to the writer: {} samples ({:g} s); when full: {}", queued.capacity(),
+      options_.queue_s,
+      real_time ? "drop and count (the sensor loop never waits)"
+                : fmt::format("wait (readers acknowledge every {} batch(es) of up to {} "
+                              "samples, stall timeout {:g} s)",
+                              ack_window.window, batches.max_batch, options_.ack_stall_timeout_s));
   const auto counters = [&] {
     auto c = source->counters();
     c.queue_overflows = queued.overflows();
@@ -224,9 +228,10 @@ int AcquisitionApp::run() {
   // The second figure includes waiting for every reader's acknowledgement: end to end.
   const double until_acknowledged = seconds_between(started, Clock::now());
   spdlog::info(
-      "finished: {} samples in {:.2f} s ({:.0f} samples/s), {} in {:.2f} s ({:.0f}/s); from the "
-      "source {}, queue overflows {}, unpublished at the end {}, longest write {} ms",
-      publisher.published(), elapsed, mean_rate,
+      "finished: {} samples in {} batches in {:.2f} s ({:.0f} samples/s), {} in {:.2f} s "
+      "({:.0f}/s); from the source {}, queue overflows {}, unpublished at the end {}, longest "
+      "write {} ms",
+      publisher.published(), publisher.batches_published(), elapsed, mean_rate,
       acknowledged ? "all acknowledged" : "NOT all acknowledged", until_acknowledged,
       until_acknowledged > 0.0 ? publisher.published() / until_acknowledged : 0.0, from_source,
       queued.overflows(), queued.unpublished(), queued.longest_publish().count());

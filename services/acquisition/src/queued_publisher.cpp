@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <utility>
 
@@ -15,9 +16,11 @@ constexpr std::chrono::milliseconds kDrainPoll{5};
 
 }  // namespace
 
-QueuedPublisher::QueuedPublisher(PublishFn publish, std::size_t capacity, WhenQueueFull when_full)
+QueuedPublisher::QueuedPublisher(PublishFn publish, std::size_t capacity, WhenQueueFull when_full,
+                                 std::size_t max_batch)
     : publish_(std::move(publish)),
       when_full_(when_full),
+      max_batch_(std::max<std::size_t>(1, max_batch)),
       queue_(capacity),
       writer_([this] { run(); }) {}
 
@@ -58,12 +61,14 @@ void QueuedPublisher::drain(dds::AckDeadline& deadline) {
 void QueuedPublisher::run() {
   const auto keep_going = [this] { return !abandon_; };
   try {
+    std::vector<SourceSample> batch;
+    batch.reserve(max_batch_);
     while (!abandon_ && !queue_.done()) {
-      auto sample = queue_.pop(kPopWait);
-      if (!sample) continue;
+      batch.clear();
+      if (queue_.pop_some(batch, max_batch_, kPopWait) == 0) continue;
       const auto started = std::chrono::steady_clock::now();
-      // Abandoned mid-write (the drain's deadline passed): that sample was not published.
-      if (!publish_(*sample, keep_going)) ++unpublished_;
+      // Abandoned mid-write (the drain's deadline passed): that batch was not published.
+      if (!publish_(batch, keep_going)) unpublished_ += batch.size();
       const auto took = std::chrono::duration_cast<std::chrono::milliseconds>(
                             std::chrono::steady_clock::now() - started)
                             .count();

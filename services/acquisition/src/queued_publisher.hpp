@@ -1,5 +1,8 @@
 // The writer thread between the sensor loop and the DDS writer: the loop hands each sample to
-// a bounded queue and goes back to its source; the thread publishes from the queue. A DDS stall
+// a bounded queue and goes back to its source; the thread publishes from the queue, everything
+// queued at once (up to max_batch samples) as one batch. It never waits for a batch to fill: when
+// the DDS writer keeps up (real time) each batch is the one sample that came, with no added
+// latency; when it falls behind, the batches grow with the backlog. A DDS stall
 // (a restarted reader being sent the history, a reader that does not acknowledge) then holds up
 // only this thread: real-time sources drop and count what does not fit in the queue instead of
 // falling behind the sensor; --speed 0 replay waits for room (nothing is lost).
@@ -12,6 +15,7 @@
 #include <functional>
 #include <mutex>
 #include <thread>
+#include <vector>
 
 #include "grindid/app/bounded_queue.hpp"
 #include "grindid/app/rate_limited_log.hpp"
@@ -28,12 +32,13 @@ enum class WhenQueueFull {
 
 class QueuedPublisher {
  public:
-  // Publishes one sample on the writer thread (StreamPublisher::publish); false when
-  // keep_waiting said stop before it was published.
-  using PublishFn = std::function<bool(const SourceSample&, const dds::KeepWaiting&)>;
+  // Publishes consecutive samples as one batch on the writer thread (StreamPublisher::publish);
+  // false when keep_waiting said stop before they were published.
+  using PublishFn = std::function<bool(const std::vector<SourceSample>&, const dds::KeepWaiting&)>;
 
   // Starts the writer thread.
-  QueuedPublisher(PublishFn publish, std::size_t capacity, WhenQueueFull when_full);
+  QueuedPublisher(PublishFn publish, std::size_t capacity, WhenQueueFull when_full,
+                  std::size_t max_batch = 1);
   // Abandons what is still queued and joins the thread (drain() is the orderly end).
   ~QueuedPublisher();
   QueuedPublisher(const QueuedPublisher&) = delete;
@@ -52,7 +57,8 @@ class QueuedPublisher {
   // Samples queued but never published (left when the drain's deadline passed).
   std::uint64_t unpublished() const { return unpublished_; }
   std::size_t capacity() const { return queue_.capacity(); }
-  // The longest single publish so far: how long a DDS stall held the writer thread up (at
+  // The longest single publish (of one batch) so far: how long a DDS stall held the writer thread
+  // up (at
   // --speed 0 it includes the acknowledgement-window waits).
   std::chrono::milliseconds longest_publish() const {
     return std::chrono::milliseconds(longest_publish_ms_.load());
@@ -64,6 +70,7 @@ class QueuedPublisher {
 
   PublishFn publish_;
   const WhenQueueFull when_full_;
+  const std::size_t max_batch_;
   app::BoundedQueue<SourceSample> queue_;
   std::atomic<bool> abandon_{false};
   std::atomic<bool> writer_ended_{false};

@@ -3,11 +3,14 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <stdexcept>
+
+#include "grindid/dds/batches.hpp"
 
 namespace grindid::acquisition {
 
 namespace msg = dds::msg;
-using dds::ContactSampleMsg;
+using dds::ContactBatchMsg;
 using dds::SimTruthMsg;
 using dds::SourceStatusMsg;
 
@@ -20,9 +23,9 @@ constexpr std::chrono::milliseconds kFinishedStatusWait{250};
 // Slices of the window wait, so a stop is seen promptly.
 constexpr std::chrono::milliseconds kWindowWaitSlice{50};
 
-dds::WriterQosAdjustment history_of(std::size_t samples) {
-  return [samples](dds::fdds::DataWriterQos& qos) {
-    const auto depth = static_cast<std::int32_t>(samples);
+dds::WriterQosAdjustment history_of(std::size_t batches) {
+  return [batches](dds::fdds::DataWriterQos& qos) {
+    const auto depth = static_cast<std::int32_t>(batches);
     qos.history().depth = depth;  // KEEP_LAST (configs/qos.xml): the oldest is overwritten
     qos.resource_limits().max_samples = depth;
     qos.resource_limits().max_samples_per_instance = depth;
@@ -36,14 +39,17 @@ dds::WriterQosAdjustment history_of(std::size_t samples) {
 
 StreamPublisher::StreamPublisher(int domain_id, const std::string& participant_profile,
                                  StreamIdentity identity, bool with_truth,
-                                 std::size_t history_samples, AckWindow ack_window)
+                                 std::size_t history_batches, AckWindow ack_window)
     : identity_(std::move(identity)),
       participant_(dds::ParticipantOptions{domain_id, participant_profile,
                                            "grindid-acquisition/" + identity_.source_id}),
-      samples_(participant_, dds::kSamplesWriterProfile,
-               dds::MessageTraits<ContactSampleMsg>::topic, history_of(history_samples)),
+      samples_(participant_, dds::kSamplesWriterProfile, dds::MessageTraits<ContactBatchMsg>::topic,
+               history_of(history_batches)),
       status_(participant_, dds::kSourceStatusWriterProfile),
       ack_window_(ack_window) {
+  batch_.source_id(identity_.source_id);
+  batch_.epoch(identity_.epoch);
+  batch_.points().reserve(dds::kMaxBatchPoints);
   if (with_truth) {
     truth_ =
         std::make_unique<dds::TypedWriter<SimTruthMsg>>(participant_, dds::kSimTruthWriterProfile);
@@ -55,38 +61,57 @@ bool StreamPublisher::wait_for_readers(int count, std::chrono::milliseconds time
   return samples_.wait_for_readers(static_cast<std::size_t>(count), timeout, keep_waiting);
 }
 
-bool StreamPublisher::publish(const SourceSample& sample, const dds::KeepWaiting& keep_waiting) {
-  if (truth_ && sample.segment >= 0 && sample.segment != current_segment_) {
-    SimTruthMsg truth;
-    truth.source_id(identity_.source_id);
-    truth.epoch(identity_.epoch);
-    truth.seq_begin(published_);
-    truth.stamp_s(sample.time_s);
-    truth.power_setpoint_w(sample.power_w);
-    truth.stiffness(sample.true_stiffness);
-    truth.damping(sample.true_damping);
-    truth.exponent(sample.true_exponent);
-    if (!truth_->write(truth, keep_waiting)) return false;
-    spdlog::info("segment {} begins at seq {}: {} W, true h {:.4g}, b {:.4g}, n {:.3g}",
-                 sample.segment, published_, sample.power_w, sample.true_stiffness,
-                 sample.true_damping, sample.true_exponent);
+bool StreamPublisher::publish_truth_if_new_segment(const SourceSample& sample, std::uint64_t seq,
+                                                   const dds::KeepWaiting& keep_waiting) {
+  const bool begins = truth_ && sample.segment >= 0 && sample.segment != current_segment_;
+  if (!begins) {
+    current_segment_ = sample.segment;
+    return true;
   }
+  SimTruthMsg truth;
+  truth.source_id(identity_.source_id);
+  truth.epoch(identity_.epoch);
+  truth.seq_begin(seq);
+  truth.stamp_s(sample.time_s);
+  truth.power_setpoint_w(sample.power_w);
+  truth.stiffness(sample.true_stiffness);
+  truth.damping(sample.true_damping);
+  truth.exponent(sample.true_exponent);
+  if (!truth_->write(truth, keep_waiting)) return false;
   current_segment_ = sample.segment;
+  spdlog::info("segment {} begins at seq {}: {} W, true h {:.4g}, b {:.4g}, n {:.3g}",
+               sample.segment, seq, sample.power_w, sample.true_stiffness, sample.true_damping,
+               sample.true_exponent);
+  return true;
+}
 
-  ContactSampleMsg out;
-  out.source_id(identity_.source_id);
-  out.epoch(identity_.epoch);
-  out.seq(published_);
-  out.stamp_s(sample.time_s);
-  out.penetration_m(sample.penetration_m);
-  out.velocity_mps(sample.velocity_mps);
-  out.force_n(sample.force_n);
-  out.power_setpoint_w(sample.power_w);
-  out.in_contact(sample.in_contact);
-  out.utc_s(sample.utc_s);
-  if (!samples_.write(out, keep_waiting)) return false;
-  ++published_;
-  if (ack_window_.window > 0 && published_ - window_start_ >= ack_window_.window) {
+bool StreamPublisher::publish(const std::vector<SourceSample>& samples,
+                              const dds::KeepWaiting& keep_waiting) {
+  if (samples.empty()) return true;
+  if (samples.size() > dds::kMaxBatchPoints) {
+    throw std::invalid_argument("a batch of " + std::to_string(samples.size()) +
+                                " samples (at most " + std::to_string(dds::kMaxBatchPoints) + ")");
+  }
+  const std::uint64_t first_seq = published_;
+  auto& points = batch_.points();
+  points.resize(samples.size());
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const auto& sample = samples[i];
+    if (!publish_truth_if_new_segment(sample, first_seq + i, keep_waiting)) return false;
+    auto& point = points[i];
+    point.stamp_s(sample.time_s);
+    point.penetration_m(sample.penetration_m);
+    point.velocity_mps(sample.velocity_mps);
+    point.force_n(sample.force_n);
+    point.power_setpoint_w(sample.power_w);
+    point.in_contact(sample.in_contact);
+    point.utc_s(sample.utc_s);
+  }
+  batch_.first_seq(first_seq);
+  if (!samples_.write(batch_, keep_waiting)) return false;
+  published_ += samples.size();
+  ++batches_;
+  if (ack_window_.window > 0 && batches_ - window_start_ >= ack_window_.window) {
     wait_for_window(keep_waiting);
   }
   return true;
@@ -109,12 +134,13 @@ void StreamPublisher::wait_for_window(const dds::KeepWaiting& keep_waiting) {
                       fmt::format("a sample reader did not acknowledge samples {}-{} within {} ms "
                                   "({} reader(s) matched): going on without it (it misses the "
                                   "samples overwritten before it acknowledges)",
-                                  window_start_, published_ - 1, ack_window_.stall_timeout.count(),
-                                  samples_.matched_readers()));
+                                  window_start_seq_, published_ - 1,
+                                  ack_window_.stall_timeout.count(), samples_.matched_readers()));
       break;
     }
   }
-  window_start_ = published_;
+  window_start_ = batches_;
+  window_start_seq_ = published_;
 }
 
 void StreamPublisher::publish_status(bool finished, double rate_hz, const SourceSample& last,

@@ -9,6 +9,8 @@
 
 #include "checkpoint_keeper.hpp"
 #include "grindid/config/duration.hpp"
+#include "grindid/dds/batch_readers.hpp"
+#include "grindid/dds/batches.hpp"
 #include "grindid/dds/conversions.hpp"
 #include "grindid/dds/data_waiter.hpp"
 #include "grindid/dds/participant.hpp"
@@ -26,13 +28,19 @@ namespace {
 
 namespace msg = dds::msg;
 using dds::ContactSampleMsg;
+using dds::EstimateBatchMsg;
 using dds::EstimateMsg;
 using dds::EstimatorStatusMsg;
 using dds::SourceStatusMsg;
 using Clock = std::chrono::steady_clock;
 
-// Bounds one batch so status and stop requests are handled even under a continuous stream.
-constexpr std::size_t kMaxBatch = 512;
+// Bounds what one round of the loop takes, so status and stop requests are handled even under a
+// continuous stream.
+constexpr std::size_t kMaxTake = 512;
+
+// At most this many estimates per EstimateBatch_: the estimates history (30720 batches,
+// configs/qos.xml) then stays within about 50 MB however fast the samples come.
+constexpr std::size_t kMaxEstimateBatch = 16;
 
 }  // namespace
 
@@ -82,10 +90,10 @@ int EstimatorApp::run() {
   dds::load_qos_profiles(options_.qos_file);
   dds::Participant participant(dds::ParticipantOptions{
       options_.domain_id, options_.participant_profile, "grindid-estimator/" + config.id});
-  dds::TypedWriter<EstimateMsg> estimates(participant, dds::kEstimatesWriterProfile);
+  dds::TypedWriter<EstimateBatchMsg> estimates(participant, dds::kEstimatesWriterProfile);
   dds::TypedWriter<EstimatorStatusMsg> status(participant, dds::kEstimatorStatusWriterProfile);
   dds::TypedReader<SourceStatusMsg> sources(participant, dds::kSourceStatusReaderProfile);
-  dds::TypedReader<ContactSampleMsg> samples(participant, dds::kSamplesReaderProfile);
+  dds::ContactSampleReader samples(participant, dds::kSamplesReaderProfile);
   dds::DataWaiter waiter;
   waiter.watch(samples.get());
   waiter.watch(sources.get());
@@ -135,6 +143,20 @@ int EstimatorApp::run() {
   // The arrival time of the batch being taken: one clock read per batch, not per sample (the
   // watchdog's thresholds are tenths of a second), as in the logger.
   Clock::time_point taken_at = Clock::now();
+  // The answers go out as one batch per round of the loop (or sooner when one is full or the
+  // stream changes), so a batch of samples is answered by a batch of estimates.
+  // Skipped samples travel as estimates until the logger records skipped runs.
+  dds::EstimateBatcher answers(kMaxEstimateBatch, dds::EstimateBatcher::Skips::kAsEstimates);
+  const auto flush_answers = [&] {
+    if (answers.empty() || interrupted) return;
+    if (!estimates.write(answers.batch(), keep_waiting)) interrupted = true;
+    answers.clear();
+  };
+  const auto publish_answer = [&](const EstimateMsg& estimate) {
+    if (answers.add(estimate)) return;
+    flush_answers();
+    if (!interrupted) answers.add(estimate);
+  };
   // A new epoch of the followed source: its previous stream ends here (its last status says
   // whether it was complete) and the new one gets fresh filters, never the old stream's state.
   const auto end_stream_for = [&](std::uint64_t epoch) {
@@ -143,6 +165,7 @@ int EstimatorApp::run() {
         "samples ({}), fresh filters for the new one",
         config.id, tracker.source_id(), epoch, tracker.epoch(), tracker.received(),
         tracker.complete() ? "complete" : "incomplete");
+    flush_answers();  // the old stream's answers, before its final checkpoint
     if (!interrupted) keeper.save_final(answerer.estimator(), position());
     publish_status(tracker.complete());
     tracker.start_epoch(epoch);
@@ -178,9 +201,7 @@ int EstimatorApp::run() {
     if (!tracker.accept(source_id, sample.epoch(), sample.seq(), writer, sample_writer_matched)) {
       return;
     }
-    if (!estimates.write(answerer.answer(sample, published_before_start), keep_waiting)) {
-      interrupted = true;
-    }
+    publish_answer(answerer.answer(sample, published_before_start));
     last_utc_s = sample.utc_s();
     keeper.answered();
   };
@@ -218,10 +239,12 @@ int EstimatorApp::run() {
     sources.take(on_source_status);
     taken_at = Clock::now();
     release_held_epoch();
-    while (samples.take(on_sample, kMaxBatch) == kMaxBatch && !stop_requested()) {
+    while (samples.take(on_sample, kMaxTake) >= kMaxTake && !stop_requested()) {
+      flush_answers();
       taken_at = Clock::now();
       if (taken_at >= next_status) break;
     }
+    flush_answers();
     const auto now = Clock::now();
     // An interrupted write left an update whose estimate was never published: the checkpoint
     // before it is the one to resume from (that sample is then answered again).
@@ -254,6 +277,7 @@ int EstimatorApp::run() {
   }
 
   const bool complete = tracker.complete();
+  flush_answers();
   if (!interrupted) keeper.save_final(answerer.estimator(), position());
   dds::AckDeadline deadline(config::milliseconds_from_seconds(options_.ack_timeout_s),
                             config::milliseconds_from_seconds(options_.stop_ack_timeout_s),

@@ -7,6 +7,8 @@
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <sstream>
 
+#include "grindid/app/rate_limited_log.hpp"
+#include "grindid/dds/batches.hpp"
 #include "grindid/dds/error.hpp"
 #include "grindid/dds/matching.hpp"
 #include "grindid/dds/messages.hpp"
@@ -82,7 +84,7 @@ class FeedListener : public fdds::DataReaderListener {
     fdds::SampleInfo info;
     while (reader->take_next_sample(&sample, &info) == ReturnCode::RETCODE_OK) {
       if (!info.valid_data) continue;
-      deliver(to_update(sample), writer_key(info.publication_handle));
+      deliver_all(sample, writer_key(info.publication_handle));
     }
   }
 
@@ -107,6 +109,22 @@ class FeedListener : public fdds::DataReaderListener {
   }
 
  private:
+  template <class Single>
+  void deliver_all(const Single& sample, const std::string& w) {
+    deliver(to_update(sample), w);
+  }
+  // A batch of estimates: each one (a batch that cannot be right shows nothing of it).
+  void deliver_all(const dds::EstimateBatchMsg& batch, const std::string& w) {
+    if (const auto problem = dds::batch_problem(batch)) {
+      refused_log_.warn("refused batch",
+                        fmt::format("{}: refused a batch from {}: {} ({} so far)", topic_,
+                                    batch.estimator_id().to_string(), *problem, ++refused_));
+      return;
+    }
+    dds::for_each_answer(
+        batch, [&](const dds::EstimateMsg& e) { deliver(to_update(e), w); },
+        [](const dds::SkippedRunMsg&) {});
+  }
   void deliver(const EstimateUpdate& u, const std::string& w) {
     model_.on_estimate(u, w, Clock::now());
   }
@@ -119,6 +137,8 @@ class FeedListener : public fdds::DataReaderListener {
 
   MonitorModel& model_;
   std::string topic_;
+  std::uint64_t refused_ = 0;
+  app::RateLimitedLog refused_log_{std::chrono::seconds(10), 1};
 };
 
 // Only tells the model that a source's sample arrived, so it sees a source fall silent.
@@ -127,10 +147,10 @@ class SampleListener : public fdds::DataReaderListener {
   explicit SampleListener(MonitorModel& model) : model_(model) {}
 
   void on_data_available(fdds::DataReader* reader) override {
-    dds::ContactSampleMsg sample;
+    dds::ContactBatchMsg batch;
     fdds::SampleInfo info;
-    while (reader->take_next_sample(&sample, &info) == ReturnCode::RETCODE_OK) {
-      if (info.valid_data) model_.on_source_sample(sample.source_id().to_string(), Clock::now());
+    while (reader->take_next_sample(&batch, &info) == ReturnCode::RETCODE_OK) {
+      if (info.valid_data) model_.on_source_sample(batch.source_id().to_string(), Clock::now());
     }
   }
 
@@ -176,7 +196,7 @@ class DdsFeed::Readers {
     estimates.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
     // Status topics keep the profile (TRANSIENT_LOCAL, KEEP_LAST 1): the latest shows at once.
     try {
-      estimates_ = create_reader(subscriber, participant.topic<dds::EstimateMsg>(), estimates,
+      estimates_ = create_reader(subscriber, participant.topic<dds::EstimateBatchMsg>(), estimates,
                                  &estimates_listener_);
       status_ = create_reader(subscriber, participant.topic<dds::EstimatorStatusMsg>(),
                               reader_qos(subscriber, dds::kEstimatorStatusReaderProfile),
@@ -205,7 +225,7 @@ class DdsFeed::Readers {
     samples.history().depth = 1;
     samples.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
     samples_ =
-        subscriber->create_datareader(participant_.topic<dds::ContactSampleMsg>(), samples,
+        subscriber->create_datareader(participant_.topic<dds::ContactBatchMsg>(), samples,
                                       &samples_listener_, fdds::StatusMask::data_available());
     if (!samples_) {
       spdlog::warn(
@@ -226,7 +246,7 @@ class DdsFeed::Readers {
   }
 
   dds::Participant& participant_;
-  FeedListener<dds::EstimateMsg> estimates_listener_;
+  FeedListener<dds::EstimateBatchMsg> estimates_listener_;
   FeedListener<dds::EstimatorStatusMsg> status_listener_;
   FeedListener<dds::SourceStatusMsg> source_listener_;
   SampleListener samples_listener_;

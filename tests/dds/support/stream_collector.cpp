@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "grindid/dds/batches.hpp"
+
 namespace grindid::test {
 
 namespace msg = dds::msg;
@@ -10,14 +12,20 @@ using Info = eprosima::fastdds::dds::SampleInfo;
 StreamCollector::StreamCollector(int domain_id)
     : participant_(dds::ParticipantOptions{domain_id, dds::kParticipantProfile, "test-collector"}),
       sample_reader_(participant_, dds::kSamplesReaderProfile,
-                     [this](const ContactSampleMsg& s, const Info&) {
+                     [this](const dds::ContactBatchMsg& batch, const Info&) {
                        std::lock_guard<std::mutex> lock(mutex_);
-                       samples_.push_back(s);
+                       dds::for_each_sample(
+                           batch, [&](const ContactSampleMsg& s) { samples_.push_back(s); });
                      }),
       estimate_reader_(participant_, dds::kEstimatesReaderProfile,
-                       [this](const EstimateMsg& e, const Info&) {
+                       [this](const dds::EstimateBatchMsg& batch, const Info&) {
                          std::lock_guard<std::mutex> lock(mutex_);
-                         estimates_[e.estimator_id().to_string()].push_back(e);
+                         dds::for_each_answer(
+                             batch,
+                             [&](const EstimateMsg& e) {
+                               estimates_[e.estimator_id().to_string()].push_back(e);
+                             },
+                             [&](const dds::SkippedRunMsg& run) { skipped_ += run.count(); });
                        }),
       source_reader_(participant_, dds::kSourceStatusReaderProfile,
                      [this](const SourceStatusMsg& s, const Info&) {

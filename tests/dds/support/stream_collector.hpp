@@ -29,6 +29,11 @@ class StreamCollector {
   std::vector<dds::EstimateMsg> estimates(const std::string& estimator_id) const;
   std::vector<std::uint64_t> sample_seqs() const;
   std::vector<dds::ContactSampleMsg> samples() const;
+  // Samples answered by skipped runs, over every estimator.
+  std::uint64_t skipped() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return skipped_;
+  }
   // The FINISHED status of a source, once seen.
   std::optional<dds::SourceStatusMsg> finished(const std::string& source_id) const;
   std::optional<dds::EstimatorStatusMsg> last_status(const std::string& estimator_id) const;
@@ -38,14 +43,15 @@ class StreamCollector {
   mutable std::mutex mutex_;
   std::map<std::string, std::vector<dds::EstimateMsg>> estimates_;
   std::vector<dds::ContactSampleMsg> samples_;
+  std::uint64_t skipped_ = 0;  // samples answered by skipped runs (not in estimates_)
   std::map<std::string, dds::SourceStatusMsg> finished_;
   std::map<std::string, dds::EstimatorStatusMsg> status_;
   std::vector<dds::SimTruthMsg> truths_;
 
   // Declared last: destroyed first, so no callback runs into a destroyed container.
   dds::Participant participant_;
-  dds::TypedReader<dds::ContactSampleMsg> sample_reader_;
-  dds::TypedReader<dds::EstimateMsg> estimate_reader_;
+  dds::TypedReader<dds::ContactBatchMsg> sample_reader_;
+  dds::TypedReader<dds::EstimateBatchMsg> estimate_reader_;
   dds::TypedReader<dds::SourceStatusMsg> source_reader_;
   dds::TypedReader<dds::EstimatorStatusMsg> status_reader_;
   dds::TypedReader<dds::SimTruthMsg> truth_reader_;

@@ -12,6 +12,7 @@
 #include <mutex>
 #include <optional>
 #include <stdexcept>
+#include <vector>
 
 namespace grindid::app {
 
@@ -66,6 +67,25 @@ class BoundedQueue {
     }
     not_full_.notify_one();
     return item;
+  }
+
+  // Moves the oldest items, up to max, into out (appended), waiting up to timeout for the first;
+  // never waits for more. Returns how many were moved (0: none came, see done()).
+  std::size_t pop_some(std::vector<T>& out, std::size_t max, std::chrono::milliseconds timeout) {
+    std::size_t moved = 0;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      if (!not_empty_.wait_for(lock, timeout, [this] { return closed_ || !items_.empty(); })) {
+        return 0;
+      }
+      while (moved < max && !items_.empty()) {
+        out.push_back(std::move(items_.front()));
+        items_.pop_front();
+        ++moved;
+      }
+    }
+    if (moved > 0) not_full_.notify_all();
+    return moved;
   }
 
   // No more pushes; what is queued stays for pop.

@@ -9,14 +9,12 @@
 #include <string>
 
 #include "grindid/dds/messages.hpp"
+#include "grindid/dds/stream_origin.hpp"  // kMaxSeq
 
 namespace grindid::dds {
 
 // The bound of every batch sequence in the IDL (sequence<..., 256>).
 inline constexpr std::size_t kMaxBatchPoints = 256;
-
-// Seqs and epochs stay below 2^63 (they are SQLite INTEGERs).
-inline constexpr std::uint64_t kMaxSeq = (std::uint64_t{1} << 63) - 1;
 
 // --- samples ---
 
@@ -38,6 +36,8 @@ void for_each_sample(const ContactBatchMsg& batch, OnSample&& on_sample) {
 }
 
 ContactPointMsg to_point(const ContactSampleMsg& sample);
+// A batch of that one sample (tools and tests that publish samples one by one).
+ContactBatchMsg batch_of(const ContactSampleMsg& sample);
 
 // --- estimates ---
 
@@ -56,12 +56,19 @@ void for_each_answer(const EstimateBatchMsg& batch, OnEstimate&& on_estimate,
                      OnSkipped&& on_skipped);
 
 void estimate_at(const EstimateBatchMsg& batch, std::size_t i, EstimateMsg& out);
+// A batch of that one estimate, as a point even when it is a skip.
+EstimateBatchMsg batch_of(const EstimateMsg& estimate);
 
 // Collects the answers of one estimator to one stream into an EstimateBatch_, in seq order:
 // estimates as points, consecutive skips with the same flags as one run.
 class EstimateBatcher {
  public:
-  explicit EstimateBatcher(std::size_t capacity = kMaxBatchPoints);
+  enum class Skips {
+    kAsRuns,       // consecutive skips as one SkippedRun_
+    kAsEstimates,  // every answer a point (for readers that cannot record runs)
+  };
+
+  explicit EstimateBatcher(std::size_t capacity = kMaxBatchPoints, Skips skips = Skips::kAsRuns);
 
   // Adds estimate; false (nothing added) when it does not belong to this batch (another stream
   // or estimator) or the batch is full: publish and clear() it, then add again.
@@ -77,6 +84,7 @@ class EstimateBatcher {
   bool extends_last_run(const EstimateMsg& estimate) const;
 
   std::size_t capacity_;
+  Skips skips_;
   EstimateBatchMsg batch_;
   std::uint64_t answered_ = 0;
   std::uint64_t next_seq_ = 0;  // seq after the last one added

@@ -16,16 +16,12 @@ inline constexpr const char* kSimTruthTopic = "rt/grindid/sim_truth";
 inline constexpr const char* kContactModelTopic = "rt/grindid/contact_model";
 inline constexpr const char* kAdvisoriesTopic = "rt/grindid/advisories";
 
-// Maps a message type to its generated type support, with the number of ids that lead its
-// layout checked on the wire (id_checked_type.hpp), and its default topic.
+// Maps a message type to its generated type support (single samples and estimates travel only in
+// batches: ContactSampleMsg and EstimateMsg have no topic of their own), with the number of ids
+// that lead its layout checked on the wire (id_checked_type.hpp), and its default topic.
 template <class Msg>
 struct MessageTraits;
 
-template <>
-struct MessageTraits<ContactSampleMsg> {
-  using PubSubType = IdCheckedPubSubType<msg::ContactSampleV3_PubSubType, 1>;
-  static constexpr const char* topic = kContactSamplesTopic;
-};
 template <>
 struct MessageTraits<ContactBatchMsg> {
   using PubSubType = IdCheckedPubSubType<msg::ContactBatch_PubSubType, 1>;
@@ -34,11 +30,6 @@ struct MessageTraits<ContactBatchMsg> {
 template <>
 struct MessageTraits<EstimateBatchMsg> {
   using PubSubType = IdCheckedPubSubType<msg::EstimateBatch_PubSubType, 3>;
-  static constexpr const char* topic = kEstimatesTopic;
-};
-template <>
-struct MessageTraits<EstimateMsg> {
-  using PubSubType = IdCheckedPubSubType<msg::EstimateV2_PubSubType, 3>;
   static constexpr const char* topic = kEstimatesTopic;
 };
 template <>
