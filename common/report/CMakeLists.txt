@@ -2,6 +2,7 @@
 # (settled values with autocorrelation-aware intervals, settling, jitter, force prediction) and
 # writes tables (text, CSV, JSON), gnuplot figures and a self-contained HTML page. No DDS.
 add_library(grindid_report
+  src/advisory_tables.cpp
   src/base64.cpp
   src/batch_reference.cpp
   src/comparison.cpp

@@ -1,6 +1,7 @@
 grindid_require_targets(services/logger grindid_config grindid_dds grindid_store)
 # What tests/logger exercises without DDS.
 add_library(grindid_logger_core STATIC
+  advisory_filter.cpp
   follower_watch.cpp
   origin_filter.cpp
   progress_log.cpp

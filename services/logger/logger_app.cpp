@@ -5,6 +5,7 @@
 #include <thread>
 
 #include "grindid/app/stop_signal.hpp"
+#include "grindid/dds/error.hpp"
 #include "row_conversion.hpp"
 
 namespace grindid::logger {
@@ -44,11 +45,21 @@ LoggerApp::LoggerApp(const LoggerConfig& config, int domain_id)
       participant_, dds::kSourceStatusReaderProfile);
   truth_ = std::make_unique<dds::TypedReader<dds::SimTruthMsg>>(participant_,
                                                                 dds::kSimTruthReaderProfile);
+  // TRANSIENT_LOCAL: a logger started after the advisor still gets the advisories it keeps.
+  // Under DDS-Security a permissions grant from before the advisor existed refuses this reader;
+  // the logger then records everything else and says so rather than not starting at all.
+  try {
+    advisories_ = std::make_unique<dds::TypedReader<dds::AdvisoryMsg>>(
+        participant_, dds::kAdvisoriesReaderProfile);
+  } catch (const dds::DdsError& error) {
+    spdlog::warn("advisories are NOT recorded: {}", error.what());
+  }
   waiter_.watch(samples_->get());
   waiter_.watch(estimates_->get());
   waiter_.watch(estimator_status_->get());
   waiter_.watch(source_status_->get());
   waiter_.watch(truth_->get());
+  if (advisories_) waiter_.watch(advisories_->get());
   spdlog::info("recording domain {} into {} (run {})", domain_id, writer_->path(),
                writer_->run_id());
   if (const auto crashed = writer_->crashed_runs_closed(); crashed > 0) {
@@ -65,13 +76,14 @@ int LoggerApp::run(const app::StopSignal* signal) {
     take_all();
     check_sources();
     writer_->flush_if_due();
-    progress_.maybe_log(writer_->counters(), lost(), writer_->pending_rows());
+    progress_.maybe_log(writer_->counters(), lost(), writer_->pending_rows(),
+                        advisory_filter_.refused());
   }
   spdlog::info("stopping: draining the readers");
   drain();
   commit_before_close();
   writer_->close();
-  progress_.log_final(writer_->counters(), lost());
+  progress_.log_final(writer_->counters(), lost(), advisory_filter_.refused());
   if (origin_filter_.foreign() + origin_filter_.implausible() > 0) {
     spdlog::warn(
         "refused {} row(s) from writers that do not own their stream and {} with "
@@ -86,6 +98,9 @@ int LoggerApp::run(const app::StopSignal* signal) {
   }
   if (const auto full = held_samples_.overflowed() + held_estimates_.overflowed(); full > 0) {
     spdlog::warn("{} row(s) did not fit the hold for a stream's new participant: refused", full);
+  }
+  if (const auto refused = advisory_filter_.refused(); refused > 0) {
+    spdlog::warn("refused {} advisory(ies) no advisor sends (see above): not stored", refused);
   }
   if (lost() > 0) spdlog::warn("the middleware reported {} lost samples", lost());
   spdlog::info("run {} closed in {}", writer_->run_id(), writer_->path());
@@ -196,6 +211,13 @@ std::size_t LoggerApp::take_all() {
     }
     on_source_status(m);
   });
+  // From grindid-advisor, which owns no stream: checked for what no advisor sends, not for origin.
+  if (advisories_) {
+    taken += advisories_->take([&](const auto& m, const auto&) {
+      const auto row = to_row(m);
+      if (advisory_filter_.admit(row)) writer.add(row);
+    });
+  }
   return taken;
 }
 
@@ -307,7 +329,7 @@ void LoggerApp::record_source_state(const std::string& source_id, std::uint64_t 
 
 std::uint64_t LoggerApp::lost() const {
   return samples_->lost() + estimates_->lost() + estimator_status_->lost() +
-         source_status_->lost() + truth_->lost();
+         source_status_->lost() + truth_->lost() + (advisories_ ? advisories_->lost() : 0);
 }
 
 }  // namespace grindid::logger

@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 
+#include "advisory_filter.hpp"
 #include "follower_watch.hpp"
 #include "grindid/dds/data_waiter.hpp"
 #include "grindid/dds/participant.hpp"
@@ -67,6 +68,8 @@ class LoggerApp {
   std::unique_ptr<dds::TypedReader<dds::EstimatorStatusMsg>> estimator_status_;
   std::unique_ptr<dds::TypedReader<dds::SourceStatusMsg>> source_status_;
   std::unique_ptr<dds::TypedReader<dds::SimTruthMsg>> truth_;
+  // Null when the middleware refused the reader (DDS-Security permissions without the topic).
+  std::unique_ptr<dds::TypedReader<dds::AdvisoryMsg>> advisories_;
   dds::DataWaiter waiter_;
   ProgressLog progress_;
   // Last received state per stream (source_id, epoch): a restarted source's new epoch is
@@ -78,6 +81,7 @@ class LoggerApp {
   std::map<std::string, std::uint64_t> current_epochs_;
   dds::SourceWatchdog source_watchdog_;
   OriginFilter origin_filter_;
+  AdvisoryFilter advisory_filter_;
   // Samples and estimates of a stream from a new participant while its owner is still matched
   // (held_rows.hpp): 3 s is the 1.5 s lease with room for a late announcement and a loaded
   // host; 65536 rows are 2 min of a 512 Hz stream.

@@ -67,4 +67,19 @@ store::TruthRow to_row(const dds::SimTruthMsg& truth) {
   return row;
 }
 
+store::AdvisoryRow to_row(const dds::AdvisoryMsg& advisory) {
+  store::AdvisoryRow row;  // received_utc is left to the writer: the time it is recorded
+  row.source_id = advisory.source_id().to_string();
+  row.epoch = advisory.epoch();
+  row.estimator_id = advisory.estimator_id().to_string();
+  row.stamp_s = advisory.stamp_s();
+  row.severity = advisory.severity().to_string();
+  row.code = advisory.code().to_string();
+  row.message = advisory.message().to_string();
+  row.value = advisory.value();
+  row.reference = advisory.reference();
+  row.limit = advisory.limit();
+  return row;
+}
+
 }  // namespace grindid::logger

@@ -10,5 +10,6 @@ store::SampleRow to_row(const dds::ContactSampleMsg& sample);
 store::EstimateRow to_row(const dds::EstimateMsg& estimate);
 store::StatusRow to_row(const dds::EstimatorStatusMsg& status);
 store::TruthRow to_row(const dds::SimTruthMsg& truth);
+store::AdvisoryRow to_row(const dds::AdvisoryMsg& advisory);
 
 }  // namespace grindid::logger

@@ -148,6 +148,32 @@ std::string format_summary(const std::vector<SourceSummary>& summaries) {
   return text.str();
 }
 
+std::vector<store::AdvisoryRow> read_advisories(store::StoreReader& db,
+                                                const SummaryOptions& options) {
+  store::RowFilter filter;
+  filter.run_id = options.run_id;
+  filter.source_id = options.source_id;
+  return db.read_advisories(filter);
+}
+
+std::string format_advisories(const std::vector<store::AdvisoryRow>& advisories) {
+  if (advisories.empty()) return "no advisories\n";
+  // Per code: the total, and the severities it came with (counts are sorted by code).
+  std::vector<std::pair<std::string, std::pair<std::int64_t, std::string>>> per_code;
+  for (const auto& c : store::count_advisories(advisories)) {
+    if (per_code.empty() || per_code.back().first != c.code) per_code.push_back({c.code, {0, ""}});
+    auto& [total, severities] = per_code.back().second;
+    total += c.count;
+    severities += (severities.empty() ? "" : ", ") + std::to_string(c.count) + " " + c.severity;
+  }
+  std::ostringstream text;
+  text << "advisories:\n";
+  for (const auto& [code, counted] : per_code) {
+    text << "  " << code << ": " << counted.first << " (" << counted.second << ")\n";
+  }
+  return text.str();
+}
+
 std::vector<std::string> segments_without_settled_value(
     const std::vector<SourceSummary>& summaries) {
   std::vector<std::string> out;

@@ -36,6 +36,13 @@ std::vector<SourceSummary> summarize(store::StoreReader& db, const SummaryOption
 // The printed form: a header per stream, then the table.
 std::string format_summary(const std::vector<SourceSummary>& summaries);
 
+// The advisories of the runs and source the options select, by sample time.
+std::vector<store::AdvisoryRow> read_advisories(store::StoreReader& db,
+                                                const SummaryOptions& options);
+
+// "no advisories", or "advisories:" and one line per code with its count (and severities).
+std::string format_advisories(const std::vector<store::AdvisoryRow>& advisories);
+
 // "source S: stream cut off: ..." for every source whose stream was cut off.
 std::vector<std::string> cut_off_streams(const std::vector<SourceSummary>& summaries);
 

@@ -46,7 +46,10 @@ int main(int argc, char** argv) {
     if (settled_fraction) options.settled_fraction = *settled_fraction;
     const auto db = grindid::store::open_store_reader(db_path);
     const auto summaries = grindid::summary::summarize(*db, options);
-    std::cout << grindid::summary::format_summary(summaries) << std::flush;
+    std::cout << grindid::summary::format_summary(summaries)
+              << grindid::summary::format_advisories(
+                     grindid::summary::read_advisories(*db, options))
+              << std::flush;
     for (const auto& line : grindid::summary::cut_off_streams(summaries)) spdlog::warn("{}", line);
     const auto missing = grindid::summary::segments_without_settled_value(summaries);
     for (const auto& line : missing) spdlog::warn("no settled value: {}", line);

@@ -102,6 +102,26 @@ void record(RecordWriter& writer, const std::string& source) {
   state.quiet_s = 2.5;
   state.queue_overflows = 1;
   writer.add(state);
+  // Advisories: about the source and about an estimator, a NULL value, one resent (a duplicate),
+  // and sample times whose decimal text is long (the key must still match exactly).
+  AdvisoryRow advisory;
+  advisory.source_id = source;
+  advisory.epoch = 1766250000123456ULL;
+  advisory.stamp_s = 0.05 + 1.0 / 3.0;
+  advisory.severity = "warning";
+  advisory.code = "power_above_limit";
+  advisory.message = "power 2500 W above the\tlimit";
+  advisory.value = 2500;
+  advisory.reference = 0;
+  advisory.limit = 2000;
+  writer.add(advisory);
+  writer.add(advisory);
+  advisory.estimator_id = "ukf";
+  advisory.code = "stiffness_drift";
+  advisory.severity = "alarm";
+  advisory.stamp_s = 1e-7 / 3.0;
+  advisory.value = kMissing;
+  writer.add(advisory);
 }
 
 // Every query's answer as text, all columns, doubles exactly; runs without their clock times.
@@ -112,9 +132,16 @@ std::string dump(StoreReader& db) {
             std::to_string(r.samples_stored.value_or(-1)) + " " +
             std::to_string(r.estimates_stored.value_or(-1)) + " " +
             std::to_string(r.duplicates_ignored.value_or(-1)) + " " + r.end_state.value_or("-") +
-            " " + std::to_string(r.domain_id.value_or(-1)) + "\n";
+            " " + std::to_string(r.domain_id.value_or(-1)) + " " +
+            std::to_string(r.advisories_stored.value_or(-1)) + "\n";
   }
   const RowFilter all;
+  for (const auto& a : db.read_advisories(all)) {
+    text += "advisory " + std::to_string(a.run_id) + " " + a.source_id + " " +
+            std::to_string(a.epoch) + " " + a.estimator_id + " " + number(a.stamp_s) + " " +
+            a.severity + " " + a.code + " " + a.message + " " + number(a.value) + " " +
+            number(a.reference) + " " + number(a.limit) + "\n";
+  }
   for (const auto& s : db.read_samples(all)) {
     text += "sample " + s.source_id + " " + std::to_string(s.epoch) + " " + std::to_string(s.seq) +
             " " + number(s.stamp_s) + " " + number(s.penetration_m) + " " + number(s.velocity_mps) +
@@ -189,6 +216,8 @@ TEST_F(PgStore, EveryQueryGivesTheSameRowsAsFromSqlite) {
   EXPECT_EQ(counted[1].samples_stored, 600u);
   EXPECT_EQ(counted[1].sample_duplicates, 1u);
   EXPECT_EQ(counted[1].estimate_duplicates, 1u);
+  EXPECT_EQ(counted[1].advisories_stored, 2u);
+  EXPECT_EQ(counted[1].advisory_duplicates, 1u);
   EXPECT_EQ(counted[1].rows_stored(), counted[0].rows_stored());
   EXPECT_EQ(counted[1].duplicates(), counted[0].duplicates());
 
@@ -197,7 +226,36 @@ TEST_F(PgStore, EveryQueryGivesTheSameRowsAsFromSqlite) {
   EXPECT_EQ(pg->location(), uri_);
   const auto expected = dump(*sqlite);
   EXPECT_NE(expected.find("sample sim-7 1766250000123456 599"), std::string::npos);
+  EXPECT_NE(expected.find("advisory 1 sim-7 1766250000123456 ukf "), std::string::npos) << expected;
   EXPECT_EQ(dump(*pg), expected);
+}
+
+TEST_F(PgStore, AVersion1DatabaseReadsAsWithoutAdvisoriesAndGainsThemWhenRecordedInto) {
+  {
+    RecordWriter writer(uri_, RunStart{116, "cell-4", ""});
+    writer.close();
+  }
+  // Back to version 1, as the previous release left it.
+  server_->psql(uri_,
+                "DROP TABLE advisories; ALTER TABLE runs DROP COLUMN advisories_stored; "
+                "DELETE FROM schema_version WHERE version = 2;");
+  {
+    const auto db = open_store_reader(uri_);
+    EXPECT_TRUE(db->read_advisories({}).empty());
+    ASSERT_EQ(db->list_runs().size(), 1u);
+    EXPECT_FALSE(db->list_runs()[0].advisories_stored.has_value());
+  }
+  {
+    RecordWriter writer(uri_, RunStart{116, "cell-4", ""});
+    record(writer, "sim-9");
+    writer.close();
+  }
+  const auto db = open_store_reader(uri_);
+  const auto runs = db->list_runs();
+  ASSERT_EQ(runs.size(), 2u);
+  EXPECT_FALSE(runs[0].advisories_stored.has_value());
+  EXPECT_EQ(runs[1].advisories_stored, 2);
+  EXPECT_EQ(db->read_advisories({}).size(), 2u);
 }
 
 TEST_F(PgStore, TwoRecordersWriteIntoOneDatabaseAtOnce) {
@@ -226,7 +284,7 @@ TEST_F(PgStore, TwoRecordersWriteIntoOneDatabaseAtOnce) {
     for (const auto& s : samples) ASSERT_EQ(s.source_id, source);
     EXPECT_EQ(db->count_estimates(filter), 1200);
   }
-  EXPECT_EQ(runs[0].duplicates_ignored, 2);
+  EXPECT_EQ(runs[0].duplicates_ignored, 3);  // a sample, an estimate, an advisory
 }
 
 TEST_F(PgStore, AServerRestartMidRunLosesNothing) {

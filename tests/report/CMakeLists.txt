@@ -5,6 +5,7 @@ target_include_directories(grindid_report_test_support PUBLIC ${CMAKE_CURRENT_SO
 target_link_libraries(grindid_report_test_support PUBLIC grindid_estimation SQLite::SQLite3)
 
 add_executable(grindid_report_tests
+  advisories_report_test.cpp
   statistics_test.cpp
   table_test.cpp
   report_run_test.cpp

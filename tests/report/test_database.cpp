@@ -284,4 +284,13 @@ void fill_run_with_unsettled_segments(TestDatabase& db, std::int64_t run_id) {
           " AND estimator_id = 'ukf-a' AND seq IN " + level("3000"));
 }
 
+void add_advisories_table(TestDatabase& db) {
+  db.exec(R"(
+CREATE TABLE advisories(run_id INTEGER NOT NULL, received_utc TEXT, source_id TEXT NOT NULL,
+  epoch INTEGER NOT NULL DEFAULT 0, estimator_id TEXT NOT NULL DEFAULT '', stamp_s REAL,
+  severity TEXT NOT NULL, code TEXT NOT NULL, message TEXT, value REAL, reference REAL,
+  limit_value REAL, UNIQUE(source_id, epoch, estimator_id, code, stamp_s));
+)");
+}
+
 }  // namespace grindid::report::testing

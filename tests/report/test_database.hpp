@@ -54,6 +54,10 @@ std::string cached_database(const std::string& name,
 // few rejected/repaired flags), status rows and (optionally) truth into run_id.
 void fill_synthetic_run(TestDatabase& db, std::int64_t run_id, const SyntheticRun& run);
 
+// The advisories table as the logger creates it since it records grindid-advisor (the files
+// TestDatabase creates are of the release before it).
+void add_advisories_table(TestDatabase& db);
+
 // The default synthetic run with two segments that have no settled value: rls-b stops answering
 // half-way through the 1500 W segment (incomplete), ukf-a's estimates of the 3000 W segment are
 // all rejected (no updates). The 500 W segment stays complete for both.

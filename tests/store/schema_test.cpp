@@ -48,7 +48,8 @@ TEST(Schema, CreatesTheContractTablesAndColumns) {
   }
   EXPECT_EQ(columns_of(db, "estimates").size(), 18u);
   EXPECT_EQ(columns_of(db, "status").size(), 12u);
-  EXPECT_EQ(columns_of(db, "runs").size(), 10u);
+  EXPECT_EQ(columns_of(db, "runs").size(), 11u);
+  EXPECT_EQ(columns_of(db, "advisories").size(), 12u);
 }
 
 TEST(Schema, HasTheContractUniqueKeys) {
@@ -59,6 +60,8 @@ TEST(Schema, HasTheContractUniqueKeys) {
   EXPECT_EQ(unique_keys_of(db, "estimates"),
             std::vector<std::string>{"estimator_id,source_id,epoch,seq"});
   EXPECT_EQ(unique_keys_of(db, "truth"), std::vector<std::string>{"source_id,epoch,seq_begin"});
+  EXPECT_EQ(unique_keys_of(db, "advisories"),
+            std::vector<std::string>{"source_id,epoch,estimator_id,code,stamp_s"});
   EXPECT_TRUE(unique_keys_of(db, "status").empty());
 }
 
@@ -141,7 +144,7 @@ TEST(Schema, ARunsTableWithoutEndStateGetsTheColumnAndKeepsItsRows) {
   }
   Database db(temp.path(), Database::Mode::kReadWriteCreate);
   create_schema(db);
-  EXPECT_EQ(columns_of(db, "runs").back(), "end_state");
+  EXPECT_EQ(columns_of(db, "runs"), schema_columns().front().second);
   auto old = db.prepare("SELECT ended_utc, end_state FROM runs");
   ASSERT_TRUE(old.step());
   EXPECT_EQ(old.column_text(0), "2026-01-01T00:01:00.000Z");

@@ -101,6 +101,13 @@ class PgTestServer {
     return "postgresql://postgres@127.0.0.1:" + std::to_string(port_) + "/" + dbname;
   }
 
+  // Runs SQL in the database a URI of this server names (psql from $PATH), stopping at an error.
+  void psql(const std::string& uri, const std::string& sql) const {
+    const std::string file = dir_.file("statement.sql");
+    std::ofstream(file) << sql;
+    run("psql -q -v ON_ERROR_STOP=1 -d " + uri + " -f " + file + " > /dev/null", "psql");
+  }
+
   // The server's log, for a failing test's message.
   std::string log() const {
     std::ifstream in(dir_.file("server.log"));

@@ -89,6 +89,7 @@ std::string render_html_page(const RunData& data, const std::vector<HtmlSection>
       << data.run.estimates_stored.value_or(-1) << ".</p>\n";
   for (const auto& section : sections) {
     out << "<h2>" << html_escape(section.heading) << "</h2>\n";
+    if (!section.paragraph.empty()) out << "<p>" << html_escape(section.paragraph) << "</p>\n";
     auto tables = [&](const std::vector<const Table*>& list) {
       for (const Table* table : list) {
         out << "<div class=\"scroll\">\n" << render_html(*table) << "</div>\n";

@@ -59,6 +59,7 @@ RunData load_run(store::StoreReader& db, std::int64_t run_id) {
     data.sources.push_back(std::move(s));
   }
   data.status = db.read_status(filter);
+  data.advisories = db.read_advisories(filter);
   return data;
 }
 

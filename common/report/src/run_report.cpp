@@ -8,6 +8,7 @@
 #include <optional>
 #include <sstream>
 
+#include "grindid/report/advisory_tables.hpp"
 #include "grindid/report/gnuplot.hpp"
 #include "grindid/report/html_page.hpp"
 #include "grindid/report/report_tables.hpp"
@@ -61,6 +62,10 @@ std::string run_json(const RunReport& report) {
   }
   out << "]},\n\"tables\":[\n";
   bool first = true;
+  for (const auto& table : report.advisory_tables) {
+    out << (first ? "" : ",\n") << render_json(table);
+    first = false;
+  }
   for (const auto& source_tables : report.tables) {
     for (const auto& table : source_tables) {
       out << (first ? "" : ",\n") << render_json(table);
@@ -88,6 +93,7 @@ RunReport analyse_run(store::StoreReader& db, std::int64_t run_id, const Analysi
     report.tables.push_back(
         all_tables(report.analyses.back(), report.data->status, options.confidence));
   }
+  report.advisory_tables = advisory_tables(report.data->advisories);
   return report;
 }
 
@@ -109,6 +115,16 @@ WrittenFiles write_run_report(const RunReport& report, const ReportOptions& opti
       text << "Source " << analysis.source->name << ": " << analysis.source->cut_off << "\n\n";
     }
   }
+  // The run's advisories lead: what the process was warned about.
+  text << advisory_count_line(report.data->advisories) << "\n\n";
+  for (const auto& table : report.advisory_tables) {
+    text << render_text(table) << "\n";
+    const fs::path base = files.folder / "tables" / table.name;
+    files.csv.push_back(base.string() + ".csv");
+    files.json.push_back(base.string() + ".json");
+    write_text(files.csv.back(), render_csv(table));
+    write_text(files.json.back(), render_json(table));
+  }
   for (std::size_t s = 0; s < report.analyses.size(); ++s) {
     const std::string stem = safe_name(report.analyses[s].source->name);
     for (const auto& table : report.tables[s]) {
@@ -128,6 +144,11 @@ WrittenFiles write_run_report(const RunReport& report, const ReportOptions& opti
   say("tables written to " + (files.folder / "tables").string());
 
   std::vector<HtmlSection> sections;
+  HtmlSection advisories;
+  advisories.heading = "Advisories";
+  advisories.paragraph = advisory_count_line(report.data->advisories);
+  for (const auto& table : report.advisory_tables) advisories.overview.push_back(&table);
+  sections.push_back(std::move(advisories));
   std::optional<ScratchDir> scratch;
   std::optional<Gnuplot> gnuplot;
   if (options.plots.enabled) {
@@ -185,6 +206,7 @@ std::string summary_text(const RunReport& report) {
   std::ostringstream out;
   const auto& run = report.data->run;
   out << "Run " << run.run_id << " (started " << run.started_utc << ")\n";
+  out << "  " << advisory_count_line(report.data->advisories) << "\n";
   if (report.analyses.empty()) out << "  no samples or estimates recorded\n";
   for (const auto& analysis : report.analyses) {
     if (analysis.segments.empty()) {

@@ -1,6 +1,7 @@
-// The queries of queries.hpp in PostgreSQL's dialect. The schema there is always the current
-// one (no columns of older versions to stand in for); ids sort bytewise (COLLATE "C" columns),
-// and status and source_status keep insertion order by row_id, as SQLite's rowid.
+// The queries of queries.hpp in PostgreSQL's dialect. The schema there is the current one or
+// version 1 (before the advisories: read as none, runs.advisories_stored as NULL); ids sort
+// bytewise (COLLATE "C" columns), and status and source_status keep insertion order by row_id,
+// as SQLite's rowid.
 #include <utility>
 
 #include "pg_connection.hpp"
@@ -13,7 +14,7 @@ namespace {
 
 constexpr const char* kRunColumns =
     "SELECT run_id, started_utc, ended_utc, domain_id, host, logger_config, samples_stored, "
-    "estimates_stored, duplicates_ignored, end_state FROM runs";
+    "estimates_stored, duplicates_ignored, end_state, ";
 constexpr const char* kSampleColumns =
     "SELECT run_id, source_id, seq, stamp_s, penetration_m, velocity_mps, force_n, "
     "power_setpoint_w, in_contact, utc_s, epoch FROM samples";
@@ -69,8 +70,11 @@ std::vector<Row> rows_of(const PgResult& result, Map map) {
 
 class PgReader : public StoreReader {
  public:
-  explicit PgReader(const StoreUri& uri) : db_(uri, "grindid-reader") {
-    check_pg_schema(db_);
+  explicit PgReader(const StoreUri& uri)
+      : db_(uri, "grindid-reader"),
+        has_advisories_(check_pg_schema(db_, PgSchemaCheck::kCurrentOrVersion1)),
+        select_runs_(std::string(kRunColumns) + (has_advisories_ ? "advisories_stored" : "NULL") +
+                     " FROM runs") {
     // Each query sees what was committed when it ran, as with SQLite: a reader may watch a run
     // being recorded.
   }
@@ -78,14 +82,13 @@ class PgReader : public StoreReader {
   const std::string& location() const override { return db_.location(); }
 
   std::vector<RunRow> list_runs() override {
-    return rows_of<RunRow>(db_.exec(std::string(kRunColumns) + " ORDER BY run_id"),
-                           mapping::run_from<PgRow>);
+    return rows_of<RunRow>(db_.exec(select_runs_ + " ORDER BY run_id"), mapping::run_from<PgRow>);
   }
 
   std::optional<RunRow> find_run(std::int64_t run_id) override {
     PgParams params;
     params.add(run_id);
-    const auto result = db_.exec(std::string(kRunColumns) + " WHERE run_id = $1", params);
+    const auto result = db_.exec(select_runs_ + " WHERE run_id = $1", params);
     if (result.rows() == 0) return std::nullopt;
     return mapping::run_from(result.row(0));
   }
@@ -125,6 +128,18 @@ class PgReader : public StoreReader {
     return rows_of<SourceStatusRow>(
         db_.exec(kSourceStatusColumns + where.sql + " ORDER BY row_id", where.params),
         mapping::source_status_from<PgRow>);
+  }
+
+  std::vector<AdvisoryRow> read_advisories(const RowFilter& filter) override {
+    if (!has_advisories_) return {};
+    const auto where = where_for(filter, false);
+    return rows_of<AdvisoryRow>(
+        db_.exec(std::string("SELECT ") + mapping::kAdvisoryColumns + " FROM advisories" +
+                     where.sql +
+                     // NULLs first, as SQLite orders them
+                     " ORDER BY stamp_s NULLS FIRST, source_id, epoch, estimator_id, code",
+                 where.params),
+        mapping::advisory_from<PgRow>);
   }
 
   std::int64_t count_samples(const RowFilter& filter) override {
@@ -197,6 +212,8 @@ class PgReader : public StoreReader {
   }
 
   PgConnection db_;
+  bool has_advisories_;      // false for a version-1 database
+  std::string select_runs_;  // with advisories_stored, NULL when the database has none
 };
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <map>
 
 #include "grindid/store/schema.hpp"
+#include "row_mapping.hpp"
 
 namespace grindid::store {
 namespace {
@@ -48,9 +49,30 @@ CREATE INDEX samples_by_run ON samples(run_id);
 CREATE INDEX estimates_by_run ON estimates(run_id);
 )sql";
 
+// Version 2: grindid-advisor's advisories (keyed as in SQLite, estimator_id '' when about the
+// source) and their count in the run row.
+const std::string& version2() {
+  static const std::string sql = std::string(R"sql(
+CREATE TABLE advisories(run_id BIGINT NOT NULL, received_utc TEXT,
+  source_id TEXT COLLATE "C" NOT NULL, epoch BIGINT NOT NULL DEFAULT 0,
+  estimator_id TEXT COLLATE "C" NOT NULL DEFAULT '', stamp_s DOUBLE PRECISION,
+  severity TEXT COLLATE "C" NOT NULL, code TEXT COLLATE "C" NOT NULL, message TEXT,
+  value DOUBLE PRECISION, reference DOUBLE PRECISION, limit_value DOUBLE PRECISION,
+  UNIQUE()sql") + mapping::kAdvisoryKey +
+                                 R"sql());
+CREATE INDEX advisories_by_run ON advisories(run_id);
+ALTER TABLE runs ADD COLUMN advisories_stored BIGINT;
+)sql";
+  return sql;
+}
+
 // migrations[i] brings a database from version i to version i + 1. Append, never edit.
-constexpr const char* kMigrations[] = {kVersion1};
-constexpr int kVersion = static_cast<int>(sizeof kMigrations / sizeof kMigrations[0]);
+const char* const kMigrations[] = {kVersion1, version2().c_str()};
+const int kVersion = static_cast<int>(sizeof kMigrations / sizeof kMigrations[0]);
+
+// What version 1 lacked, which a reader of such a database does without.
+constexpr const char* kTableOfVersion2 = "advisories";
+constexpr const char* kRunColumnOfVersion2 = "advisories_stored";
 
 int current_version(PgConnection& db) {
   const auto result = db.exec("SELECT MAX(version) FROM schema_version");
@@ -89,10 +111,10 @@ void create_pg_schema(PgConnection& db) {
     db.rollback_quietly();
     throw;
   }
-  check_pg_schema(db);
+  check_pg_schema(db, PgSchemaCheck::kCurrent);
 }
 
-void check_pg_schema(PgConnection& db) {
+bool check_pg_schema(PgConnection& db, PgSchemaCheck check) {
   std::map<std::string, std::vector<std::string>> actual;
   const auto result = db.exec(
       "SELECT table_name, column_name FROM information_schema.columns "
@@ -101,7 +123,13 @@ void check_pg_schema(PgConnection& db) {
   for (int i = 0; i < result.rows(); ++i) {
     actual[result.row(i).column_text(0)].push_back(result.row(i).column_text(1));
   }
-  for (const auto& [table, expected] : schema_columns()) {
+  // A version-1 database (no logger has migrated it yet) lacks the advisories and their count.
+  const bool version1 = check == PgSchemaCheck::kCurrentOrVersion1 &&
+                        actual.find(kTableOfVersion2) == actual.end() && actual.count("runs") &&
+                        !actual["runs"].empty() && actual["runs"].back() != kRunColumnOfVersion2;
+  for (auto [table, expected] : schema_columns()) {
+    if (version1 && table == kTableOfVersion2) continue;
+    if (version1 && table == "runs") expected.pop_back();
     const auto found = actual.find(table);
     if (found == actual.end())
       throw StoreError(db.location() + ": table '" + table + "' is missing");
@@ -110,6 +138,7 @@ void check_pg_schema(PgConnection& db) {
                        "' has other columns than the grindid schema (not a grindid database?)");
     }
   }
+  return !version1;
 }
 
 }  // namespace grindid::store

@@ -14,7 +14,13 @@ int pg_schema_version();
 // columns. Throws StoreError for a database of a newer grindid or with foreign tables.
 void create_pg_schema(PgConnection& db);
 
-// Throws StoreError unless every table exists with the expected columns.
-void check_pg_schema(PgConnection& db);
+enum class PgSchemaCheck {
+  kCurrent,           // a recorder's: create_pg_schema has migrated the database
+  kCurrentOrVersion1  // a reader's: it does not migrate, and reads a version-1 database as such
+};
+
+// Throws StoreError unless every table exists with the expected columns (those of version 1
+// accepted when check allows it). Returns false for a version-1 database (no advisories table).
+bool check_pg_schema(PgConnection& db, PgSchemaCheck check);
 
 }  // namespace grindid::store

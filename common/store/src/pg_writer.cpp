@@ -1,6 +1,9 @@
 #include "pg_writer.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <initializer_list>
 #include <string>
 #include <type_traits>
@@ -9,6 +12,7 @@
 
 #include "grindid/store/utc_clock.hpp"
 #include "pg_schema.hpp"
+#include "row_mapping.hpp"
 
 namespace grindid::store {
 namespace {
@@ -49,7 +53,13 @@ constexpr TableSql kSourceStatusTable{"source_status",
                                       "run_id, received_utc, source_id, source_kind, state, "
                                       "origin, samples_published, quiet_s, epoch, queue_overflows",
                                       nullptr, 0};
-constexpr const TableSql* kKeyedTables[] = {&kSampleTable, &kEstimateTable, &kTruthTable};
+// The key as RETURNING gives it back: stamp_s as the hex of its IEEE bits (exact, where the
+// server's decimal text of a double need not be this program's).
+constexpr TableSql kAdvisoryTable{
+    "advisories", mapping::kAdvisoryColumns,
+    "source_id, epoch, estimator_id, code, encode(float8send(stamp_s), 'hex')", 5};
+constexpr const TableSql* kKeyedTables[] = {&kSampleTable, &kEstimateTable, &kTruthTable,
+                                            &kAdvisoryTable};
 
 const TableSql& sql_of(const SampleRow&) {
   return kSampleTable;
@@ -65,6 +75,9 @@ const TableSql& sql_of(const TruthRow&) {
 }
 const TableSql& sql_of(const SourceStatusRow&) {
   return kSourceStatusTable;
+}
+const TableSql& sql_of(const AdvisoryRow&) {
+  return kAdvisoryTable;
 }
 
 std::string staging_of(const TableSql& sql) {
@@ -96,6 +109,11 @@ void add_values(PgCopyText& p, std::int64_t run_id, const SourceStatusRow& r) {
   p.add(run_id).add(r.received_utc).add(r.source_id).add(r.source_kind).add(r.state);
   p.add(r.origin).add(r.samples_published).add(r.quiet_s).add(r.epoch).add(r.queue_overflows);
 }
+void add_values(PgCopyText& p, std::int64_t run_id, const AdvisoryRow& r) {
+  p.add(run_id).add(r.received_utc).add(r.source_id).add(r.epoch).add(r.estimator_id);
+  p.add(r.stamp_s).add(r.severity).add(r.code).add(r.message).add(r.value).add(r.reference);
+  p.add(r.limit);
+}
 
 // The unique key as the RETURNING clause gives it back, columns joined by a unit separator.
 constexpr char kSeparator = '\x1f';
@@ -115,6 +133,19 @@ std::string key_of(const EstimateRow& r) {
 }
 std::string key_of(const TruthRow& r) {
   return join({r.source_id, text(r.epoch), text(r.seq_begin)});
+}
+// encode(float8send(x), 'hex'): the 8 bytes big-endian in lowercase hex; NULL (a non-finite
+// value, PgCopyText) reads as "".
+std::string bits_text(double value) {
+  if (!std::isfinite(value)) return {};
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &value, sizeof bits);
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(bits));
+  return hex;
+}
+std::string key_of(const AdvisoryRow& r) {
+  return join({r.source_id, text(r.epoch), r.estimator_id, r.code, bits_text(r.stamp_s)});
 }
 std::string key_of(const StatusRow&) {
   return {};
@@ -188,7 +219,9 @@ std::int64_t PgStoreWriter::close_crashed_runs() {
       std::string("UPDATE runs SET end_state = $1, "
                   "samples_stored = (SELECT COUNT(*) FROM samples s WHERE s.run_id = runs.run_id), "
                   "estimates_stored = "
-                  "(SELECT COUNT(*) FROM estimates e WHERE e.run_id = runs.run_id) "
+                  "(SELECT COUNT(*) FROM estimates e WHERE e.run_id = runs.run_id), "
+                  "advisories_stored = "
+                  "(SELECT COUNT(*) FROM advisories a WHERE a.run_id = runs.run_id) "
                   "WHERE ended_utc IS NULL AND end_state IS NULL AND pg_try_advisory_lock(") +
           kRunLockSpace + ", run_id::integer) RETURNING run_id",
       params);
@@ -233,6 +266,7 @@ void PgStoreWriter::write_batch(std::int64_t run_id, const std::deque<StoredRow>
   std::vector<const StatusRow*> status;
   std::vector<const TruthRow*> truth;
   std::vector<const SourceStatusRow*> source_status;
+  std::vector<const AdvisoryRow*> advisories;
   for (std::size_t i = 0; i < count; ++i) {
     std::visit(
         [&](const auto& row) {
@@ -245,8 +279,11 @@ void PgStoreWriter::write_batch(std::int64_t run_id, const std::deque<StoredRow>
             status.push_back(&row);
           } else if constexpr (std::is_same_v<T, TruthRow>) {
             truth.push_back(&row);
-          } else {
+          } else if constexpr (std::is_same_v<T, SourceStatusRow>) {
             source_status.push_back(&row);
+          } else {
+            static_assert(std::is_same_v<T, AdvisoryRow>, "a row type without a table");
+            advisories.push_back(&row);
           }
         },
         rows[i]);
@@ -258,6 +295,7 @@ void PgStoreWriter::write_batch(std::int64_t run_id, const std::deque<StoredRow>
     insert_rows(db_, run_id, status, tally);
     insert_rows(db_, run_id, truth, tally);
     insert_rows(db_, run_id, source_status, tally);
+    insert_rows(db_, run_id, advisories, tally);
     db_.exec("COMMIT");
   } catch (const StoreError&) {
     db_.rollback_quietly();
@@ -270,9 +308,10 @@ void PgStoreWriter::close_run(std::int64_t run_id, const WriterCounters& counter
   PgParams params;
   params.add(utc_now_iso8601()).add(counters.samples_stored).add(counters.estimates_stored);
   params.add(counters.duplicates()).add(std::string(kRunStopped)).add(run_id);
+  params.add(counters.advisories_stored);
   db_.exec(
       "UPDATE runs SET ended_utc = $1, samples_stored = $2, estimates_stored = $3, "
-      "duplicates_ignored = $4, end_state = $5 WHERE run_id = $6",
+      "duplicates_ignored = $4, end_state = $5, advisories_stored = $7 WHERE run_id = $6",
       params);
   db_.exec("SELECT pg_advisory_unlock_all()");
   // Fresh statistics for the report that usually follows: on a new database autovacuum has not

@@ -1,6 +1,8 @@
 #include "grindid/store/queries.hpp"
 
+#include <algorithm>
 #include <map>
+#include <tuple>
 
 #include "grindid/store/schema.hpp"
 #include "row_mapping.hpp"
@@ -58,12 +60,22 @@ std::int64_t count(Database& db, const std::string& sql, const RowFilter& filter
   return statement.column_int64(0);
 }
 
-// A file written before runs.end_state existed is read with that column as NULL.
+// A file written before runs.end_state or runs.advisories_stored existed is read with that
+// column as NULL.
 std::string select_runs(Database& db) {
-  return std::string(
-             "SELECT run_id, started_utc, ended_utc, domain_id, host, logger_config, "
-             "samples_stored, estimates_stored, duplicates_ignored, ") +
-         (table_has_column(db, "runs", "end_state") ? "end_state" : "NULL") + " FROM runs";
+  auto column_or_null = [&db](const char* column) {
+    return table_has_column(db, "runs", column) ? std::string(column) : std::string("NULL");
+  };
+  return "SELECT run_id, started_utc, ended_utc, domain_id, host, logger_config, "
+         "samples_stored, estimates_stored, duplicates_ignored, " +
+         column_or_null("end_state") + ", " + column_or_null("advisories_stored") + " FROM runs";
+}
+
+int severity_rank(const std::string& severity) {
+  if (severity == "info") return 0;
+  if (severity == "warning") return 1;
+  if (severity == "alarm") return 2;
+  return 3;
 }
 
 // The estimate columns of `e`, the epoch (epoch_of) last.
@@ -164,6 +176,35 @@ std::vector<SourceStatusRow> read_source_status(Database& db, const RowFilter& f
   std::vector<SourceStatusRow> rows;
   while (statement.step()) rows.push_back(mapping::source_status_from(statement));
   return rows;
+}
+
+std::vector<AdvisoryRow> read_advisories(Database& db, const RowFilter& filter) {
+  if (!table_has_column(db, "advisories", "code")) return {};
+  const auto where = where_for(filter, false, true, "", "epoch");
+  auto statement =
+      prepare_filtered(db,
+                       std::string("SELECT ") + mapping::kAdvisoryColumns + " FROM advisories" +
+                           where.sql + " ORDER BY stamp_s, source_id, epoch, estimator_id, code",
+                       filter);
+  std::vector<AdvisoryRow> rows;
+  while (statement.step()) rows.push_back(mapping::advisory_from(statement));
+  return rows;
+}
+
+std::vector<AdvisoryCount> count_advisories(const std::vector<AdvisoryRow>& advisories) {
+  std::vector<AdvisoryCount> counts;
+  for (const auto& advisory : advisories) {
+    auto it = std::find_if(counts.begin(), counts.end(), [&](const AdvisoryCount& c) {
+      return c.code == advisory.code && c.severity == advisory.severity;
+    });
+    if (it == counts.end()) it = counts.insert(counts.end(), {advisory.code, advisory.severity, 0});
+    ++it->count;
+  }
+  std::sort(counts.begin(), counts.end(), [](const AdvisoryCount& a, const AdvisoryCount& b) {
+    return std::make_tuple(a.code, severity_rank(a.severity), a.severity) <
+           std::make_tuple(b.code, severity_rank(b.severity), b.severity);
+  });
+  return counts;
 }
 
 std::vector<SourceStatusRow> truncated_sources(Database& db, const RowFilter& filter) {

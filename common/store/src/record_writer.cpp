@@ -56,6 +56,12 @@ void RecordWriter::add(const SourceStatusRow& row) {
   enqueue(std::move(stamped), "source_status", counters_.source_status_dropped);
 }
 
+void RecordWriter::add(const AdvisoryRow& row) {
+  AdvisoryRow stamped = row;
+  if (stamped.received_utc.empty()) stamped.received_utc = utc_now_iso8601();
+  enqueue(std::move(stamped), "advisories", counters_.advisories_dropped);
+}
+
 void RecordWriter::enqueue(Row row, const char* table, std::uint64_t& dropped) {
   if (closed_) throw StoreError(path() + ": write after the run was closed");
   if (pending_.size() >= options_.max_backlog_rows) {
@@ -122,9 +128,11 @@ void RecordWriter::write_batch(std::size_t rows) {
   counters_.status_stored += c.status_stored;
   counters_.truth_stored += c.truth_stored;
   counters_.source_status_stored += c.source_status_stored;
+  counters_.advisories_stored += c.advisories_stored;
   counters_.sample_duplicates += c.sample_duplicates;
   counters_.estimate_duplicates += c.estimate_duplicates;
   counters_.truth_duplicates += c.truth_duplicates;
+  counters_.advisory_duplicates += c.advisory_duplicates;
   if (on_duplicate_) {
     // Totals as they were when each duplicate was met, in order.
     std::uint64_t total = counters_.duplicates() - tally.duplicates.size();
@@ -180,8 +188,11 @@ void RecordWriter::close() {
               ++counters_.status_dropped;
             } else if constexpr (std::is_same_v<T, TruthRow>) {
               ++counters_.truth_dropped;
-            } else {
+            } else if constexpr (std::is_same_v<T, SourceStatusRow>) {
               ++counters_.source_status_dropped;
+            } else {
+              static_assert(std::is_same_v<T, AdvisoryRow>, "a row type without a counter");
+              ++counters_.advisories_dropped;
             }
           },
           row);

@@ -27,7 +27,7 @@ std::optional<std::int64_t> optional_int(const Cursor& row, int column) {
 }
 
 // run_id, started_utc, ended_utc, domain_id, host, logger_config, samples_stored,
-// estimates_stored, duplicates_ignored, end_state
+// estimates_stored, duplicates_ignored, end_state, advisories_stored
 template <class Cursor>
 RunRow run_from(const Cursor& row) {
   RunRow run;
@@ -41,6 +41,7 @@ RunRow run_from(const Cursor& row) {
   run.estimates_stored = optional_int(row, 7);
   run.duplicates_ignored = optional_int(row, 8);
   if (!row.is_null(9)) run.end_state = row.column_text(9);
+  run.advisories_stored = optional_int(row, 10);
   return run;
 }
 
@@ -143,6 +144,36 @@ SourceStatusRow source_status_from(const Cursor& row) {
   s.epoch = as_uint(row.column_int64(8));
   s.queue_overflows = optional_uint(row, 9);
   return s;
+}
+
+// The advisories table's columns in the order advisory_from reads them and both stores' writers
+// write them: the one list of them for every SELECT, INSERT and COPY. The limit is limit_value
+// (LIMIT is an SQL keyword).
+inline constexpr const char* kAdvisoryColumns =
+    "run_id, received_utc, source_id, epoch, estimator_id, stamp_s, severity, code, message, "
+    "value, reference, limit_value";
+// The natural key of an advisory: the stream, the estimator it is about ('' for the source), the
+// rule and the sample time it refers to. The advisor raises a rule once per episode at the sample
+// that opened it, and its sample-time rules decide on the data alone, so a restarted advisor
+// resending its TRANSIENT_LOCAL history, or a replay of the stream, gives the same keys again:
+// stored once and counted as duplicates.
+inline constexpr const char* kAdvisoryKey = "source_id, epoch, estimator_id, code, stamp_s";
+template <class Cursor>
+AdvisoryRow advisory_from(const Cursor& row) {
+  AdvisoryRow a;
+  a.run_id = row.column_int64(0);
+  a.received_utc = row.column_text(1);
+  a.source_id = row.column_text(2);
+  a.epoch = as_uint(row.column_int64(3));
+  a.estimator_id = row.column_text(4);
+  a.stamp_s = row.column_double(5);
+  a.severity = row.column_text(6);
+  a.code = row.column_text(7);
+  a.message = row.column_text(8);
+  a.value = row.column_double(9);
+  a.reference = row.column_double(10);
+  a.limit = row.column_double(11);
+  return a;
 }
 
 }  // namespace grindid::store::mapping

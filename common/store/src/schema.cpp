@@ -1,5 +1,7 @@
 #include "grindid/store/schema.hpp"
 
+#include "row_mapping.hpp"
+
 namespace grindid::store {
 namespace {
 
@@ -9,7 +11,7 @@ namespace {
 constexpr const char* kCreateRuns = R"sql(
 CREATE TABLE IF NOT EXISTS runs(run_id INTEGER PRIMARY KEY AUTOINCREMENT, started_utc TEXT NOT NULL,
   ended_utc TEXT, domain_id INTEGER, host TEXT, logger_config TEXT, samples_stored INTEGER,
-  estimates_stored INTEGER, duplicates_ignored INTEGER, end_state TEXT);
+  estimates_stored INTEGER, duplicates_ignored INTEGER, end_state TEXT, advisories_stored INTEGER);
 )sql";
 constexpr const char* kCreateSamples = R"sql(
 CREATE TABLE IF NOT EXISTS samples(run_id INTEGER NOT NULL, source_id TEXT NOT NULL,
@@ -42,15 +44,30 @@ CREATE TABLE IF NOT EXISTS source_status(run_id INTEGER NOT NULL, received_utc T
   queue_overflows INTEGER);
 )sql";
 
+// estimator_id is '' (not NULL) when the advisory is about the source: NULLs never conflict, and
+// the key must catch a resent source advisory too.
+const std::string& create_advisories() {
+  static const std::string ddl = std::string(R"sql(
+CREATE TABLE IF NOT EXISTS advisories(run_id INTEGER NOT NULL, received_utc TEXT,
+  source_id TEXT NOT NULL, epoch INTEGER NOT NULL DEFAULT 0,
+  estimator_id TEXT NOT NULL DEFAULT '', stamp_s REAL, severity TEXT NOT NULL, code TEXT NOT NULL,
+  message TEXT, value REAL, reference REAL, limit_value REAL, UNIQUE()sql") +
+                                 mapping::kAdvisoryKey + "));";
+  return ddl;
+}
+
 struct TableDdl {
   const char* table;
   const char* create;
   bool of_streams;  // keyed by (source_id, epoch)
 };
-constexpr TableDdl kTables[] = {
-    {"runs", kCreateRuns, false},          {"samples", kCreateSamples, true},
-    {"estimates", kCreateEstimates, true}, {"status", kCreateStatus, false},
-    {"truth", kCreateTruth, true},         {"source_status", kCreateSourceStatus, true}};
+const TableDdl kTables[] = {{"runs", kCreateRuns, false},
+                            {"samples", kCreateSamples, true},
+                            {"estimates", kCreateEstimates, true},
+                            {"status", kCreateStatus, false},
+                            {"truth", kCreateTruth, true},
+                            {"source_status", kCreateSourceStatus, true},
+                            {"advisories", create_advisories().c_str(), true}};
 
 std::vector<std::string> table_columns(Database& db, const std::string& table) {
   auto info = db.prepare("PRAGMA table_info(" + table + ")");
@@ -59,12 +76,16 @@ std::vector<std::string> table_columns(Database& db, const std::string& table) {
   return names;
 }
 
-// A database written before samples.utc_s, status.reopened or runs.end_state existed gets the
-// column (NULL in its old rows), so a new logger keeps appending to an old file.
+// A database written before samples.utc_s, status.reopened, runs.end_state or
+// runs.advisories_stored existed gets the column (NULL in its old rows), so a new logger keeps
+// appending to an old file. (Its missing tables, such as advisories, create_schema creates.)
 void add_columns_of_later_versions(Database& db) {
-  const auto runs = table_columns(db, "runs");
-  if (!runs.empty() && runs.back() == "duplicates_ignored") {
+  if (const auto runs = table_columns(db, "runs");
+      !runs.empty() && runs.back() == "duplicates_ignored") {
     db.exec("ALTER TABLE runs ADD COLUMN end_state TEXT");
+  }
+  if (const auto runs = table_columns(db, "runs"); !runs.empty() && runs.back() == "end_state") {
+    db.exec("ALTER TABLE runs ADD COLUMN advisories_stored INTEGER");
   }
   const auto samples = table_columns(db, "samples");
   if (!samples.empty() && samples.back() == "in_contact") {
@@ -102,6 +123,20 @@ void add_epochs(Database& db, const TableDdl& ddl) {
   }
 }
 
+// "a, b, c" -> {"a", "b", "c"}.
+std::vector<std::string> column_names(const std::string& list) {
+  std::vector<std::string> names;
+  std::size_t begin = 0;
+  while (begin < list.size()) {
+    const auto comma = list.find(',', begin);
+    const auto end = comma == std::string::npos ? list.size() : comma;
+    names.push_back(list.substr(begin, end - begin));
+    begin = end + 1;
+    while (begin < list.size() && list[begin] == ' ') ++begin;
+  }
+  return names;
+}
+
 }  // namespace
 
 bool table_has_column(Database& db, const std::string& table, const std::string& column) {
@@ -115,7 +150,8 @@ const std::vector<std::pair<std::string, std::vector<std::string>>>& schema_colu
   static const std::vector<std::pair<std::string, std::vector<std::string>>> kColumns = {
       {"runs",
        {"run_id", "started_utc", "ended_utc", "domain_id", "host", "logger_config",
-        "samples_stored", "estimates_stored", "duplicates_ignored", "end_state"}},
+        "samples_stored", "estimates_stored", "duplicates_ignored", "end_state",
+        "advisories_stored"}},
       {"samples",
        {"run_id", "source_id", "epoch", "seq", "stamp_s", "penetration_m", "velocity_mps",
         "force_n", "power_setpoint_w", "in_contact", "utc_s"}},
@@ -132,6 +168,7 @@ const std::vector<std::pair<std::string, std::vector<std::string>>>& schema_colu
       {"source_status",
        {"run_id", "received_utc", "source_id", "epoch", "source_kind", "state", "origin",
         "samples_published", "quiet_s", "queue_overflows"}},
+      {"advisories", column_names(mapping::kAdvisoryColumns)},
   };
   return kColumns;
 }

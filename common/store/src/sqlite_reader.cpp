@@ -39,6 +39,9 @@ std::vector<TruthRow> SqliteReader::read_truth(const RowFilter& filter) {
 std::vector<SourceStatusRow> SqliteReader::read_source_status(const RowFilter& filter) {
   return store::read_source_status(db_, filter);
 }
+std::vector<AdvisoryRow> SqliteReader::read_advisories(const RowFilter& filter) {
+  return store::read_advisories(db_, filter);
+}
 std::int64_t SqliteReader::count_samples(const RowFilter& filter) {
   return store::count_samples(db_, filter);
 }

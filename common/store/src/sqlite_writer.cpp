@@ -2,6 +2,7 @@
 
 #include "grindid/store/schema.hpp"
 #include "grindid/store/utc_clock.hpp"
+#include "row_mapping.hpp"
 
 namespace grindid::store {
 namespace {
@@ -27,6 +28,11 @@ constexpr const char* kInsertSourceStatus =
     "INSERT INTO source_status(run_id, received_utc, source_id, source_kind, state, origin, "
     "samples_published, quiet_s, epoch, queue_overflows) "
     "VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10)";
+
+std::string insert_advisory_sql() {
+  return std::string("INSERT OR IGNORE INTO advisories(") + mapping::kAdvisoryColumns +
+         ") VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12)";
+}
 
 std::int64_t as_int(std::uint64_t value) {
   return static_cast<std::int64_t>(value);
@@ -54,7 +60,8 @@ SqliteStoreWriter::SqliteStoreWriter(const std::string& path)
       insert_estimate_(db_, kInsertEstimate),
       insert_status_(db_, kInsertStatus),
       insert_truth_(db_, kInsertTruth),
-      insert_source_status_(db_, kInsertSourceStatus) {}
+      insert_source_status_(db_, kInsertSourceStatus),
+      insert_advisory_(db_, insert_advisory_sql()) {}
 
 // A run still open in the file lost its recorder (killed, or the machine went down): mark it
 // crashed, with the rows it had committed, before this recorder's run begins. ended_utc stays
@@ -63,7 +70,8 @@ std::int64_t SqliteStoreWriter::close_crashed_runs() {
   auto close = db_.prepare(
       "UPDATE runs SET end_state = ?1, "
       "samples_stored = (SELECT COUNT(*) FROM samples s WHERE s.run_id = runs.run_id), "
-      "estimates_stored = (SELECT COUNT(*) FROM estimates e WHERE e.run_id = runs.run_id) "
+      "estimates_stored = (SELECT COUNT(*) FROM estimates e WHERE e.run_id = runs.run_id), "
+      "advisories_stored = (SELECT COUNT(*) FROM advisories a WHERE a.run_id = runs.run_id) "
       "WHERE ended_utc IS NULL AND end_state IS NULL");
   close.bind(1, std::string(kRunCrashed));
   close.step();
@@ -158,6 +166,17 @@ bool SqliteStoreWriter::insert(std::int64_t run_id, const SourceStatusRow& row) 
   return true;
 }
 
+// In mapping::kAdvisoryColumns order.
+bool SqliteStoreWriter::insert(std::int64_t run_id, const AdvisoryRow& row) {
+  auto& s = insert_advisory_;
+  s.bind(1, run_id).bind(2, row.received_utc).bind(3, row.source_id).bind(4, as_int(row.epoch));
+  s.bind(5, row.estimator_id).bind(6, row.stamp_s).bind(7, row.severity).bind(8, row.code);
+  s.bind(9, row.message).bind(10, row.value).bind(11, row.reference).bind(12, row.limit);
+  s.step();
+  s.reset();
+  return db_.changes() > 0;
+}
+
 void SqliteStoreWriter::abandon_transaction() {
   // A statement that failed mid-step keeps its error until reset.
   insert_sample_.reset();
@@ -165,6 +184,7 @@ void SqliteStoreWriter::abandon_transaction() {
   insert_status_.reset();
   insert_truth_.reset();
   insert_source_status_.reset();
+  insert_advisory_.reset();
   // SQLite rolls some failed transactions back by itself (a full disk may); roll back the rest.
   if (db_.in_transaction()) {
     try {
@@ -178,10 +198,11 @@ void SqliteStoreWriter::abandon_transaction() {
 void SqliteStoreWriter::close_run(std::int64_t run_id, const WriterCounters& counters) {
   auto update = db_.prepare(
       "UPDATE runs SET ended_utc = ?1, samples_stored = ?2, estimates_stored = ?3, "
-      "duplicates_ignored = ?4, end_state = ?5 WHERE run_id = ?6");
+      "duplicates_ignored = ?4, end_state = ?5, advisories_stored = ?7 WHERE run_id = ?6");
   update.bind(1, utc_now_iso8601()).bind(2, as_int(counters.samples_stored));
   update.bind(3, as_int(counters.estimates_stored)).bind(4, as_int(counters.duplicates()));
   update.bind(5, std::string(kRunStopped)).bind(6, run_id);
+  update.bind(7, as_int(counters.advisories_stored));
   update.step();
   // Fold the WAL back into the main file so a closed database is a single self-contained file.
   db_.exec("PRAGMA wal_checkpoint(TRUNCATE)");

@@ -23,6 +23,7 @@ class SqliteStoreWriter : public StoreWriter {
   bool insert(std::int64_t run_id, const StatusRow& row);
   bool insert(std::int64_t run_id, const TruthRow& row);
   bool insert(std::int64_t run_id, const SourceStatusRow& row);
+  bool insert(std::int64_t run_id, const AdvisoryRow& row);
   void abandon_transaction();
 
   Database db_;
@@ -31,6 +32,7 @@ class SqliteStoreWriter : public StoreWriter {
   Statement insert_status_;
   Statement insert_truth_;
   Statement insert_source_status_;
+  Statement insert_advisory_;
 };
 
 }  // namespace grindid::store

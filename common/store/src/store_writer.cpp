@@ -1,5 +1,7 @@
 #include "grindid/store/store_writer.hpp"
 
+#include <cstdio>
+
 #include "pg_writer.hpp"
 #include "sqlite_writer.hpp"
 
@@ -49,6 +51,19 @@ void BatchTally::count(const TruthRow& row, bool inserted) {
 
 void BatchTally::count(const SourceStatusRow&, bool) {
   ++counted.source_status_stored;  // no unique key: every row is stored
+}
+
+void BatchTally::count(const AdvisoryRow& row, bool inserted) {
+  if (inserted) {
+    ++counted.advisories_stored;
+    return;
+  }
+  ++counted.advisory_duplicates;
+  char stamp[32];
+  std::snprintf(stamp, sizeof stamp, "%.17g", row.stamp_s);
+  duplicates.emplace_back("advisories", stream_key(row.source_id, row.epoch) +
+                                            " estimator_id=" + row.estimator_id +
+                                            " code=" + row.code + " stamp_s=" + stamp);
 }
 
 std::unique_ptr<StoreWriter> open_store_writer(const std::string& uri) {

@@ -14,6 +14,7 @@ namespace grindid::report {
 // One source: the overview tables, then the figures, then the detailed tables.
 struct HtmlSection {
   std::string heading;
+  std::string paragraph;  // under the heading, when not empty
   std::vector<const Table*> overview;
   std::vector<PlotFile> plots;  // read and embedded
   std::vector<const Table*> details;

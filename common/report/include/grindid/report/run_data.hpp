@@ -35,6 +35,8 @@ struct RunData {
   store::RunRow run;
   std::vector<SourceData> sources;       // ordered by source_id, then epoch
   std::vector<store::StatusRow> status;  // as received
+  // grindid-advisor's advisories of the run, by sample time (none before the logger stored them).
+  std::vector<store::AdvisoryRow> advisories;
 };
 
 // Loads a run from any store; throws std::runtime_error when the run does not exist.

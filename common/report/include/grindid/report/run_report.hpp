@@ -19,6 +19,7 @@ struct RunReport {
   std::unique_ptr<const RunData> data;     // the analyses point into it: keep it on the heap
   std::vector<SourceAnalysis> analyses;    // one per source
   std::vector<std::vector<Table>> tables;  // per source (aligned with analyses), report order
+  std::vector<Table> advisory_tables;      // of the whole run (advisory_tables.hpp)
 };
 
 RunReport analyse_run(store::StoreReader& db, std::int64_t run_id, const AnalysisOptions& options);
@@ -41,8 +42,9 @@ WrittenFiles write_run_report(const RunReport& report, const ReportOptions& opti
 std::filesystem::path write_index(const std::vector<WrittenFiles>& runs,
                                   const std::filesystem::path& out_dir);
 
-// The Table-2 comparison for stdout: per power level each estimator's settled b and h next to
-// the truth, the largest error against the truth and the verdicts.
+// The Table-2 comparison for stdout: the advisories' counts, then per power level each
+// estimator's settled b and h next to the truth, the largest error against the truth and the
+// verdicts.
 std::string summary_text(const RunReport& report);
 
 }  // namespace grindid::report

@@ -15,7 +15,7 @@
 namespace grindid::store {
 
 // Empty members match everything. estimator_id only applies to estimates and status, epoch to
-// the tables of streams (samples, estimates, truth, source_status).
+// the tables of streams (samples, estimates, truth, source_status, advisories).
 struct RowFilter {
   std::optional<std::int64_t> run_id;
   std::optional<std::string> source_id;
@@ -41,6 +41,19 @@ std::vector<StatusRow> read_status(Database& db, const RowFilter& filter = {});
 std::vector<TruthRow> read_truth(Database& db, const RowFilter& filter = {});
 // In insertion order; empty for a file written before the table existed.
 std::vector<SourceStatusRow> read_source_status(Database& db, const RowFilter& filter = {});
+
+// Ordered by stamp_s, then source_id, epoch, estimator_id, code; empty for a file written
+// before the table existed.
+std::vector<AdvisoryRow> read_advisories(Database& db, const RowFilter& filter = {});
+
+// How many advisories of one code and severity.
+struct AdvisoryCount {
+  std::string code;
+  std::string severity;
+  std::int64_t count = 0;
+};
+// Per (code, severity), sorted by code, then severity (info, warning, alarm, others by name).
+std::vector<AdvisoryCount> count_advisories(const std::vector<AdvisoryRow>& advisories);
 
 std::int64_t count_samples(Database& db, const RowFilter& filter = {});
 std::int64_t count_in_contact_samples(Database& db, const RowFilter& filter = {});

@@ -43,7 +43,8 @@ struct WriterOptions {
   std::chrono::milliseconds retry_max{5000};
 };
 
-// An INSERT OR IGNORE that hit an existing unique key. table: "samples", "estimates" or "truth";
+// An INSERT OR IGNORE that hit an existing unique key. table: "samples", "estimates", "truth"
+// or "advisories";
 // key: e.g. "source_id=sim-1 seq=42"; total: duplicates so far (all tables).
 struct Duplicate {
   std::string table;
@@ -86,6 +87,7 @@ class RecordWriter {
   void add(const StatusRow& row);
   void add(const TruthRow& row);
   void add(const SourceStatusRow& row);
+  void add(const AdvisoryRow& row);
 
   // Commits when a batch is full or old enough (while failing: when the back-off has passed);
   // returns true if everything pending was committed.

@@ -95,6 +95,23 @@ struct SourceStatusRow {
   std::optional<std::uint64_t> queue_overflows;
 };
 
+// One advisory of grindid-advisor (Advisory_ on rt/grindid/advisories): the stream and sample
+// time it is about, the rule (code) and the values behind it.
+struct AdvisoryRow {
+  std::int64_t run_id = 0;
+  std::string received_utc;  // the writer fills it when empty
+  std::string source_id;
+  std::uint64_t epoch = 0;
+  std::string estimator_id;   // empty when about the source itself
+  double stamp_s = kMissing;  // the sample time it refers to
+  std::string severity;       // info, warning, alarm
+  std::string code;           // power_above_limit, stiffness_drift, ...
+  std::string message;
+  double value = kMissing;      // what was seen
+  double reference = kMissing;  // what it was compared with
+  double limit = kMissing;      // the threshold of |value - reference| it crossed
+};
+
 struct RunRow {
   std::int64_t run_id = 0;
   std::string started_utc;
@@ -105,6 +122,8 @@ struct RunRow {
   std::optional<std::int64_t> samples_stored;
   std::optional<std::int64_t> estimates_stored;
   std::optional<std::int64_t> duplicates_ignored;
+  // Empty in runs recorded before the advisories table existed.
+  std::optional<std::int64_t> advisories_stored;
   // How the run ended: kRunStopped (its recorder closed it), kRunCrashed (its recorder died; the
   // next recorder on the file closed it, counting the rows it had committed); empty while open.
   std::optional<std::string> end_state;

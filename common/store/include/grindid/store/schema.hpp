@@ -1,5 +1,6 @@
 // The recording schema (design contract): tables runs, samples, estimates, status, truth,
-// source_status (added later: an older file gets it when a logger opens it).
+// source_status and advisories (both added later: an older file gets them when a logger opens
+// it).
 #pragma once
 
 #include <string>

@@ -29,6 +29,7 @@ class StoreReader {
   virtual std::vector<StatusRow> read_status(const RowFilter& filter) = 0;
   virtual std::vector<TruthRow> read_truth(const RowFilter& filter) = 0;
   virtual std::vector<SourceStatusRow> read_source_status(const RowFilter& filter) = 0;
+  virtual std::vector<AdvisoryRow> read_advisories(const RowFilter& filter) = 0;
   virtual std::int64_t count_samples(const RowFilter& filter) = 0;
   virtual std::int64_t count_in_contact_samples(const RowFilter& filter) = 0;
   virtual std::int64_t count_estimates(const RowFilter& filter) = 0;
@@ -56,6 +57,7 @@ class SqliteReader : public StoreReader {
   std::vector<StatusRow> read_status(const RowFilter& filter) override;
   std::vector<TruthRow> read_truth(const RowFilter& filter) override;
   std::vector<SourceStatusRow> read_source_status(const RowFilter& filter) override;
+  std::vector<AdvisoryRow> read_advisories(const RowFilter& filter) override;
   std::int64_t count_samples(const RowFilter& filter) override;
   std::int64_t count_in_contact_samples(const RowFilter& filter) override;
   std::int64_t count_estimates(const RowFilter& filter) override;
