@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 
+#include "advisory_filter.hpp"
 #include "follower_watch.hpp"
 #include "grindid/dds/batch_readers.hpp"
 #include "grindid/dds/data_waiter.hpp"
@@ -68,6 +69,8 @@ class LoggerApp {
   std::unique_ptr<dds::TypedReader<dds::EstimatorStatusMsg>> estimator_status_;
   std::unique_ptr<dds::TypedReader<dds::SourceStatusMsg>> source_status_;
   std::unique_ptr<dds::TypedReader<dds::SimTruthMsg>> truth_;
+  // Null when the middleware refused the reader (DDS-Security permissions without the topic).
+  std::unique_ptr<dds::TypedReader<dds::AdvisoryMsg>> advisories_;
   dds::DataWaiter waiter_;
   ProgressLog progress_;
   // Last received state per stream (source_id, epoch): a restarted source's new epoch is
@@ -83,6 +86,7 @@ class LoggerApp {
   // has no table for them yet, so they are counted and logged, not recorded.
   std::uint64_t unstored_skips_ = 0;
   app::RateLimitedLog skip_log_{std::chrono::seconds(10), 1};
+  AdvisoryFilter advisory_filter_;
   // Samples and estimates of a stream from a new participant while its owner is still matched
   // (held_rows.hpp): 3 s is the 1.5 s lease with room for a late announcement and a loaded
   // host; 65536 rows are 2 min of a 512 Hz stream.
