@@ -8,8 +8,11 @@ std::size_t ContactSampleReader::take(const Handler& on_sample, std::size_t max_
     const auto taken = reader_.take(
         [&](const ContactBatchMsg& batch, const fdds::SampleInfo& info) {
           if (!accept(batch)) return;
+          // The stream's ids once per batch, the point's fields per sample.
+          sample_.source_id(batch.source_id());
+          sample_.epoch(batch.epoch());
           for (std::size_t i = 0; i < batch.points().size(); ++i) {
-            sample_at(batch, i, sample_);
+            set_point(batch, i, sample_);
             on_sample(sample_, info);
           }
           delivered += batch.points().size();

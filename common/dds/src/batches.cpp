@@ -23,9 +23,13 @@ std::optional<std::string> batch_problem(const ContactBatchMsg& batch) {
 }
 
 void sample_at(const ContactBatchMsg& batch, std::size_t i, ContactSampleMsg& out) {
-  const auto& point = batch.points()[i];
   out.source_id(batch.source_id());
   out.epoch(batch.epoch());
+  set_point(batch, i, out);
+}
+
+void set_point(const ContactBatchMsg& batch, std::size_t i, ContactSampleMsg& out) {
+  const auto& point = batch.points()[i];
   out.seq(batch.first_seq() + i);
   out.stamp_s(point.stamp_s());
   out.penetration_m(point.penetration_m());

@@ -24,6 +24,8 @@ std::optional<std::string> batch_problem(const ContactBatchMsg& batch);
 
 // Sample i of batch (i < points().size()) into out, reusing out's storage.
 void sample_at(const ContactBatchMsg& batch, std::size_t i, ContactSampleMsg& out);
+// The same without the stream's ids: out already has the batch's source_id and epoch.
+void set_point(const ContactBatchMsg& batch, std::size_t i, ContactSampleMsg& out);
 
 // Calls on_sample(const ContactSampleMsg&) for every sample of batch, in seq order.
 template <class OnSample>

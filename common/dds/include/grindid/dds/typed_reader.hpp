@@ -68,16 +68,17 @@ class TypedReader {
   TypedReader(const TypedReader&) = delete;
   TypedReader& operator=(const TypedReader&) = delete;
 
-  // Takes up to max valid samples, calling handler for each; returns how many were taken.
+  // Takes up to max valid samples, calling handler for each; returns how many were taken. From
+  // one thread at a time (the listener's, or the caller's without one): the sample is taken into
+  // storage kept from one call to the next, so a batch's sequence is not allocated anew each time.
   std::size_t take(const Handler& handler,
                    std::size_t max = std::numeric_limits<std::size_t>::max()) {
     std::size_t taken = 0;
-    Msg sample;
     fdds::SampleInfo info;
-    while (taken < max && reader_->take_next_sample(&sample, &info) == ReturnCode::RETCODE_OK) {
+    while (taken < max && reader_->take_next_sample(&scratch_, &info) == ReturnCode::RETCODE_OK) {
       if (!info.valid_data) continue;  // instance state changes carry no data
       ++taken;
-      handler(sample, info);
+      handler(static_cast<const Msg&>(scratch_), info);
     }
     return taken;
   }
@@ -114,6 +115,7 @@ class TypedReader {
   };
 
   Participant& participant_;
+  Msg scratch_;  // before the listener, which may take as soon as the reader exists
   Listener listener_;
   fdds::DataReader* reader_ = nullptr;
 };
