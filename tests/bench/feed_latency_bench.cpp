@@ -14,38 +14,29 @@
 #include "grindid/dds/participant.hpp"
 #include "grindid/dds/qos_profiles.hpp"
 #include "grindid/dds/typed_reader.hpp"
+#include "latency_percentile.hpp"
+#include "listener_options.hpp"
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const auto i = static_cast<std::size_t>(p * static_cast<double>(v.size() - 1) + 0.5);
-  return v[i];
-}
+using grindid::bench::percentile;
 
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App cli{"Measures sample -> contact model latency (arrival to arrival, one clock)."};
-  int domain = 0;
-  std::string qos;
-  double seconds = 10.0;
-  double skip_s = 1.0;
-  cli.add_option("--domain", domain, "DDS domain id");
-  cli.add_option("--qos", qos, "Fast DDS XML profiles (grindid's qos.xml)")->required();
-  cli.add_option("--seconds", seconds, "how long to listen");
-  cli.add_option("--skip-s", skip_s, "sample time to leave out at the start (warm-up)");
+  grindid::bench::ListenerOptions options;
+  grindid::bench::add_listener_options(cli, options);
   CLI11_PARSE(cli, argc, argv);
 
-  grindid::dds::load_qos_profiles(qos);
+  grindid::dds::load_qos_profiles(options.qos);
   std::mutex mutex;
   std::map<std::uint64_t, Clock::time_point> sample_arrival;
   std::vector<double> latencies_us;
-  grindid::dds::Participant participant(
-      grindid::dds::ParticipantOptions{domain, grindid::dds::kParticipantProfile, "feed-latency"});
+  grindid::dds::Participant participant(grindid::dds::ParticipantOptions{
+      options.domain, grindid::dds::kParticipantProfile, "feed-latency"});
   grindid::dds::TypedReader<grindid::dds::ContactSampleMsg> samples(
       participant, grindid::dds::kSamplesReaderProfile,
       [&](const grindid::dds::ContactSampleMsg& s, const auto&) {
@@ -59,10 +50,10 @@ int main(int argc, char** argv) {
         const auto now = Clock::now();
         std::lock_guard lock(mutex);
         const auto it = sample_arrival.find(m.seq());
-        if (it == sample_arrival.end() || m.stamp_s() < skip_s) return;
+        if (it == sample_arrival.end() || m.stamp_s() < options.skip_s) return;
         latencies_us.push_back(std::chrono::duration<double, std::micro>(now - it->second).count());
       });
-  std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+  std::this_thread::sleep_for(std::chrono::duration<double>(options.seconds));
   std::lock_guard lock(mutex);
   std::printf(
       "samples %zu, models %zu: sample -> model p50 %.0f us, p99 %.0f us, max %.0f us\n",

@@ -1,0 +1,83 @@
+// Sample -> estimate latency as a reader on the same host sees it: subscribes to the samples and
+// to rt/grindid/estimates, stamps each on arrival with one clock (std::steady_clock), and prints
+// per estimator the percentiles of estimate arrival - sample arrival of the same (epoch, seq),
+// leaving out the first --skip-s of sample time (start-up), after --seconds or at SIGTERM. Run by
+// tests/bench/pipeline.sh at
+// --speed 1; a benchmark, not a test.
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <mutex>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "grindid/app/stop_signal.hpp"
+#include "grindid/dds/messages.hpp"
+#include "grindid/dds/participant.hpp"
+#include "grindid/dds/qos_profiles.hpp"
+#include "grindid/dds/typed_reader.hpp"
+#include "latency_percentile.hpp"
+#include "listener_options.hpp"
+
+namespace {
+
+namespace gdds = grindid::dds;
+using Clock = std::chrono::steady_clock;
+using SampleKey = std::pair<std::uint64_t, std::uint64_t>;  // epoch, seq
+
+struct EstimatorLatencies {
+  std::vector<double> latencies_us;
+  std::size_t without_sample = 0;  // the listener never saw the sample it answers
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App cli{"Measures sample -> estimate latency (arrival to arrival, one clock)."};
+  grindid::bench::ListenerOptions options;
+  grindid::bench::add_listener_options(cli, options);
+  CLI11_PARSE(cli, argc, argv);
+
+  gdds::load_qos_profiles(options.qos);
+  std::mutex mutex;
+  std::map<SampleKey, Clock::time_point> sample_arrival;
+  std::map<std::string, EstimatorLatencies> by_estimator;
+  gdds::Participant participant(
+      gdds::ParticipantOptions{options.domain, gdds::kParticipantProfile, "estimate-latency"});
+  gdds::TypedReader<gdds::ContactSampleMsg> samples(
+      participant, gdds::kSamplesReaderProfile, [&](const gdds::ContactSampleMsg& s, const auto&) {
+        const auto now = Clock::now();
+        std::lock_guard lock(mutex);
+        sample_arrival.emplace(SampleKey{s.epoch(), s.seq()}, now);
+      });
+  gdds::TypedReader<gdds::EstimateMsg> estimates(
+      participant, gdds::kEstimatesReaderProfile, [&](const gdds::EstimateMsg& e, const auto&) {
+        const auto now = Clock::now();
+        std::lock_guard lock(mutex);
+        if (e.stamp_s() < options.skip_s) return;
+        auto& mine = by_estimator[e.estimator_id().to_string()];
+        const auto it = sample_arrival.find(SampleKey{e.epoch(), e.seq()});
+        if (it == sample_arrival.end()) {
+          ++mine.without_sample;
+          return;
+        }
+        mine.latencies_us.push_back(
+            std::chrono::duration<double, std::micro>(now - it->second).count());
+      });
+  const grindid::app::StopSignal stop;
+  stop.wait_for(std::chrono::milliseconds(static_cast<long long>(options.seconds * 1000)));
+  std::lock_guard lock(mutex);
+  std::printf("samples %zu\n", sample_arrival.size());
+  for (auto& [id, mine] : by_estimator) {
+    std::sort(mine.latencies_us.begin(), mine.latencies_us.end());
+    const auto& v = mine.latencies_us;
+    std::printf(
+        "estimator %s: estimates %zu, without their sample %zu, sample -> estimate us: p50 %.0f "
+        "p99 %.0f max %.0f\n",
+        id.c_str(), v.size(), mine.without_sample, grindid::bench::sorted_percentile(v, 0.5),
+        grindid::bench::sorted_percentile(v, 0.99), v.empty() ? 0.0 : v.back());
+  }
+  return by_estimator.empty() ? 1 : 0;
+}
