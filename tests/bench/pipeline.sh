@@ -10,8 +10,8 @@ Usage: tests/bench/pipeline.sh BUILD_DIR [options]
 Per run, on one DDS domain, with the project's QoS (configs/qos.xml) and deployment defaults:
   bare transport   grindid-dds-transport-bench, writer -> reader, the sample count of the
                    simulation at full speed (acknowledgement windows as the acquisition at
-                   --speed 0): one sample per write (a ContactBatch_ of one); the same in the asynchronous
-                   publish mode; batches of 16/64/256 samples per write (a plain bench-only
+                   --speed 0): one sample per write (a ContactBatch_ of one); the same in
+                   the asynchronous publish mode; batches of 16/64/256 samples per write (a plain bench-only
                    type); data-sharing with loaned samples, 1 and 64 per write
   shapes           grindid-acquisition --source sim --speed 0 -> ukf; -> ukf + rls;
                    -> ukf + rls + grindid-logger (the demo)
