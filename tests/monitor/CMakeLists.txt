@@ -1,6 +1,6 @@
 # grindid-monitor: the table model without DDS, and runs against a small publisher.
 # DDS domain ids of this suite: 81 (--once), 82 (live view).
-add_executable(grindid_monitor_model_tests monitor_model_test.cpp)
+add_executable(grindid_monitor_model_tests monitor_model_test.cpp advisory_board_test.cpp)
 target_link_libraries(grindid_monitor_model_tests PRIVATE grindid_monitor_model GTest::gtest_main)
 gtest_discover_tests(grindid_monitor_model_tests TEST_PREFIX "monitor." DISCOVERY_TIMEOUT 30)
 

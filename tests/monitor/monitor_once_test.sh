@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # grindid-monitor --once against the test publisher on its own domain: every estimator and the
-# source are listed with their values and rate, and the one that left is shown as gone.
+# source are listed with their values and rate, and the one that left is shown as gone; the
+# advisories published before the monitor joined are listed, counted, the alarm stands out and
+# the invalid one is counted as skipped.
 # usage: monitor_once_test.sh PUBLISHER MONITOR DOMAIN
 set -u
 publisher=$1 monitor=$2 domain=$3
@@ -34,4 +36,11 @@ echo "$out" | awk '$1 == "sim-t@abcdef"' | grep -q "512.0" ||
   fail "source sim-t (stream sim-t@abcdef) with its rate missing"
 echo "$(row ukf-t)" | grep -q " sim-t@abcdef " || fail "ukf-t's stream sim-t@abcdef missing"
 echo "$out" | grep -q "rls-gone disappeared" || fail "no disappearance event"
+echo "$out" | grep -q "ADVISORIES (2 active: 1 alarm, 1 warning, 0 info; .* 1 invalid skipped)" ||
+  fail "advisory counts missing"
+[ -n "$(echo "$out" | awk '$1 == "sim-t@abcdef" && $2 == "ALARM" && $3 == "estimator_silent" &&
+  $4 == "rls-t"')" ] || fail "the estimator_silent alarm is not listed"
+[ -n "$(echo "$out" | awk '$1 == "sim-t@abcdef" && $2 == "warning" &&
+  $3 == "power_above_limit"')" ] || fail "the power_above_limit warning is not listed"
+echo "$out" | grep -q "ALARM estimator_silent on source sim-t (rls-t)" || fail "no alarm event"
 echo "PASS"

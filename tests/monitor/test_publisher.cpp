@@ -103,6 +103,22 @@ int main(int argc, char** argv) {
     std::optional<FakeEstimator> leaver;
     if (!vanishing.empty()) leaver = make(vanishing);
     gd::TypedWriter<gd::SourceStatusMsg> source(participant, gd::kSourceStatusWriterProfile);
+    // Advisories before any reader is there: the monitor gets them from the writer's history.
+    gd::TypedWriter<gd::AdvisoryMsg> advisories(participant, gd::kAdvisoriesWriterProfile);
+    const auto advise = [&](const char* code, const char* severity, const char* estimator) {
+      gd::AdvisoryMsg a;
+      a.source_id("sim-t");
+      a.epoch(kEpoch);
+      a.estimator_id(estimator);
+      a.code(code);
+      a.severity(severity);
+      a.message(std::string(code) + " from the test publisher");
+      a.stamp_s(1.5);
+      advisories.try_write(a);
+    };
+    advise("power_above_limit", "warning", "");
+    advise("estimator_silent", "alarm", "rls-t");
+    advise("not_a_rule", "urgent", "");  // invalid: the monitor counts and skips it
 
     const auto start = Clock::now();
     std::optional<Clock::time_point> leaver_seen;

@@ -16,6 +16,13 @@ const char* severity_name(Severity severity) {
   return "warning";
 }
 
+std::optional<Severity> parse_severity(const std::string& name) {
+  for (const Severity s : {Severity::kInfo, Severity::kWarning, Severity::kAlarm}) {
+    if (name == severity_name(s)) return s;
+  }
+  return std::nullopt;
+}
+
 Advisory advisory_about(const std::string& source_id, std::uint64_t epoch, double stamp_s,
                         Severity severity, std::string code, std::string message,
                         std::string estimator_id) {

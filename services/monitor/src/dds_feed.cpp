@@ -2,11 +2,13 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <sstream>
 
+#include "grindid/app/rate_limited_log.hpp"
 #include "grindid/dds/error.hpp"
 #include "grindid/dds/matching.hpp"
 #include "grindid/dds/messages.hpp"
@@ -71,6 +73,31 @@ SourceStatusUpdate to_update(const dds::SourceStatusMsg& m) {
   return u;
 }
 
+AdvisoryUpdate to_update(const dds::AdvisoryMsg& m) {
+  AdvisoryUpdate u;
+  u.source_id = m.source_id().to_string();
+  u.epoch = m.epoch();
+  u.estimator_id = m.estimator_id().to_string();
+  u.code = m.code().to_string();
+  u.severity = m.severity().to_string();
+  u.message = m.message().to_string();
+  u.stamp_s = m.stamp_s();
+  return u;
+}
+
+// When the writer published it, on the monitor's clock: the writer's wall-clock stamp, so that
+// the history a late monitor receives shows its true age. A stamp ahead of this host's clock
+// (clock skew) counts as now.
+TimePoint published_at(const fdds::SampleInfo& info, TimePoint now) {
+  const auto stamp = std::chrono::system_clock::time_point(
+      std::chrono::duration_cast<std::chrono::system_clock::duration>(
+          std::chrono::seconds(info.source_timestamp.seconds()) +
+          std::chrono::nanoseconds(info.source_timestamp.nanosec())));
+  const auto age = std::max(std::chrono::system_clock::duration::zero(),
+                            std::chrono::system_clock::now() - stamp);
+  return now - std::chrono::duration_cast<Clock::duration>(age);
+}
+
 // Feeds every valid sample of one topic to the model and tells it when a writer leaves.
 template <class Msg>
 class FeedListener : public fdds::DataReaderListener {
@@ -82,7 +109,7 @@ class FeedListener : public fdds::DataReaderListener {
     fdds::SampleInfo info;
     while (reader->take_next_sample(&sample, &info) == ReturnCode::RETCODE_OK) {
       if (!info.valid_data) continue;
-      deliver(to_update(sample), writer_key(info.publication_handle));
+      deliver(to_update(sample), info);
     }
   }
 
@@ -107,18 +134,29 @@ class FeedListener : public fdds::DataReaderListener {
   }
 
  private:
-  void deliver(const EstimateUpdate& u, const std::string& w) {
-    model_.on_estimate(u, w, Clock::now());
+  void deliver(const EstimateUpdate& u, const fdds::SampleInfo& info) {
+    model_.on_estimate(u, writer_key(info.publication_handle), Clock::now());
   }
-  void deliver(const EstimatorStatusUpdate& u, const std::string& w) {
-    model_.on_estimator_status(u, w, Clock::now());
+  void deliver(const EstimatorStatusUpdate& u, const fdds::SampleInfo& info) {
+    model_.on_estimator_status(u, writer_key(info.publication_handle), Clock::now());
   }
-  void deliver(const SourceStatusUpdate& u, const std::string& w) {
-    model_.on_source_status(u, w, Clock::now());
+  void deliver(const SourceStatusUpdate& u, const fdds::SampleInfo& info) {
+    model_.on_source_status(u, writer_key(info.publication_handle), Clock::now());
+  }
+  // Its age from the writer's stamp; an invalid one is counted by the model and logged at a
+  // bounded rate.
+  void deliver(const AdvisoryUpdate& u, const fdds::SampleInfo& info) {
+    const auto now = Clock::now();
+    const std::string skipped = model_.on_advisory(u, published_at(info, now), now);
+    if (!skipped.empty()) {
+      invalid_log_.warn("invalid", fmt::format("{}: skipped an advisory of source '{}': {}", topic_,
+                                               u.source_id, skipped));
+    }
   }
 
   MonitorModel& model_;
   std::string topic_;
+  app::RateLimitedLog invalid_log_;
 };
 
 // Only tells the model that a source's sample arrived, so it sees a source fall silent.
@@ -167,6 +205,7 @@ class DdsFeed::Readers {
         estimates_listener_(model, dds::kEstimatesTopic),
         status_listener_(model, dds::kEstimatorStatusTopic),
         source_listener_(model, dds::kSourceStatusTopic),
+        advisories_listener_(model, dds::kAdvisoriesTopic),
         samples_listener_(model) {
     fdds::Subscriber* subscriber = participant.subscriber();
     fdds::DataReaderQos estimates = reader_qos(subscriber, dds::kEstimatesReaderProfile);
@@ -189,6 +228,7 @@ class DdsFeed::Readers {
       throw;
     }
     create_samples_reader(subscriber);
+    create_advisories_reader(subscriber);
   }
   ~Readers() { remove_readers(); }
 
@@ -215,22 +255,37 @@ class DdsFeed::Readers {
     }
   }
 
+  // The profile's TRANSIENT_LOCAL history: a monitor started late still shows what is active.
+  // Optional like the samples reader: an older security setup has no advisories permission.
+  void create_advisories_reader(fdds::Subscriber* subscriber) {
+    advisories_ = subscriber->create_datareader(
+        participant_.topic<dds::AdvisoryMsg>(),
+        reader_qos(subscriber, dds::kAdvisoriesReaderProfile), &advisories_listener_,
+        fdds::StatusMask::data_available() << fdds::StatusMask::requested_incompatible_qos());
+    if (!advisories_) {
+      spdlog::warn("no reader on {} (not permitted?): no advisories are shown",
+                   dds::kAdvisoriesTopic);
+    }
+  }
+
   void remove_readers() {
-    for (fdds::DataReader* r : {samples_, estimates_, status_, source_}) {
+    for (fdds::DataReader* r : {samples_, estimates_, status_, source_, advisories_}) {
       if (r) {
         r->set_listener(nullptr);
         participant_.subscriber()->delete_datareader(r);
       }
     }
-    samples_ = estimates_ = status_ = source_ = nullptr;
+    samples_ = estimates_ = status_ = source_ = advisories_ = nullptr;
   }
 
   dds::Participant& participant_;
   FeedListener<dds::EstimateMsg> estimates_listener_;
   FeedListener<dds::EstimatorStatusMsg> status_listener_;
   FeedListener<dds::SourceStatusMsg> source_listener_;
+  FeedListener<dds::AdvisoryMsg> advisories_listener_;
   SampleListener samples_listener_;
   fdds::DataReader* samples_ = nullptr;
+  fdds::DataReader* advisories_ = nullptr;
   fdds::DataReader* estimates_ = nullptr;
   fdds::DataReader* status_ = nullptr;
   fdds::DataReader* source_ = nullptr;

@@ -21,6 +21,13 @@ MonitorConfig load_monitor_config(const std::string& path) {
     if (c.estimate_depth < 1) m->fail("estimate_depth", "must be >= 1");
     c.discovery_wait_s = m->optional<double>("discovery_wait_s", c.discovery_wait_s);
     if (!(c.discovery_wait_s > 0.0)) m->fail("discovery_wait_s", "must be > 0 (seconds)");
+    auto& advisories = c.model.advisories;
+    advisories.active_for =
+        config::optional_duration(*m, "advisories_active_s", advisories.active_for);
+    const int per_source =
+        m->optional<int>("advisories_per_source", static_cast<int>(advisories.max_per_source));
+    if (per_source < 1) m->fail("advisories_per_source", "must be >= 1");
+    advisories.max_per_source = static_cast<std::size_t>(per_source);
   }
   root.reject_unknown_keys();
   return c;

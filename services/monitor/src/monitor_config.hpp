@@ -5,6 +5,8 @@
 //     rate_window_s: 2       # rates over this window
 //     estimate_depth: 8      # KEEP_LAST depth of the estimates reader
 //     discovery_wait_s: 3    # --once: longest wait for the domain to show itself
+//     advisories_active_s: 60   # an advisory is shown this long after it was published
+//     advisories_per_source: 8  # the newest this many active advisories of a source
 #pragma once
 
 #include <string>

@@ -30,7 +30,8 @@ const char* to_string(Presence presence) {
   return "?";
 }
 
-MonitorModel::MonitorModel(MonitorSettings settings) : settings_(settings) {}
+MonitorModel::MonitorModel(MonitorSettings settings)
+    : settings_(settings), advisories_(settings.advisories) {}
 
 void MonitorModel::add_event(TimePoint now, std::string text) {
   events_.emplace_back(now, std::move(text));
@@ -99,6 +100,17 @@ void MonitorModel::on_source_status(const SourceStatusUpdate& update, const std:
 void MonitorModel::on_source_sample(const std::string& source_id, TimePoint now) {
   std::lock_guard lock(mutex_);
   source_watchdog_.on_sample(source_id, now);
+}
+
+std::string MonitorModel::on_advisory(const AdvisoryUpdate& update, TimePoint published,
+                                      TimePoint now) {
+  std::lock_guard lock(mutex_);
+  std::string skipped = advisories_.add(update, published);
+  if (skipped.empty() && update.severity == advisor::severity_name(advisor::Severity::kAlarm)) {
+    add_event(now, "ALARM " + update.code + " on source " + update.source_id +
+                       (update.estimator_id.empty() ? "" : " (" + update.estimator_id + ")"));
+  }
+  return skipped;
 }
 
 void MonitorModel::on_writer_lost(const std::string& writer, TimePoint now) {
@@ -180,6 +192,7 @@ Snapshot MonitorModel::snapshot(TimePoint now) {
   }
   for (const auto& [when, text] : events_)
     snap.events.push_back({seconds_between(when, now), text});
+  snap.advisories = advisories_.summary(now);
   return snap;
 }
 

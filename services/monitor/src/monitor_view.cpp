@@ -22,23 +22,71 @@ std::string count(std::uint64_t v) {
   return std::to_string(v);
 }
 
-// Left-aligned columns separated by two spaces; the first row is the heading.
-std::string columns(const std::vector<Row>& rows) {
+// Left-aligned columns separated by two spaces, one line per row (without its newline); the
+// first row is the heading.
+std::vector<std::string> column_lines(const std::vector<Row>& rows) {
   std::vector<std::size_t> width;
   for (const auto& row : rows) {
     width.resize(std::max(width.size(), row.size()), 0);
     for (std::size_t c = 0; c < row.size(); ++c) width[c] = std::max(width[c], row[c].size());
   }
-  std::ostringstream out;
+  std::vector<std::string> lines;
   for (const auto& row : rows) {
     std::string line = "  ";
     for (std::size_t c = 0; c < row.size(); ++c) {
       line += row[c];
       if (c + 1 < row.size()) line += std::string(width[c] - row[c].size() + 2, ' ');
     }
-    out << line << "\n";
+    lines.push_back(std::move(line));
   }
-  return out.str();
+  return lines;
+}
+
+std::string columns(const std::vector<Row>& rows) {
+  std::string out;
+  for (const auto& line : column_lines(rows)) out += line + "\n";
+  return out;
+}
+
+// Upper case for alarms, so they stand out without colour too (--once, --plain, logs).
+std::string severity_text(advisor::Severity severity) {
+  return severity == advisor::Severity::kAlarm ? "ALARM" : advisor::severity_name(severity);
+}
+
+std::string severity_counts(const SeverityCounts& counts) {
+  std::string out;
+  for (const auto s :
+       {advisor::Severity::kAlarm, advisor::Severity::kWarning, advisor::Severity::kInfo}) {
+    if (!out.empty()) out += ", ";
+    out += count(counts[severity_index(s)]) + " " + advisor::severity_name(s);
+  }
+  return out;
+}
+
+std::string advisories_section(const AdvisorySummary& a, bool ansi) {
+  std::uint64_t active = 0, received = 0;
+  for (std::size_t i = 0; i < a.active_counts.size(); ++i) {
+    active += a.active_counts[i];
+    received += a.received_counts[i];
+  }
+  std::string out = "\nADVISORIES (" + count(active) +
+                    " active: " + severity_counts(a.active_counts) + "; received " +
+                    count(received) + ": " + severity_counts(a.received_counts);
+  if (a.invalid > 0) out += "; " + count(a.invalid) + " invalid skipped";
+  out += ")\n";
+  if (a.active.empty()) return out + "  (none active)\n";
+  std::vector<Row> rows = {{"source", "severity", "code", "estimator", "age s", "message"}};
+  for (const auto& r : a.active) {
+    rows.push_back({stream_name(r.source_id, r.epoch), severity_text(r.severity), r.code,
+                    r.estimator_id.empty() ? "-" : r.estimator_id, fixed(r.age_s, 1), r.message});
+  }
+  const auto lines = column_lines(rows);
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const bool alarm = i > 0 && a.active[i - 1].severity == advisor::Severity::kAlarm;
+    out += alarm && ansi ? "\x1b[1;31m" + lines[i] + "\x1b[0m\n" : lines[i] + "\n";
+  }
+  if (a.hidden > 0) out += "  (" + count(a.hidden) + " older active ones not shown)\n";
+  return out;
 }
 
 std::string state_text(Presence presence, bool is_new) {
@@ -105,6 +153,7 @@ std::string render(const Snapshot& snapshot, const ViewOptions& options) {
     }
     out << columns(rows);
   }
+  out << advisories_section(snapshot.advisories, options.ansi);
   if (!snapshot.events.empty()) {
     out << "\nEVENTS\n";
     for (const auto& event : snapshot.events) {

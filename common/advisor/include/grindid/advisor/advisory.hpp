@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 namespace grindid::advisor {
@@ -11,6 +12,8 @@ enum class Severity { kInfo, kWarning, kAlarm };
 
 // "info", "warning", "alarm": the names on the wire and in the database.
 const char* severity_name(Severity severity);
+// The severity of one of those names; nullopt for any other text (a reader's invalid sample).
+std::optional<Severity> parse_severity(const std::string& name);
 
 struct Advisory {
   std::string source_id;  // the stream it is about: (source_id, epoch)

@@ -16,11 +16,10 @@
 #include <vector>
 
 #include "grindid/dds/source_watchdog.hpp"
+#include "grindid/monitor/advisory_board.hpp"
+#include "grindid/monitor/monitor_clock.hpp"
 
 namespace grindid::monitor {
-
-using Clock = std::chrono::steady_clock;
-using TimePoint = Clock::time_point;
 
 inline constexpr double kNoValue = std::numeric_limits<double>::quiet_NaN();
 
@@ -94,6 +93,7 @@ struct Snapshot {
   std::vector<SourceRow> sources;        // by source_id
   std::vector<EstimatorRow> estimators;  // by estimator_id
   std::vector<Event> events;             // newest last
+  AdvisorySummary advisories;
 };
 
 struct MonitorSettings {
@@ -101,6 +101,7 @@ struct MonitorSettings {
   std::chrono::milliseconds stale_after{3000};
   std::chrono::milliseconds new_for{2000};
   std::size_t max_events = 8;
+  AdvisorySettings advisories;
 };
 
 class MonitorModel {
@@ -115,6 +116,9 @@ class MonitorModel {
   // A sample of the source arrived. Sources never heard of this way (no sample reader, e.g. not
   // permitted) are judged from their status only and never shown silent.
   void on_source_sample(const std::string& source_id, TimePoint now);
+  // An advisory published at `published` (its writer's clock, on this clock) arrived. Returns
+  // why it was skipped as invalid (counted), empty when taken. An alarm is also an event.
+  std::string on_advisory(const AdvisoryUpdate& update, TimePoint published, TimePoint now);
   // The writer left the domain: whatever was heard only from departed writers is gone.
   void on_writer_lost(const std::string& writer, TimePoint now);
 
@@ -158,6 +162,7 @@ class MonitorModel {
   std::deque<std::pair<TimePoint, std::string>> events_;
   std::optional<TimePoint> last_appearance_;
   dds::SourceWatchdog source_watchdog_;  // of the sources whose samples it has seen
+  AdvisoryBoard advisories_;
 };
 
 }  // namespace grindid::monitor
