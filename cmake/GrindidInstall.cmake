@@ -12,8 +12,8 @@ include(GNUInstallDirs)
 
 # Every executable the package ships. A missing one is a configure error, not a silent gap.
 set(GRINDID_EXECUTABLES
-  grindid-acquisition grindid-estimator grindid-logger grindid-monitor grindid-launch
-  grindid-offline grindid-summary grindid-report)
+  grindid-acquisition grindid-estimator grindid-advisor grindid-logger grindid-monitor
+  grindid-launch grindid-offline grindid-summary grindid-report)
 foreach(_exe IN LISTS GRINDID_EXECUTABLES)
   if(NOT TARGET ${_exe})
     message(FATAL_ERROR "executable ${_exe} was not defined (see the errors above)")
@@ -56,7 +56,7 @@ install(CODE "
     DESTINATION \"\${GRINDID_ETC_DIR}\")
   set(_units \"\$ENV{DESTDIR}\${_prefix}/lib/systemd/system\")
   foreach(_unit grindid.target grindid-acquisition.service grindid-estimator@.service
-      grindid-logger.service grindid-discovery@.service)
+      grindid-advisor.service grindid-logger.service grindid-discovery@.service)
     configure_file(\"${_src}/deploy/systemd/\${_unit}.in\" \"\${_units}/\${_unit}\" @ONLY)
     message(STATUS \"Installing: \${_units}/\${_unit}\")
   endforeach()

@@ -18,7 +18,8 @@ set(CPACK_DEBIAN_PACKAGE_DEPENDS
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "gnuplot-nox, sqlite3")
 set(_etc /etc/grindid)
 set(CPACK_DEBIAN_PACKAGE_CONFFILES_LIST
-  ${_etc}/acquisition.yaml ${_etc}/estimator.yaml ${_etc}/logger.yaml ${_etc}/report.yaml
+  ${_etc}/acquisition.yaml ${_etc}/estimator.yaml ${_etc}/advisor.yaml ${_etc}/logger.yaml
+  ${_etc}/report.yaml
   ${_etc}/offline.yaml ${_etc}/sim.yaml ${_etc}/demo.yaml ${_etc}/qos.xml ${_etc}/grindid.env)
 string(REPLACE ";" "\n" _conffiles "${CPACK_DEBIAN_PACKAGE_CONFFILES_LIST}")
 file(WRITE ${CMAKE_BINARY_DIR}/debian/conffiles "${_conffiles}\n")

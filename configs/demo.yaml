@@ -1,6 +1,7 @@
 # The grindid demo: the simulated cell (five power levels, Table 2 truth) identified online by a
-# UKF and an RLS estimator, everything recorded by the logger, and at the end the settled
-# estimates per power level next to the simulator's truth, read back from the database.
+# UKF and an RLS estimator, the advisor publishing the contact model and its advisories (the
+# powers above 2000 W), everything recorded by the logger, and at the end the settled estimates
+# per power level next to the simulator's truth, read back from the database.
 #
 #   grindid-launch configs/demo.yaml                      # as fast as the estimators keep up
 #   grindid-launch configs/demo.yaml --set speed=1        # real time (about 65 s)
@@ -34,11 +35,17 @@ processes:
     args: [--config, "${CONFIG_DIR}/estimator.yaml", --id, rls, --algorithm, rls,
            --exit-when-finished]
     role: worker
+  - name: advisor
+    executable: grindid-advisor
+    args: [--config, "${CONFIG_DIR}/advisor.yaml"]
+    role: service           # runs until SIGTERMed once the estimators finished, before the
+                            # logger, so the logger records its last advisories
   - name: acquisition
     executable: grindid-acquisition
-    # Waits for the three sample readers (logger, ukf, rls) so no sample is published unheard.
+    # Waits for the four sample readers (logger, ukf, rls, advisor) so no sample is published
+    # unheard.
     args: [--config, "${CONFIG_DIR}/acquisition.yaml", --source, sim, --speed, "${speed}",
-           --wait-readers, "3", --wait-timeout, "30"]
+           --wait-readers, "4", --wait-timeout, "30"]
     role: source            # its end ends the run
 after:
   - name: summary

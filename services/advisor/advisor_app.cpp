@@ -22,6 +22,9 @@ namespace msg = dds::msg;
 
 // Bounds one batch so advisories and stop requests are handled under a continuous stream.
 constexpr std::size_t kMaxBatch = 512;
+// As the other services' service.stop_ack_timeout_s default: a dead reader still matched until
+// its lease ends must not hold the stop up.
+constexpr std::chrono::milliseconds kStopAckTimeout{500};
 
 void log_advisory(const advisor::Advisory& a) {
   const auto level = a.severity == advisor::Severity::kAlarm     ? spdlog::level::err
@@ -100,6 +103,12 @@ int AdvisorApp::run() {
       if (!advisories.write(to_message(a), keep_waiting)) break;
       ++published_advisories;
     }
+  }
+  // The recorder is stopped after the advisor (grindid-launch's service role): give it the last
+  // advisories before the writer goes, bounded like every service's stop.
+  if (!advisories.wait_for_acknowledgments(kStopAckTimeout)) {
+    spdlog::warn("advisor stopping: not every reader acknowledged the advisories within {} ms",
+                 kStopAckTimeout.count());
   }
   spdlog::info("advisor stopping: {} contact models and {} advisories published", published_models,
                published_advisories);

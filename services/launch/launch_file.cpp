@@ -33,8 +33,9 @@ Role parse_role(const MappingReader& entry) {
   const auto text = entry.optional<std::string>("role", "worker");
   if (text == "source") return Role::kSource;
   if (text == "worker") return Role::kWorker;
+  if (text == "service") return Role::kService;
   if (text == "recorder") return Role::kRecorder;
-  entry.fail("role", "unknown role '" + text + "' (expected source, worker or recorder)");
+  entry.fail("role", "unknown role '" + text + "' (expected source, worker, service or recorder)");
 }
 
 RestartSpec parse_restart(const MappingReader& entry) {

@@ -8,7 +8,7 @@
 //     - name: logger
 //       executable: grindid-logger      # relative: next to grindid-launch, else PATH
 //       args: [--db, "${db}"]
-//       role: recorder                  # source | worker | recorder
+//       role: recorder                  # source | worker | service | recorder
 //       start_delay_s: 0.5              # optional pause before starting this one
 //       pass_domain: true               # optional; false for programs without --domain
 //   after:                              # run one by one once everything ended well

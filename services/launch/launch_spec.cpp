@@ -10,6 +10,8 @@ const char* role_name(Role role) {
       return "source";
     case Role::kWorker:
       return "worker";
+    case Role::kService:
+      return "service";
     case Role::kRecorder:
       return "recorder";
   }

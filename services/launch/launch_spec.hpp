@@ -13,7 +13,10 @@ namespace grindid::launch {
 enum class Role {
   kSource,    // the run ends when every source has exited
   kWorker,    // exits by itself after the sources (e.g. estimators with --exit-when-finished)
-  kRecorder,  // stopped with SIGTERM last, once sources and workers are gone (the logger)
+  kService,   // runs until stopped: SIGTERM once the workers finished, before the recorders,
+              // so they record all it published (the advisor)
+  kRecorder,  // stopped with SIGTERM last, once sources, workers and services are gone (the
+              // logger)
 };
 
 const char* role_name(Role role);

@@ -36,6 +36,19 @@ struct Launcher::Child {
 
 namespace {
 
+// What is stopped before the recorders, so that they record all of it.
+constexpr std::initializer_list<Role> kAllButRecorders = {Role::kSource, Role::kWorker,
+                                                          Role::kService};
+
+bool has_role(std::initializer_list<Role> roles, Role role) {
+  return std::find(roles.begin(), roles.end(), role) != roles.end();
+}
+
+// A worker or service that fails is reported; the cell runs on without it.
+bool runs_on_without(Role role) {
+  return role == Role::kWorker || role == Role::kService;
+}
+
 std::size_t name_width(const LaunchSpec& spec) {
   std::size_t width = 0;
   for (const auto& p : spec.processes) width = std::max(width, p.name.size());
@@ -155,9 +168,9 @@ void Launcher::reap() {
       } else {
         spdlog::error("{} failed ({})", child.spec.name, status->describe());
       }
-      // A worker's failure is reported and fails the run, but the cell goes on without it; a
-      // source or recorder that fails leaves nothing worth running for.
-      fail(child.spec.role != Role::kWorker || child.expected_to_stop);
+      // A worker's or service's failure is reported and fails the run, but the cell goes on
+      // without it; a source or recorder that fails leaves nothing worth running for.
+      fail(!runs_on_without(child.spec.role) || child.expected_to_stop);
     }
     // A recorder that ends by itself while the run goes on records nothing any more.
     if (ok && child.spec.role == Role::kRecorder && !child.expected_to_stop &&
@@ -205,7 +218,7 @@ void Launcher::restart_due() {
     } catch (const std::exception& error) {
       spdlog::error("{}: {}", child->spec.name, error.what());
       child->exit_reported = true;
-      fail(child->spec.role != Role::kWorker);
+      fail(!runs_on_without(child->spec.role));
     }
   }
 }
@@ -240,19 +253,17 @@ bool Launcher::stop_wanted(const app::StopSignal* signal) {
   return true;
 }
 
-bool Launcher::all_exited(std::optional<Role> role, bool except_recorders) const {
+bool Launcher::all_exited(Roles roles) const {
   for (const auto& child : children_) {
-    if (role && child->spec.role != *role) continue;
-    if (except_recorders && child->spec.role == Role::kRecorder) continue;
+    if (!has_role(roles, child->spec.role)) continue;
     if (child->started() && !child->exited()) return false;
   }
   return true;
 }
 
-void Launcher::signal_all(int signal, std::optional<Role> only, bool except_recorders) {
+void Launcher::signal_all(int signal, Roles roles) {
   for (auto& child : children_) {
-    if (only && child->spec.role != *only) continue;
-    if (except_recorders && child->spec.role == Role::kRecorder) continue;
+    if (!has_role(roles, child->spec.role)) continue;
     if (!child->started() || child->exited()) continue;
     if (signal == SIGKILL) spdlog::error("{} did not stop in time: SIGKILL", child->spec.name);
     child->expected_to_stop = true;
@@ -264,7 +275,7 @@ void Launcher::begin_abort() {
   if (phase_ == Phase::kStoppingOthers || phase_ == Phase::kStoppingRecorders) return;
   cancel_restarts();
   phase_ = Phase::kStoppingOthers;
-  signal_all(SIGTERM, std::nullopt, true);
+  signal_all(SIGTERM, kAllButRecorders);
   deadline_ = Clock::now() + spec_.stop_timeout;
 }
 
@@ -275,7 +286,7 @@ void Launcher::step_phase() {
     case Phase::kRunning:
       if (abort_) {
         begin_abort();
-      } else if (all_exited(Role::kSource)) {
+      } else if (all_exited({Role::kSource})) {
         spdlog::info("the sources ended; waiting for the workers to finish");
         phase_ = Phase::kFinishing;
         deadline_ = now + spec_.finish_timeout;
@@ -284,10 +295,16 @@ void Launcher::step_phase() {
     case Phase::kFinishing:
       if (abort_) {
         begin_abort();
-      } else if (all_exited(std::nullopt, true)) {
-        spdlog::info("the workers finished; stopping the recorders");
-        phase_ = Phase::kStoppingRecorders;
-        signal_all(SIGTERM, Role::kRecorder, false);
+      } else if (all_exited({Role::kSource, Role::kWorker})) {
+        if (all_exited({Role::kService})) {
+          spdlog::info("the workers finished; stopping the recorders");
+          phase_ = Phase::kStoppingRecorders;
+          signal_all(SIGTERM, {Role::kRecorder});
+        } else {
+          spdlog::info("the workers finished; stopping the services");
+          phase_ = Phase::kStoppingServices;
+          signal_all(SIGTERM, {Role::kService});
+        }
         deadline_ = now + spec_.stop_timeout;
       } else if (now >= deadline_) {
         spdlog::error("the workers did not finish within {} ms of the sources' end",
@@ -296,23 +313,27 @@ void Launcher::step_phase() {
         begin_abort();
       }
       break;
+    case Phase::kStoppingServices:
     case Phase::kStoppingOthers:
-      if (all_exited(std::nullopt, true)) {
+      if (all_exited(kAllButRecorders)) {
+        if (phase_ == Phase::kStoppingServices) {
+          spdlog::info("the services stopped; stopping the recorders");
+        }
         phase_ = Phase::kStoppingRecorders;
-        signal_all(SIGTERM, Role::kRecorder, false);
+        signal_all(SIGTERM, {Role::kRecorder});
         deadline_ = now + spec_.stop_timeout;
       } else if (now >= deadline_) {
         failed_ = true;
-        signal_all(SIGKILL, std::nullopt, true);
+        signal_all(SIGKILL, kAllButRecorders);
         deadline_ = now + spec_.stop_timeout;
       }
       break;
     case Phase::kStoppingRecorders:
-      if (all_exited(std::nullopt)) {
+      if (all_exited({Role::kSource, Role::kWorker, Role::kService, Role::kRecorder})) {
         phase_ = Phase::kDone;
       } else if (now >= deadline_) {
         failed_ = true;
-        signal_all(SIGKILL, Role::kRecorder, false);
+        signal_all(SIGKILL, {Role::kRecorder});
         deadline_ = now + spec_.stop_timeout;
       }
       break;

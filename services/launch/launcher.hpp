@@ -1,14 +1,15 @@
 // grindid-launch's supervisor: starts the processes of a launch spec, prefixes their output,
-// and ends the run in order: sources end -> workers finish by themselves -> recorders get
-// SIGTERM. A failed process with restart: on-failure is started again after its back-off (up to
-// restart_limit times). A worker that fails for good is reported and the others run on (the
-// exit code says it); a source or recorder that fails for good, a start-up failure or a stop
-// request stops the cell: SIGTERM sources and workers, then recorders; SIGKILL whatever outlives
-// stop_timeout.
+// and ends the run in order: sources end -> workers finish by themselves -> services get SIGTERM
+// -> recorders get SIGTERM. A failed process with restart: on-failure is started again after its
+// back-off (up to restart_limit times). A worker or service that fails for good is reported and the
+// others run on (the exit code says it); a source or recorder that fails for good, a start-up
+// failure or a stop request stops the cell: SIGTERM sources, workers and services, then recorders;
+// SIGKILL whatever outlives stop_timeout.
 #pragma once
 
 #include <atomic>
 #include <chrono>
+#include <initializer_list>
 #include <memory>
 #include <optional>
 #include <string>
@@ -44,7 +45,16 @@ class Launcher {
 
  private:
   struct Child;
-  enum class Phase { kStarting, kRunning, kFinishing, kStoppingOthers, kStoppingRecorders, kDone };
+  enum class Phase {
+    kStarting,
+    kRunning,
+    kFinishing,
+    kStoppingServices,
+    kStoppingOthers,
+    kStoppingRecorders,
+    kDone
+  };
+  using Roles = std::initializer_list<Role>;
 
   void start(Child& child, const char* kind);
   void pump(std::chrono::milliseconds timeout);
@@ -59,8 +69,9 @@ class Launcher {
   bool stop_wanted(const app::StopSignal* signal);
   void begin_abort();
   void step_phase();
-  bool all_exited(std::optional<Role> role, bool except_recorders = false) const;
-  void signal_all(int signal, std::optional<Role> only, bool except_recorders);
+  // Whether every started child of these roles has exited / sends them the signal.
+  bool all_exited(Roles roles) const;
+  void signal_all(int signal, Roles roles);
   void run_after_commands(const app::StopSignal* signal);
   void finish_output();
   std::vector<std::string> command_line(const ProcessSpec& spec) const;

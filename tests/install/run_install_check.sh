@@ -19,10 +19,10 @@ cmake --install "$build" --prefix "$prefix" >"$work/install.log" 2>&1
 install_rc=$?
 check "cmake --install succeeded" '[ $install_rc -eq 0 ]' || cat "$work/install.log"
 
-for exe in acquisition estimator logger monitor launch offline summary report; do
+for exe in acquisition estimator advisor logger monitor launch offline summary report; do
   check "bin/grindid-$exe installed" '[ -x "$prefix/bin/grindid-$exe" ]'
 done
-for file in acquisition.yaml estimator.yaml logger.yaml qos.xml grindid.env; do
+for file in acquisition.yaml estimator.yaml advisor.yaml logger.yaml qos.xml grindid.env; do
   check "etc/grindid/$file installed" '[ -f "$prefix/etc/grindid/$file" ]'
 done
 check "share/grindid/qos.xml installed" '[ -f "$prefix/share/grindid/qos.xml" ]'
@@ -32,7 +32,7 @@ for config in "$source"/configs/*; do
 done
 units=$prefix/lib/systemd/system
 for unit in grindid.target grindid-acquisition.service grindid-estimator@.service \
-  grindid-logger.service grindid-discovery@.service; do
+  grindid-advisor.service grindid-logger.service grindid-discovery@.service; do
   check "unit $unit installed" '[ -f "$units/$unit" ]'
 done
 check "the units name the installed executables" \
@@ -56,7 +56,7 @@ else
   cp "$verify_dir/grindid-estimator@.service" "$verify_dir/grindid-estimator@ukf.service"
   cp "$verify_dir/grindid-discovery@.service" "$verify_dir/grindid-discovery@0.service"
   for unit in grindid.target grindid-acquisition.service grindid-estimator@ukf.service \
-    grindid-logger.service grindid-discovery@0.service; do
+    grindid-advisor.service grindid-logger.service grindid-discovery@0.service; do
     # Type=exec units are verified against the installed prefix; the user "grindid" need not
     # exist for verification.
     output=$(cd "$verify_dir" && systemd-analyze verify --man=no "./$unit" 2>&1)

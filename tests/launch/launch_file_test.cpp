@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "grindid/config/config_error.hpp"
 #include "grindid/config/yaml_document.hpp"
 
@@ -36,6 +38,9 @@ processes:
     executable: ${BIN_DIR}/grindid-acquisition
     role: source
     start_delay_s: 0.5
+  - name: advisor
+    executable: grindid-advisor
+    role: service
 after:
   - name: summary
     executable: grindid-summary
@@ -48,8 +53,9 @@ TEST(LaunchFile, ReadsProcessesRolesAndVariables) {
   EXPECT_EQ(spec.domain_id, 7);
   EXPECT_EQ(spec.stop_timeout.count(), 2000);
   EXPECT_EQ(spec.finish_timeout.count(), 30000);
-  ASSERT_EQ(spec.processes.size(), 2u);
+  ASSERT_EQ(spec.processes.size(), 3u);
   EXPECT_EQ(spec.processes[0].role, Role::kRecorder);
+  EXPECT_EQ(spec.processes[2].role, Role::kService);
   EXPECT_EQ(spec.processes[0].args,
             (std::vector<std::string>{"--db", "run.db", "--config", "/cfg/logger.yaml"}));
   EXPECT_EQ(spec.processes[1].executable, "/opt/bin/grindid-acquisition");
@@ -69,8 +75,8 @@ TEST(LaunchFile, SetOverridesVariables) {
 
 TEST(LaunchFile, ErrorsNameFileLineAndKey) {
   EXPECT_EQ(error_of("processes:\n  - name: a\n    executable: x\n    role: sauce\n"),
-            "/cfg/demo.yaml:4: processes[0].role: unknown role 'sauce' (expected source, worker "
-            "or recorder)");
+            "/cfg/demo.yaml:4: processes[0].role: unknown role 'sauce' (expected source, worker, "
+            "service or recorder)");
   const auto unknown = error_of("processes:\n  - name: a\n    executable: x\n    rol: source\n");
   EXPECT_NE(unknown.find("/cfg/demo.yaml:4: processes[0].rol"), std::string::npos) << unknown;
   const auto undefined = error_of(
@@ -135,6 +141,23 @@ TEST(LaunchFile, TheDemoFileParses) {
   for (const auto& process : spec.processes) {
     EXPECT_EQ(process.restart.policy, RestartPolicy::kNo) << process.name;
   }
+  // The acquisition waits for every reader of its samples: the logger, each estimator and the
+  // advisor, which runs as a service so that it stops before the logger records its last word.
+  int sample_readers = 0;
+  std::string wait_readers;
+  for (const auto& process : spec.processes) {
+    if (process.executable == "grindid-logger" || process.executable == "grindid-estimator" ||
+        process.executable == "grindid-advisor") {
+      ++sample_readers;
+    }
+    if (process.executable == "grindid-advisor") {
+      EXPECT_EQ(process.role, Role::kService);
+    }
+    const auto& args = process.args;
+    const auto at = std::find(args.begin(), args.end(), "--wait-readers");
+    if (at != args.end() && at + 1 != args.end()) wait_readers = *(at + 1);
+  }
+  EXPECT_EQ(wait_readers, std::to_string(sample_readers));
 }
 
 TEST(ExpandVariables, ReplacesKnownNamesOnly) {

@@ -73,6 +73,30 @@ TEST_F(LauncherTest, EndsInOrderSourceThenWorkersThenRecorder) {
                                                 "recorder-stopped", "after"}));
 }
 
+TEST_F(LauncherTest, AServiceIsStoppedAfterTheWorkersAndBeforeTheRecorder) {
+  LaunchSpec spec;
+  spec.processes.push_back(recorder());
+  spec.processes.push_back(shell("service", Role::kService,
+                                 "trap '" + note("service-stopped") + "; exit 0' TERM; " +
+                                     note("service-up") + "; while true; do sleep 0.02; done"));
+  spec.processes.push_back(shell("worker", Role::kWorker, "sleep 0.4; " + note("worker-done")));
+  spec.processes.push_back(shell("source", Role::kSource, "sleep 0.1; " + note("source-done")));
+  spec.processes.back().start_delay = milliseconds(100);  // the recorder and service are up
+  EXPECT_EQ(run(spec), 0);
+  EXPECT_EQ(events(),
+            (std::vector<std::string>{"recorder-up", "service-up", "source-done", "worker-done",
+                                      "service-stopped", "recorder-stopped"}));
+}
+
+TEST_F(LauncherTest, AFailingServiceIsReportedAndTheCellRunsOn) {
+  LaunchSpec spec;
+  spec.processes.push_back(recorder());
+  spec.processes.push_back(shell("service", Role::kService, "exit 2"));
+  spec.processes.push_back(shell("source", Role::kSource, "sleep 0.3; " + note("source-done")));
+  EXPECT_EQ(run(spec), 1);
+  EXPECT_EQ(events(), (std::vector<std::string>{"recorder-up", "source-done", "recorder-stopped"}));
+}
+
 TEST_F(LauncherTest, AFailingSourceFailsTheRunButTheRecorderStillStopsCleanly) {
   LaunchSpec spec;
   spec.processes.push_back(recorder());

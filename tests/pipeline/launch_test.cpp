@@ -22,15 +22,22 @@ TEST_F(PipelineTest, LaunchRunsTheShortDemoToItsEndAndPrintsTheSummary) {
   EXPECT_NE(log.find("--domain 66"), std::string::npos);
   EXPECT_NE(log.find("logger      | "), std::string::npos) << log;
   EXPECT_NE(log.find("acquisition | "), std::string::npos);
-  // The order of the end: source, then workers, then the recorder, then the summary.
+  // The order of the end: source, then workers, then the advisor (a service), then the
+  // recorder, then the summary.
   const auto sources_ended = log.find("the sources ended");
-  const auto workers_finished = log.find("the workers finished; stopping the recorders");
+  const auto workers_finished = log.find("the workers finished; stopping the services");
+  const auto services_stopped = log.find("the services stopped; stopping the recorders");
   const auto summary = log.find("summary     | source sim-7");
   ASSERT_NE(sources_ended, std::string::npos);
-  ASSERT_NE(workers_finished, std::string::npos);
+  ASSERT_NE(workers_finished, std::string::npos) << log;
+  ASSERT_NE(services_stopped, std::string::npos) << log;
   ASSERT_NE(summary, std::string::npos) << log;
+  EXPECT_NE(log.find("advisor stopping: "), std::string::npos) << log;
   EXPECT_LT(sources_ended, workers_finished);
-  EXPECT_LT(workers_finished, summary);
+  EXPECT_LT(workers_finished, services_stopped);
+  EXPECT_LT(log.find("advisor stopping: "), services_stopped);
+  EXPECT_LT(services_stopped, log.find("stopping: draining"));
+  EXPECT_LT(services_stopped, summary);
   EXPECT_NE(log.find("summary     |   ukf (ukf)"), std::string::npos);
   EXPECT_NE(log.find("summary     |   rls (rls)"), std::string::npos);
 
@@ -55,7 +62,7 @@ TEST_F(PipelineTest, CtrlCToTheLauncherStopsEveryProcessAndClosesTheRun) {
   EXPECT_EQ(launch.wait_or_kill(30s), 130);
   const auto log = launch.log();
   EXPECT_EQ(log.find("summary     |"), std::string::npos);  // no after-commands when stopped
-  for (const std::string child : {"logger", "ukf", "rls", "acquisition"}) {
+  for (const std::string child : {"logger", "ukf", "rls", "advisor", "acquisition"}) {
     const bool reaped = log.find(child + " ended") != std::string::npos ||
                         log.find(child + " failed") != std::string::npos;
     EXPECT_TRUE(reaped) << child << " was not reaped:\n" << log;

@@ -21,9 +21,12 @@ processes:
     args: [--config, "${CONFIG_DIR}/estimator_rls.yaml", --exit-when-finished,
            --checkpoint-dir, "${checkpoints}"]
     role: worker
+  - name: advisor
+    executable: grindid-advisor
+    role: service
   - name: acquisition
     executable: grindid-acquisition
-    args: [--config, "${CONFIG_DIR}/short_sim.yaml", --speed, "${speed}", --wait-readers, "3",
+    args: [--config, "${CONFIG_DIR}/short_sim.yaml", --speed, "${speed}", --wait-readers, "4",
            --wait-timeout, "30"]
     role: source
 after:
