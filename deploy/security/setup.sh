@@ -3,7 +3,7 @@
 # role, the signed governance and each role's signed permissions.
 #
 # usage: deploy/security/setup.sh DIR [ROLE...]
-#   ROLE: acquisition estimator logger monitor (default: all four)
+#   ROLE: acquisition estimator advisor logger monitor (default: all five)
 #   GRINDID_CA_NAME   CA common name (default "grindid CA")
 #   GRINDID_CERT_DAYS validity of the certificates in days (default 3650)
 #
@@ -17,13 +17,16 @@
 # Permissions (default DENY otherwise), on every domain 0..232:
 #   acquisition  publishes contact_samples, source_status, sim_truth
 #   estimator    subscribes contact_samples, source_status; publishes estimates, estimator_status
+#   advisor      subscribes contact_samples, estimates, estimator_status, source_status;
+#                publishes contact_model, advisories
 #   logger       subscribes every grindid topic, publishes nothing
 #   monitor      subscribes contact_samples (best effort: to see a source fall silent),
-#                estimates, estimator_status, source_status, publishes nothing
+#                estimates, estimator_status, source_status, advisories; publishes nothing
 set -euo pipefail
 
 if [ $# -lt 1 ] || [ "$1" = "-h" ] || [ "$1" = "--help" ]; then
-  sed -n '2,25p' "$0" | sed 's/^# \{0,1\}//'
+  # The comment block at the top, up to the first line of code.
+  awk 'NR > 1 && !/^#/ { exit } NR > 1 { sub(/^# ?/, ""); print }' "$0"
   [ $# -ge 1 ] && exit 0 || exit 2
 fi
 command -v openssl >/dev/null || { echo "setup.sh: openssl not found (apt-get install openssl)" >&2; exit 1; }
@@ -31,7 +34,7 @@ command -v openssl >/dev/null || { echo "setup.sh: openssl not found (apt-get in
 dir=$1
 shift
 roles=("$@")
-[ ${#roles[@]} -gt 0 ] || roles=(acquisition estimator logger monitor)
+[ ${#roles[@]} -gt 0 ] || roles=(acquisition estimator advisor logger monitor)
 days=${GRINDID_CERT_DAYS:-3650}
 ca_name=${GRINDID_CA_NAME:-grindid CA}
 
@@ -40,16 +43,18 @@ publishes() {
   case $1 in
     acquisition) echo "contact_samples source_status sim_truth" ;;
     estimator) echo "estimates estimator_status" ;;
+    advisor) echo "contact_model advisories" ;;
     logger | monitor) echo "" ;;
-    *) echo "setup.sh: unknown role '$1' (expected acquisition, estimator, logger, monitor)" >&2; exit 2 ;;
+    *) echo "setup.sh: unknown role '$1' (expected acquisition, estimator, advisor, logger, monitor)" >&2; exit 2 ;;
   esac
 }
 subscribes() {
   case $1 in
     acquisition) echo "" ;;
     estimator) echo "contact_samples source_status" ;;
-    logger) echo "contact_samples estimates estimator_status source_status sim_truth" ;;
-    monitor) echo "contact_samples estimates estimator_status source_status" ;;
+    advisor) echo "contact_samples estimates estimator_status source_status" ;;
+    logger) echo "contact_samples estimates estimator_status source_status sim_truth contact_model advisories" ;;
+    monitor) echo "contact_samples estimates estimator_status source_status advisories" ;;
   esac
 }
 for role in "${roles[@]}"; do publishes "$role" >/dev/null; done

@@ -1,7 +1,8 @@
 #!/bin/bash
 # DDS-Security end to end on one domain (see tests/security/CMakeLists.txt for the domain):
-#   acquisition, ukf and rls estimators and the logger, each --security DIR: every sample stored
-#   once, both estimators answer every in-contact sample; meanwhile
+#   acquisition, ukf and rls estimators, the advisor and the logger, each --security DIR with its
+#   role's identity: every sample stored once, both estimators answer every in-contact sample,
+#   the advisor publishes contact models; meanwhile
 #   - a Cyclone DDS subscriber without credentials receives 0 samples,
 #   - a Cyclone DDS publisher without credentials injects 0 samples,
 #   - a logger with a certificate from another CA records 0 samples of the secure stream, and an
@@ -53,12 +54,15 @@ pids+=($!) && foreign_logger_pid=$!
 "$bin/grindid-logger" "${common[@]}" --security "$work/sec" --db "$work/secure.db" \
   >"$work/logger.log" 2>&1 &
 pids+=($!) && logger_pid=$!
-for algorithm in ukf rls; do
-  "$bin/grindid-estimator" "${common[@]}" --security "$work/sec" --id "$algorithm-secure" \
-    --algorithm "$algorithm" --exit-when-finished --checkpoint-dir "$work/checkpoints" \
-    >"$work/estimator_$algorithm.log" 2>&1 &
-  pids+=($!) && eval "${algorithm}_pid=$!"
-done
+"$bin/grindid-advisor" "${common[@]}" --security "$work/sec" >"$work/advisor.log" 2>&1 &
+pids+=($!) && advisor_pid=$!
+start_estimator() {  # start_estimator ALGORITHM: sets ALGORITHM_pid
+  "$bin/grindid-estimator" "${common[@]}" --security "$work/sec" --id "$1-secure" \
+    --algorithm "$1" --exit-when-finished --checkpoint-dir "$work/checkpoints" \
+    >>"$work/estimator_$1.log" 2>&1 &
+  pids+=($!) && eval "$1_pid=$!"
+}
+for algorithm in ukf rls; do start_estimator "$algorithm"; done
 
 # Injection attempts while the secure readers are up.
 "$cyclone_pub" "$domain" intruder 200 0 5 >"$work/cyclone_publisher.log" 2>&1 &
@@ -74,18 +78,53 @@ wrong_role_rc=$?
 # is done. Waiting for the samples' readers alone is not enough: an estimator deletes its
 # estimate writer once the readers matched at the end acknowledged everything, so a logger
 # whose estimate reader finished its DDS-Security handshake after that gets none of them.
-for _ in $(seq 1 600); do
-  [ "$(sql "$work/secure.db" "SELECT count(DISTINCT estimator_id) FROM status" 2>/dev/null)" = 2 ] \
-    && break
-  sleep 0.1
-done
+# Heard: three status messages recorded (about 2 s of the 1 Hz status after the first), the
+# latest within 3 s, so the pair still talks rather than having talked once.
+unheard() {  # the estimators the logger has not heard lately
+  local algorithm
+  for algorithm in ukf rls; do
+    [ "$(sql "$work/secure.db" "SELECT count(*) >= 3 AND max(julianday(received_utc))
+      > julianday('now') - 3.0 / 86400 FROM status WHERE estimator_id = '$algorithm-secure'" \
+      2>/dev/null)" = 1 ] || echo "$algorithm"
+  done
+}
+wait_until_heard() {  # wait_until_heard SECONDS: true once the logger heard both
+  for _ in $(seq 1 $(($1 * 10))); do
+    [ -z "$(unheard)" ] && return 0
+    sleep 0.1
+  done
+  return 1
+}
+# Fast DDS 2.9.1 never authenticates a pair of participants again once one of them dropped
+# the other on its lease (1.5 s of silence, e.g. a process starved on a loaded machine) while
+# the other did not: the dropped side's new handshake is refused as not belonging to the one
+# that side still holds as done. Paused 2.5 s with SIGSTOP, an estimator was never heard by the
+# logger again (30 s), while without --security it was within 1 s. A process started anew is a
+# new participant with a handshake of its own, so an estimator not heard within 25 s is started
+# once more (a real failure to authenticate stays one: the second wait fails the check below).
+# A drop after this check (just before or during the stream) is not caught so.
+restarted=""
+if ! wait_until_heard 25; then
+  for algorithm in $(unheard); do
+    echo "note: the logger has not heard $algorithm-secure within 25 s; starting it again"
+    eval "kill -KILL \$${algorithm}_pid; wait \$${algorithm}_pid 2>/dev/null"
+    start_estimator "$algorithm"
+    restarted="$restarted $algorithm"
+  done
+  wait_until_heard 35
+fi
+heard_rc=$?
+# Four readers of the samples: both estimators, the advisor and the logger.
 timeout -k 5 120 "$bin/grindid-acquisition" "${common[@]}" --security "$work/sec" --config "$sim" \
-  --source-id secure --speed 0 --wait-readers 3 --wait-timeout 90 >"$work/acquisition.log" 2>&1
+  --source-id secure --speed 0 --wait-readers 4 --wait-timeout 90 >"$work/acquisition.log" 2>&1
 acquisition_rc=$?
 wait_for $ukf_pid 30 "the ukf estimator"; ukf_rc=$?
 wait_for $rls_pid 10 "the rls estimator"; rls_rc=$?
 wait_for $foreign_acq_pid 10 "the other CA's acquisition"
 sleep 0.5
+# The advisor before the logger, as grindid-launch stops them.
+kill -INT $advisor_pid
+wait_for $advisor_pid 10 "the advisor"; advisor_rc=$?
 kill -INT $logger_pid $foreign_logger_pid
 wait_for $logger_pid 10 "the logger"; logger_rc=$?
 wait_for $foreign_logger_pid 10 "the other CA's logger"
@@ -94,6 +133,8 @@ wait_for $sub_pid 15 "the Cyclone subscriber"
 published=$(sed -n 's/.*source secure finished: \([0-9]*\) samples published.*/\1/p' \
   "$work/logger.log" | head -1)
 db=$work/secure.db
+check "the logger heard both estimators before the stream (restarted:${restarted:- none})" \
+  '[ "$heard_rc" -eq 0 ]'
 check "acquisition ran (exit $acquisition_rc)" '[ "$acquisition_rc" -eq 0 ]'
 check "both estimators finished (exit $ukf_rc, $rls_rc)" '[ "$ukf_rc" -eq 0 ] && [ "$rls_rc" -eq 0 ]'
 check "logger closed the run (exit $logger_rc)" '[ "$logger_rc" -eq 0 ]'
@@ -110,6 +151,10 @@ for estimator in ukf-secure rls-secure; do
     AND e.source_id = s.source_id AND e.epoch = s.epoch AND e.seq = s.seq)")
   check "$estimator answered every in-contact sample ($unanswered unanswered)" '[ "$unanswered" = 0 ]'
 done
+models=$(sed -n 's/.*advisor stopping: \([0-9]*\) contact models.*/\1/p' "$work/advisor.log")
+check "the advisor on its own identity published contact models (${models:-none}, exit $advisor_rc)" \
+  '[ "${models:-0}" -gt 0 ] && [ "$advisor_rc" -eq 0 ]'
+check "... under its role" 'grep -q "identity $work/sec/advisor" "$work/advisor.log"'
 foreign_rows=$(sql "$db" "SELECT count(*) FROM samples WHERE source_id <> 'secure'")
 check "nothing injected without credentials or from another CA ($foreign_rows rows)" \
   '[ "$foreign_rows" = 0 ]'
