@@ -6,8 +6,10 @@
 // Lost, rejected and QoS-incompatible events are logged and counted, never silent.
 #pragma once
 
+#include <algorithm>
 #include <atomic>
 #include <cstdint>
+#include <fastdds/dds/core/LoanableSequence.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <functional>
@@ -69,15 +71,30 @@ class TypedReader {
   TypedReader& operator=(const TypedReader&) = delete;
 
   // Takes up to max valid samples, calling handler for each; returns how many were taken.
+  // In batches, not one take_next_sample per sample: Fast DDS 2.9.1 walks the reader's history
+  // from its start on every take, past every sample of a writer still waiting for a missing
+  // predecessor (ReadTakeCommand does not stop at them), so with two writers on a topic one
+  // writer's gap made each single take walk thousands of samples (the advisor spent 72 % of its
+  // time there at --speed 0); a batch walks them once per 32 samples.
   std::size_t take(const Handler& handler,
                    std::size_t max = std::numeric_limits<std::size_t>::max()) {
+    constexpr std::size_t kBatch = 32;  // Fast DDS's default max_samples_per_read
     std::size_t taken = 0;
-    Msg sample;
-    fdds::SampleInfo info;
-    while (taken < max && reader_->take_next_sample(&sample, &info) == ReturnCode::RETCODE_OK) {
-      if (!info.valid_data) continue;  // instance state changes carry no data
-      ++taken;
-      handler(sample, info);
+    while (taken < max) {
+      fdds::LoanableSequence<Msg> samples;
+      fdds::SampleInfoSeq infos;
+      const auto want = static_cast<std::int32_t>(std::min(max - taken, kBatch));
+      if (reader_->take(samples, infos, want) != ReturnCode::RETCODE_OK) break;
+      const auto got = static_cast<std::size_t>(infos.length());
+      for (std::size_t i = 0; i < got; ++i) {
+        if (!infos[i].valid_data) continue;  // instance state changes carry no data
+        ++taken;
+        handler(samples[i], infos[i]);
+      }
+      reader_->return_loan(samples, infos);
+      // A take returns at most the reader's max_samples_per_read, whatever `want` says: only an
+      // empty one says the reader has nothing more.
+      if (got == 0) break;
     }
     return taken;
   }
