@@ -1,6 +1,13 @@
 #include "grindid/dds/batch_readers.hpp"
 
 namespace grindid::dds {
+namespace {
+
+// Batches per take: what one walk of the reader's history takes (TypedReader::take), so a round
+// delivers at most this many batches past the caller's bound.
+constexpr std::size_t kBatchesPerTake = 32;
+
+}  // namespace
 
 std::size_t ContactSampleReader::take(const Handler& on_sample, std::size_t max_samples) {
   std::size_t delivered = 0;
@@ -17,7 +24,7 @@ std::size_t ContactSampleReader::take(const Handler& on_sample, std::size_t max_
           }
           delivered += batch.points().size();
         },
-        1);
+        kBatchesPerTake);
     if (taken == 0) break;
   }
   return delivered;
@@ -37,7 +44,7 @@ std::size_t EstimateReader::take(const Handler& on_estimate, const SkippedHandle
               });
           delivered += batch.estimates().size() + batch.skipped().size();
         },
-        1);
+        kBatchesPerTake);
     if (taken == 0) break;
   }
   return delivered;

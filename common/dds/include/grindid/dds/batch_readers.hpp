@@ -61,7 +61,8 @@ class ContactSampleReader : public BatchReaderBase<ContactBatchMsg> {
       : BatchReaderBase(participant, profile) {}
 
   // Takes batches, calling on_sample for each of their samples in order, until at least
-  // max_samples were delivered or nothing is left; returns how many were delivered.
+  // max_samples were delivered (a few batches more at most) or nothing is left; returns how many
+  // were delivered.
   std::size_t take(const Handler& on_sample,
                    std::size_t max_samples = std::numeric_limits<std::size_t>::max());
 

@@ -6,8 +6,10 @@
 // Lost, rejected and QoS-incompatible events are logged and counted, never silent.
 #pragma once
 
+#include <algorithm>
 #include <atomic>
 #include <cstdint>
+#include <fastdds/dds/core/LoanableSequence.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <functional>
@@ -68,17 +70,31 @@ class TypedReader {
   TypedReader(const TypedReader&) = delete;
   TypedReader& operator=(const TypedReader&) = delete;
 
-  // Takes up to max valid samples, calling handler for each; returns how many were taken. From
-  // one thread at a time (the listener's, or the caller's without one): the sample is taken into
-  // storage kept from one call to the next, so a batch's sequence is not allocated anew each time.
+  // Takes up to max valid samples, calling handler for each; returns how many were taken.
+  // In batches, not one take_next_sample per sample: Fast DDS 2.9.1 walks the reader's history
+  // from its start on every take, past every sample of a writer still waiting for a missing
+  // predecessor (ReadTakeCommand does not stop at them), so with two writers on a topic one
+  // writer's gap made each single take walk thousands of samples (the advisor spent 72 % of its
+  // time there at --speed 0); a batch walks them once per 32 samples.
   std::size_t take(const Handler& handler,
                    std::size_t max = std::numeric_limits<std::size_t>::max()) {
+    constexpr std::size_t kBatch = 32;  // Fast DDS's default max_samples_per_read
     std::size_t taken = 0;
-    fdds::SampleInfo info;
-    while (taken < max && reader_->take_next_sample(&scratch_, &info) == ReturnCode::RETCODE_OK) {
-      if (!info.valid_data) continue;  // instance state changes carry no data
-      ++taken;
-      handler(static_cast<const Msg&>(scratch_), info);
+    while (taken < max) {
+      fdds::LoanableSequence<Msg> samples;
+      fdds::SampleInfoSeq infos;
+      const auto want = static_cast<std::int32_t>(std::min(max - taken, kBatch));
+      if (reader_->take(samples, infos, want) != ReturnCode::RETCODE_OK) break;
+      const auto got = static_cast<std::size_t>(infos.length());
+      for (std::size_t i = 0; i < got; ++i) {
+        if (!infos[i].valid_data) continue;  // instance state changes carry no data
+        ++taken;
+        handler(samples[i], infos[i]);
+      }
+      reader_->return_loan(samples, infos);
+      // A take returns at most the reader's max_samples_per_read, whatever `want` says: only an
+      // empty one says the reader has nothing more.
+      if (got == 0) break;
     }
     return taken;
   }
@@ -115,7 +131,6 @@ class TypedReader {
   };
 
   Participant& participant_;
-  Msg scratch_;  // before the listener, which may take as soon as the reader exists
   Listener listener_;
   fdds::DataReader* reader_ = nullptr;
 };
