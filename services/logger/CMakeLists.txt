@@ -5,6 +5,7 @@ add_library(grindid_logger_core STATIC
   follower_watch.cpp
   origin_filter.cpp
   progress_log.cpp
+  row_queue.cpp
   storage_alarm.cpp)
 target_include_directories(grindid_logger_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(grindid_logger_core PUBLIC grindid_app grindid_store grindid_source_watchdog

@@ -6,16 +6,23 @@
 
 #include "grindid/app/stop_signal.hpp"
 #include "grindid/dds/error.hpp"
+#include "grindid/store/utc_clock.hpp"
 #include "row_conversion.hpp"
 
 namespace grindid::logger {
 namespace {
 
-// Takes per reader per round, so one busy topic cannot starve the others for long.
-constexpr std::size_t kTakeBatch = 4096;
+// Takes per reader per round, so one busy topic cannot starve the others for long. Large: what a
+// round leaves in a reader's history costs Fast DDS a linear search per arriving fragment (1 M
+// samples at --speed 0: 4096 gave 54 k rows/s and lost estimates, 65536 gave 85 k rows/s).
+constexpr std::size_t kTakeBatch = 65536;
 // Duplicates are logged one by one up to this many, then every kDuplicateLogEvery-th.
 constexpr std::uint64_t kDuplicatesLoggedOneByOne = 10;
 constexpr std::uint64_t kDuplicateLogEvery = 1000;
+// How often the store thread looks up from an empty queue (batch age, back-off, progress line).
+constexpr std::chrono::milliseconds kStoreWake{50};
+// How long the DDS thread waits for room in a full queue before it checks the sources again.
+constexpr std::chrono::milliseconds kRoomWait{100};
 
 dds::ParticipantOptions participant_options(const LoggerConfig& config, int domain_id) {
   dds::ParticipantOptions options;
@@ -69,18 +76,31 @@ LoggerApp::LoggerApp(const LoggerConfig& config, int domain_id)
 LoggerApp::~LoggerApp() = default;
 
 int LoggerApp::run(const app::StopSignal* signal) {
+  std::thread store_thread([this] { store_rows(); });
+  // Whatever ends the DDS side, an exception too, ends the store thread once it wrote the queue.
+  struct StoreThreadJoiner {
+    RowQueue& queue;
+    std::thread& thread;
+    ~StoreThreadJoiner() {
+      queue.close();
+      if (thread.joinable()) thread.join();
+    }
+  } joiner{queue_, store_thread};
   while (!stop_requested_.load() && !(signal && signal->requested())) {
-    waiter_.wait(std::chrono::milliseconds(100));
-    take_all();
+    // A full queue: the store is behind. Take nothing (the KEEP_ALL readers hold the rest) but
+    // keep watching the sources.
+    if (queue_.wait_for_room(kRoomWait)) {
+      waiter_.wait(std::chrono::milliseconds(100));
+      take_all();
+    }
     check_sources();
-    writer_->flush_if_due();
-    progress_.maybe_log(writer_->counters(), lost(), writer_->pending_rows(),
-                        advisory_filter_.refused());
+    send_rows();
   }
   spdlog::info("stopping: draining the readers");
   drain();
-  commit_before_close();
-  writer_->close();
+  queue_.close();
+  store_thread.join();
+  if (store_error_) std::rethrow_exception(store_error_);
   progress_.log_final(writer_->counters(), lost(), advisory_filter_.refused());
   if (origin_filter_.foreign() + origin_filter_.implausible() > 0) {
     spdlog::warn(
@@ -110,8 +130,33 @@ void LoggerApp::stop() {
   waiter_.wake();
 }
 
+void LoggerApp::send_rows() {
+  lost_seen_.store(lost());
+  advisories_refused_seen_.store(advisory_filter_.refused());
+  queue_.push(outbox_);
+}
+
+void LoggerApp::store_rows() {
+  try {
+    RowQueue::Rows rows;
+    while (queue_.pop(rows, kStoreWake)) {
+      for (const auto& row : rows) std::visit([&](const auto& r) { writer_->add(r); }, row);
+      writer_->flush_if_due();
+      progress_.maybe_log(writer_->counters(), lost_seen_.load(), writer_->pending_rows(),
+                          advisories_refused_seen_.load());
+    }
+    commit_before_close();
+    writer_->close();
+  } catch (...) {
+    // A store error that is not transient: run() rethrows it once the DDS thread has stopped.
+    store_error_ = std::current_exception();
+    queue_.abandon();
+    stop();
+  }
+}
+
 std::size_t LoggerApp::take_all() {
-  auto& writer = *writer_;
+  auto& rows = outbox_;
   std::size_t taken = 0;
   const auto now = dds::SourceWatchdog::Clock::now();
   const auto sample_writer_matched = [this](const dds::WriterId& w) {
@@ -133,7 +178,7 @@ std::size_t LoggerApp::take_all() {
     source_watchdog_.on_sample(source_id, now);
     follower_watch_.on_source(source_id, now);
     if (auto& epoch = current_epochs_[source_id]; epoch != m.epoch()) epoch = m.epoch();
-    writer.add(to_row(m));
+    rows.emplace_back(to_row(m));
   };
   const auto estimate_owner = [](const dds::EstimateMsg& m) {
     return estimator_owner(m.estimator_id().to_string());
@@ -146,7 +191,7 @@ std::size_t LoggerApp::take_all() {
             from, estimate_writer_matched) != Refusal::kNone) {
       return;
     }
-    writer.add(to_row(m));
+    rows.emplace_back(to_row(m));
   };
   // Held rows first, so that a stream's rows keep their order.
   held_samples_.release(
@@ -202,14 +247,16 @@ std::size_t LoggerApp::take_all() {
       return;
     }
     follower_watch_.on_estimator(estimator_id, m.source_id().to_string(), now);
-    writer.add(to_row(m));
+    auto row = to_row(m);
+    row.received_utc = store::utc_now_iso8601();  // on arrival, not when the store thread adds it
+    rows.emplace_back(std::move(row));
   });
   taken += truth_->take([&](const auto& m, const auto& info) {
     if (!origin_filter_.speaks_for("truth", source_owner(m.source_id().to_string(), m.epoch()),
                                    dds::writer_of(info))) {
       return;
     }
-    writer.add(to_row(m));
+    rows.emplace_back(to_row(m));
   });
   taken += source_status_->take([&](const auto& m, const auto& info) {
     if (!origin_filter_.speaks_for("source status",
@@ -222,8 +269,9 @@ std::size_t LoggerApp::take_all() {
   // From grindid-advisor, which owns no stream: checked for what no advisor sends, not for origin.
   if (advisories_) {
     taken += advisories_->take([&](const auto& m, const auto&) {
-      const auto row = to_row(m);
-      if (advisory_filter_.admit(row)) writer.add(row);
+      auto row = to_row(m);
+      row.received_utc = store::utc_now_iso8601();
+      if (advisory_filter_.admit(row)) rows.emplace_back(std::move(row));
     });
   }
   return taken;
@@ -240,7 +288,14 @@ void LoggerApp::drain() {
                    config_.drain_timeout.count());
       break;
     }
-    if (const auto taken = take_all(); taken > 0) {
+    // The store is behind: the readers may still hold rows, so this is not quiet.
+    if (!queue_.wait_for_room(std::chrono::milliseconds(20))) {
+      last_data = Clock::now();
+      continue;
+    }
+    const auto taken = take_all();
+    send_rows();
+    if (taken > 0) {
       drained += taken;
       last_data = Clock::now();
     } else {
@@ -332,7 +387,8 @@ void LoggerApp::record_source_state(const std::string& source_id, std::uint64_t 
   row.origin = origin;
   row.samples_published = samples_published;
   row.quiet_s = quiet_s;
-  writer_->add(row);
+  row.received_utc = store::utc_now_iso8601();
+  outbox_.emplace_back(std::move(row));
 }
 
 std::uint64_t LoggerApp::lost() const {

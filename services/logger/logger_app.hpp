@@ -1,10 +1,16 @@
 // grindid-logger: records every grindid topic into SQLite.
-// One thread does it all: a WaitSet wakes it when any reader has data, it takes every sample
-// (KEEP_ALL readers, so nothing is dropped while it writes) and hands the rows to the batched
-// writer. stop() ends run() after the readers are drained and the run row is closed.
+// Two threads: the DDS thread (run()) waits on a WaitSet, takes every sample, filters it and
+// pushes the rows into a bounded queue (row_queue.hpp); the store thread pops them and hands them
+// to the batched writer. The DDS side never waits on the disk: a reader history that the logger
+// leaves filling costs Fast DDS time on every arriving fragment (a linear search of the
+// history), which made the single-threaded logger fall further behind the more it lagged. When
+// the queue is full the DDS thread stops taking, and the KEEP_ALL readers hold the rest (never a
+// drop). stop() ends run() after the readers are drained, the queue is written and the run row
+// is closed.
 #pragma once
 
 #include <atomic>
+#include <exception>
 #include <map>
 #include <memory>
 #include <optional>
@@ -22,6 +28,7 @@
 #include "logger_config.hpp"
 #include "origin_filter.hpp"
 #include "progress_log.hpp"
+#include "row_queue.hpp"
 #include "storage_alarm.hpp"
 
 namespace grindid::app {
@@ -41,10 +48,17 @@ class LoggerApp {
   // Thread-safe: asks run() to finish.
   void stop();
 
+  // After run() returned (the store thread owns the writer while it runs).
   const store::WriterCounters& counters() const { return writer_->counters(); }
 
  private:
+  // DDS thread: takes from every reader into outbox_; returns how many samples it took.
   std::size_t take_all();
+  // DDS thread: pushes outbox_ into the queue, with the counts the progress line shows.
+  void send_rows();
+  // Store thread: writes what the queue hands out until it is closed and empty, then commits
+  // and closes the run.
+  void store_rows();
   void drain();
   void on_duplicate(const store::Duplicate& duplicate);
   void commit_before_close();
@@ -95,6 +109,15 @@ class LoggerApp {
   HeldRows<dds::ContactSampleMsg> held_samples_{kHeldRows, kMaxHold};
   HeldRows<dds::EstimateMsg> held_estimates_{kHeldRows, kMaxHold};
   FollowerWatch follower_watch_;
+  // Rows between the threads: 131072 rows are about 0.4 s of the store's work at 300 k rows/s,
+  // enough to ride out a commit, small enough to be written within the drain at a stop.
+  static constexpr std::size_t kQueuedRows = 131072;
+  RowQueue queue_{kQueuedRows};
+  RowQueue::Rows outbox_;  // DDS thread: rows taken, not yet pushed
+  // Written by the DDS thread for the store thread's progress line.
+  std::atomic<std::uint64_t> lost_seen_{0};
+  std::atomic<std::uint64_t> advisories_refused_seen_{0};
+  std::exception_ptr store_error_;  // set by the store thread when it died
   std::atomic<bool> stop_requested_{false};
 };
 

@@ -29,15 +29,16 @@ std::string estimator_owner(const std::string& estimator_id) {
 Refusal OriginFilter::admit(const std::string& what, const std::string& owner,
                             const dds::WriterId& writer,
                             const dds::StreamOrigins::StillMatched& matched) {
-  const auto participant = dds::to_string(dds::participant_of(writer));
+  // The participant is formatted only for a log line: this runs for every row.
+  const auto participant = [&] { return dds::to_string(dds::participant_of(writer)); };
   switch (origins_.on_sample(owner, writer, matched)) {
     case dds::Origin::kForeign:
-      warn("foreign writer", what, owner, "participant " + participant + " does not own it",
+      warn("foreign writer", what, owner, "participant " + participant() + " does not own it",
            ++foreign_);
       return Refusal::kForeign;
     case dds::Origin::kTakeover:
       spdlog::info("{} now comes from participant {} (the previous one is gone)", shortened(owner),
-                   participant);
+                   participant());
       break;
     case dds::Origin::kOwner:
       break;

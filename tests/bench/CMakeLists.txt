@@ -17,3 +17,7 @@ target_link_libraries(grindid-feed-latency-bench PRIVATE grindid_dds CLI11::CLI1
 add_executable(grindid-store-bench store_bench.cpp)
 target_include_directories(grindid-store-bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(grindid-store-bench PRIVATE grindid_store CLI11::CLI11 GTest::gtest)
+# The logger's writer against a bare SQLite loop of the same schema, in one run.
+add_executable(grindid-logger-rows-bench logger_rows_bench.cpp)
+target_include_directories(grindid-logger-rows-bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(grindid-logger-rows-bench PRIVATE grindid_store CLI11::CLI11)

@@ -109,7 +109,8 @@ void SqliteStoreWriter::write_batch(std::int64_t run_id, const std::deque<Stored
 
 bool SqliteStoreWriter::insert(std::int64_t run_id, const SampleRow& row) {
   auto& s = insert_sample_;
-  s.bind(1, run_id).bind(2, row.source_id).bind(3, as_int(row.seq)).bind(4, row.stamp_s);
+  // Unowned binds: the row lives in the writer's pending rows until after the reset below.
+  s.bind(1, run_id).bind_unowned(2, row.source_id).bind(3, as_int(row.seq)).bind(4, row.stamp_s);
   s.bind(5, row.penetration_m).bind(6, row.velocity_mps).bind(7, row.force_n);
   s.bind(8, row.power_setpoint_w).bind(9, std::int64_t{row.in_contact ? 1 : 0});
   s.bind(10, row.utc_s).bind(11, as_int(row.epoch));
@@ -120,7 +121,8 @@ bool SqliteStoreWriter::insert(std::int64_t run_id, const SampleRow& row) {
 
 bool SqliteStoreWriter::insert(std::int64_t run_id, const EstimateRow& row) {
   auto& s = insert_estimate_;
-  s.bind(1, run_id).bind(2, row.estimator_id).bind(3, row.algorithm).bind(4, row.source_id);
+  s.bind(1, run_id).bind_unowned(2, row.estimator_id).bind_unowned(3, row.algorithm);
+  s.bind_unowned(4, row.source_id);
   s.bind(5, as_int(row.seq)).bind(6, row.stamp_s).bind(7, row.stiffness).bind(8, row.damping);
   s.bind(9, row.exponent).bind(10, row.stiffness_sd).bind(11, row.damping_sd);
   s.bind(12, row.exponent_sd).bind(13, row.predicted_force_n).bind(14, row.innovation_n);

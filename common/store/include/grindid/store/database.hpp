@@ -86,6 +86,9 @@ class Statement {
   Statement& bind(int index, double value);
   Statement& bind(int index, std::int64_t value);
   Statement& bind(int index, const std::string& value);
+  // Binds without a copy (SQLITE_STATIC): value must stay alive and unchanged until the
+  // statement is reset. For the writer's hot inserts, whose rows outlive their step.
+  Statement& bind_unowned(int index, const std::string& value);
   Statement& bind_null(int index);
   // Index of a named parameter (":name"), 0 if the SQL has none of that name.
   int parameter_index(const char* name) const;
