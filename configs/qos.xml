@@ -191,9 +191,9 @@
           <kind>KEEP_ALL</kind>
         </historyQos>
         <resourceLimitsQos>
-          <max_samples>32768</max_samples>
+          <max_samples>1024</max_samples>
           <max_instances>1</max_instances>
-          <max_samples_per_instance>32768</max_samples_per_instance>
+          <max_samples_per_instance>1024</max_samples_per_instance>
           <allocated_samples>1024</allocated_samples>
         </resourceLimitsQos>
       </topic>
@@ -254,9 +254,9 @@
           <kind>KEEP_ALL</kind>
         </historyQos>
         <resourceLimitsQos>
-          <max_samples>32768</max_samples>
+          <max_samples>1024</max_samples>
           <max_instances>1</max_instances>
-          <max_samples_per_instance>32768</max_samples_per_instance>
+          <max_samples_per_instance>1024</max_samples_per_instance>
           <allocated_samples>1024</allocated_samples>
         </resourceLimitsQos>
       </topic>
