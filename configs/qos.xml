@@ -65,10 +65,17 @@
     7 kHz live source keeping 60 s: 30 MB per reader, which a reader catching up needed anyway,
     copied quadratically). Pacing the resend (an asynchronous writer with a flow controller),
     socket buffers or a separate participant do not help: the time goes before any sample is sent,
-    and the writer's participant is the one that stalls. Readers' histories still allocate on
-    demand (allocated_samples 1024): a reader behind grows them the same way, but allocating them
-    whole did not change the speed 0 throughput and would cost every reader its whole history at
-    start.
+    and the writer's participant is the one that stalls. Readers' histories allocate on
+    demand (allocated_samples 1024), and the samples and estimates readers hold at most 1024
+    batches: Fast DDS 2.9 looks up every arriving change with a linear search of the reader's
+    history (History::get_change_nts), so a reader with a long backlog made each arrival dearer
+    and fell further behind the more it lagged (30-40 % of the logger's CPU; on the 1 M-sample
+    demo estimates were lost when the estimators gave up waiting for its acknowledgements). A
+    reader 1024 batches behind rejects what comes next (counted; logged at debug level) without
+    acknowledging it, so the writer keeps it and resends it later: the backlog stays in the
+    writer's history, and a speed 0 source is paced by its slowest reader's acknowledgements.
+    Measured on the 1 M-sample demo (five levels of 400 s): every sample and estimate stored,
+    where before 2 of 5 runs lost 2-35 % of an estimator's estimates.
   - Samples and estimates travel in batches (ContactBatch_ up to 256 samples, EstimateBatch_),
     and every history above counts batches. Their types are bounded, and Fast DDS 2.9 turns
     PREALLOCATED_WITH_REALLOC of a bounded type into PREALLOCATED at the largest size
