@@ -52,6 +52,8 @@ constexpr int kMinKeepAllSamples = 5 * 512;
 // The samples history outlives an outage of a reader: 60 s of a 512 Hz stream (the XML's value;
 // grindid-acquisition sizes it from service.history_s and the stream's rate).
 constexpr int kMinSamplesHistory = 60 * 512;
+// Batches a samples or estimates reader may hold before the writer keeps the rest.
+constexpr int kMaxReaderBacklog = 1024;
 
 TEST_F(QosProfiles, NoProfileUsesDataSharing) {
   // Bounded types would get Fast DDS's data-sharing delivery by default (qos.xml says why not).
@@ -85,8 +87,14 @@ TEST_F(QosProfiles, SamplesAreReliableKeepLastTransientLocalWithFastHeartbeat) {
   EXPECT_EQ(r.reliability().kind, fdds::RELIABLE_RELIABILITY_QOS);
   EXPECT_EQ(r.history().kind, fdds::KEEP_ALL_HISTORY_QOS);
   EXPECT_EQ(r.durability().kind, fdds::TRANSIENT_LOCAL_DURABILITY_QOS);
-  // A restarted reader receives the writer's whole history at once.
-  EXPECT_GE(r.resource_limits().max_samples, w.resource_limits().max_samples);
+  // A short backlog per reader: Fast DDS searches the reader's history for every arrival, so
+  // the writer keeps what a reader behind has not room for (configs/qos.xml).
+  EXPECT_LE(r.resource_limits().max_samples, kMaxReaderBacklog);
+  // Batches of up to 256 samples: allocated at the size each needs, not the largest.
+  EXPECT_EQ(w.endpoint().history_memory_policy,
+            eprosima::fastrtps::rtps::DYNAMIC_REUSABLE_MEMORY_MODE);
+  EXPECT_EQ(r.endpoint().history_memory_policy,
+            eprosima::fastrtps::rtps::DYNAMIC_REUSABLE_MEMORY_MODE);
 }
 
 TEST_F(QosProfiles, EstimatesAreReliableKeepAllTransientLocal) {
@@ -101,7 +109,11 @@ TEST_F(QosProfiles, EstimatesAreReliableKeepAllTransientLocal) {
   EXPECT_EQ(r.reliability().kind, fdds::RELIABLE_RELIABILITY_QOS);
   EXPECT_EQ(r.history().kind, fdds::KEEP_ALL_HISTORY_QOS);
   EXPECT_EQ(r.durability().kind, fdds::TRANSIENT_LOCAL_DURABILITY_QOS);
-  EXPECT_GE(r.resource_limits().max_samples, kMinKeepAllSamples);
+  EXPECT_LE(r.resource_limits().max_samples, kMaxReaderBacklog);
+  EXPECT_EQ(w.endpoint().history_memory_policy,
+            eprosima::fastrtps::rtps::DYNAMIC_REUSABLE_MEMORY_MODE);
+  EXPECT_EQ(r.endpoint().history_memory_policy,
+            eprosima::fastrtps::rtps::DYNAMIC_REUSABLE_MEMORY_MODE);
 }
 
 TEST_F(QosProfiles, StatusTopicsKeepTheLatestTransientLocal) {
