@@ -21,8 +21,10 @@ processes:
     role: recorder          # SIGTERMed last: drains its readers, commits, closes the run
   - name: ukf
     executable: grindid-estimator
+    # Waits for its two estimate readers (logger, advisor): a stream at --speed 0 can be
+    # answered before their readers are matched, and an estimator that has exited sends nothing.
     args: [--config, "${CONFIG_DIR}/estimator.yaml", --id, ukf, --algorithm, ukf,
-           --exit-when-finished]
+           --exit-when-finished, --wait-readers, "2", --wait-timeout, "30"]
     role: worker            # exits by itself once every sample is answered
     # When it fails (non-zero exit or a signal): no (the default: report it, the cell runs on
     # without this worker and grindid-launch exits 1) or on-failure (start it again).
@@ -33,7 +35,7 @@ processes:
   - name: rls
     executable: grindid-estimator
     args: [--config, "${CONFIG_DIR}/estimator.yaml", --id, rls, --algorithm, rls,
-           --exit-when-finished]
+           --exit-when-finished, --wait-readers, "2", --wait-timeout, "30"]
     role: worker
   - name: advisor
     executable: grindid-advisor

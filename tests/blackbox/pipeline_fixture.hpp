@@ -39,8 +39,11 @@ class PipelineTest : public ::testing::Test {
   Process& start_logger(int domain, const std::string& db, std::vector<std::string> extra = {});
   // Named after the config file's stem unless name is given (a second process of the same
   // estimator needs its own log).
+  // The default waits for one estimate reader (the test's logger): a short stream at --speed 0
+  // can be answered before the logger's reader is matched, and an exited estimator sends nothing.
   Process& start_estimator(int domain, const std::string& config_file,
-                           std::vector<std::string> extra = {"--exit-when-finished"},
+                           std::vector<std::string> extra = {"--exit-when-finished",
+                                                             "--wait-readers", "1"},
                            const std::string& name = "");
   // The simulated acquisition on a config (default: the pipeline suite's short_sim.yaml).
   Process& start_sim(int domain, int wait_readers, const std::string& speed = "0",

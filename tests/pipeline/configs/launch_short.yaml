@@ -14,12 +14,12 @@ processes:
   - name: ukf
     executable: grindid-estimator
     args: [--config, "${CONFIG_DIR}/estimator_ukf.yaml", --exit-when-finished,
-           --checkpoint-dir, "${checkpoints}"]
+           --wait-readers, "2", --checkpoint-dir, "${checkpoints}"]
     role: worker
   - name: rls
     executable: grindid-estimator
     args: [--config, "${CONFIG_DIR}/estimator_rls.yaml", --exit-when-finished,
-           --checkpoint-dir, "${checkpoints}"]
+           --wait-readers, "2", --checkpoint-dir, "${checkpoints}"]
     role: worker
   - name: advisor
     executable: grindid-advisor
