@@ -18,7 +18,8 @@ count=1500
 "$bin/grindid-logger" --domain "$domain" --db "$work/run.db" >"$work/logger.log" 2>&1 &
 pids+=($!) && logger_pid=$!
 "$bin/grindid-estimator" --domain "$domain" --id ukf-cyclone --algorithm ukf \
-  --exit-when-finished --checkpoint-dir "$work/checkpoints" >"$work/estimator.log" 2>&1 &
+  --exit-when-finished --wait-readers 1 --checkpoint-dir "$work/checkpoints" \
+  >"$work/estimator.log" 2>&1 &
 pids+=($!) && estimator_pid=$!
 # Two sample readers: the estimator and the logger.
 "$publisher" "$domain" cyclone "$count" 2 20 >"$work/publisher.log" 2>&1

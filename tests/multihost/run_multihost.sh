@@ -117,7 +117,7 @@ est_extra=()
 for algorithm in ukf rls; do
   run_in e "estimator-$algorithm" "$bin/grindid-estimator" "${common[@]}" "${est_extra[@]}" \
     --id "$algorithm-mh" --algorithm "$algorithm" --exit-when-finished \
-    --checkpoint-dir "$work/checkpoints"
+    --wait-readers 1 --wait-timeout 30 --checkpoint-dir "$work/checkpoints"
 done
 run_in a acquisition "$bin/grindid-acquisition" "${common[@]}" --config "$sim" --speed "$speed" \
   --source-id "mh-$scenario" --wait-readers 3 --wait-timeout 30

@@ -167,16 +167,15 @@ bool StreamPublisher::finish(double rate_hz, const SourceSample& last, dds::AckD
                                                                  started)
         .count();
   };
-  // FINISHED first: the last sample is written, and a reader still catching up (a logger seconds
-  // behind at speed 0) must not take the wait for its acknowledgements for a source gone silent.
-  // Its total tells every reader how many samples to expect, in whatever order they come.
-  publish_status(true, rate_hz, last, counters);
+  // FINISHED only once the samples are acknowledged: a reader that got FINISHED before the last
+  // samples (another topic, no order between them) would take those for a source running again.
   bool acknowledged = samples_.wait_for_acknowledgments(deadline);
   if (!acknowledged) {
     spdlog::warn("not every sample was acknowledged after {} ms ({} reader(s) matched)",
                  waited_ms(), samples_.matched_readers());
   }
   if (truth_ && !truth_->wait_for_acknowledgments(deadline)) acknowledged = false;
+  publish_status(true, rate_hz, last, counters);
   if (!status_.wait_for_acknowledgments(std::max(deadline.remaining(), kFinishedStatusWait))) {
     spdlog::warn("the FINISHED status was not acknowledged after {} ms", waited_ms());
     acknowledged = false;

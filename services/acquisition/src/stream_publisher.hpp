@@ -56,10 +56,10 @@ class StreamPublisher {
 
   void publish_status(bool finished, double rate_hz, const SourceSample& last,
                       const dds::SourceCounters& counters = {});
-  // Publishes FINISHED with the total, then waits for every sample, truth and that status to be
-  // acknowledged, all within the deadline (FINISHED gets a short wait of its own even when the
-  // deadline passed, so the live readers hear it). False when the acknowledgements did not all
-  // come in time.
+  // Waits for every sample to be acknowledged, then publishes FINISHED with the total and waits
+  // for that to be acknowledged too, all within the deadline (FINISHED gets a short wait of its
+  // own even when the deadline passed, so the live readers hear it). False when the
+  // acknowledgements did not all come in time.
   bool finish(double rate_hz, const SourceSample& last, dds::AckDeadline& deadline,
               const dds::SourceCounters& counters = {});
 
