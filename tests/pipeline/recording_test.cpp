@@ -71,7 +71,8 @@ TEST_F(PipelineTest, AStreamRecordedTwiceIsStoredOnceAndTheDuplicatesCounted) {
     // Until the logger has seen the first pass's participant leave: a second writer of the same
     // stream while the first is still matched is refused as foreign (that restart is the fault
     // suite's subject), and its truth and status would then count as refused, not duplicates.
-    if (pass == 0) std::this_thread::sleep_for(1s);
+    // Its goodbye usually arrives at once; at the latest the 1.5 s lease (configs/qos.xml) ends it.
+    if (pass == 0) std::this_thread::sleep_for(2500ms);
   }
   logger.send(SIGTERM);
   ASSERT_EQ(logger.wait_or_kill(30s), 0);
