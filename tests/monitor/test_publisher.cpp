@@ -1,6 +1,6 @@
 // A small stand-in for running estimators and a source, for the grindid-monitor tests: publishes
-// EstimateBatch_ and EstimatorStatusV3_ for a few estimators and SourceStatusV3_ for one source. One
-// estimator can be made to leave the domain shortly after a reader has seen it.
+// EstimateBatch_ and EstimatorStatusV3_ for a few estimators and SourceStatusV3_ for one source.
+// One estimator can be made to leave the domain shortly after a reader has seen it.
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <iostream>
