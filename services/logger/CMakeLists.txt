@@ -4,6 +4,7 @@ add_library(grindid_logger_core STATIC
   advisory_filter.cpp
   follower_watch.cpp
   origin_filter.cpp
+  owner_names.cpp
   progress_log.cpp
   row_queue.cpp
   storage_alarm.cpp)

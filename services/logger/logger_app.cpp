@@ -7,6 +7,7 @@
 #include "grindid/app/stop_signal.hpp"
 #include "grindid/dds/error.hpp"
 #include "grindid/store/utc_clock.hpp"
+#include "owner_names.hpp"
 #include "row_conversion.hpp"
 
 namespace grindid::logger {
@@ -23,6 +24,12 @@ constexpr std::uint64_t kDuplicateLogEvery = 1000;
 constexpr std::chrono::milliseconds kStoreWake{50};
 // How long the DDS thread waits for room in a full queue before it checks the sources again.
 constexpr std::chrono::milliseconds kRoomWait{100};
+
+// A bounded id of a received sample, without a copy.
+template <class FixedString>
+std::string_view view_of(const FixedString& id) {
+  return {id.c_str(), id.size()};
+}
 
 dds::ParticipantOptions participant_options(const LoggerConfig& config, int domain_id) {
   dds::ParticipantOptions options;
@@ -138,9 +145,11 @@ void LoggerApp::send_rows() {
 
 void LoggerApp::store_rows() {
   try {
-    RowQueue::Rows rows;
-    while (queue_.pop(rows, kStoreWake)) {
-      for (const auto& row : rows) std::visit([&](const auto& r) { writer_->add(r); }, row);
+    RowQueue::Chunks chunks;
+    while (queue_.pop(chunks, kStoreWake)) {
+      for (const auto& rows : chunks) {
+        for (const auto& row : rows) std::visit([&](const auto& r) { writer_->add(r); }, row);
+      }
       writer_->flush_if_due();
       progress_.maybe_log(writer_->counters(), lost_seen_.load(), writer_->pending_rows(),
                           advisories_refused_seen_.load());
@@ -168,27 +177,37 @@ std::size_t LoggerApp::take_all() {
   const auto status_writer_matched = [this](const dds::WriterId& w) {
     return estimator_status_->writer_matched(w);
   };
+  // The names of the stream being taken (owner_names.hpp). What a stream's samples tell the
+  // watchdogs is noted once per stream per round: `now` is the round's anyway.
+  SourceNames sample_names;
+  bool sample_stream_noted = false;
+  const auto names_of_sample = [&](const dds::ContactSampleMsg& m) -> const SourceNames& {
+    if (sample_names.update(view_of(m.source_id()), m.epoch())) sample_stream_noted = false;
+    return sample_names;
+  };
   const auto store_sample = [&](const dds::ContactSampleMsg& m, const dds::WriterId& from) {
-    const std::string source_id = m.source_id().to_string();
-    const auto owner = source_owner(source_id, m.epoch());
-    if (origin_filter_.admit("sample", owner, owner, m.seq(), from, sample_writer_matched) !=
-        Refusal::kNone) {
+    const auto& names = names_of_sample(m);
+    if (origin_filter_.admit("sample", names.owner(), names.owner(), m.seq(), from,
+                             sample_writer_matched) != Refusal::kNone) {
       return;
     }
-    source_watchdog_.on_sample(source_id, now);
-    follower_watch_.on_source(source_id, now);
-    if (auto& epoch = current_epochs_[source_id]; epoch != m.epoch()) epoch = m.epoch();
+    if (!sample_stream_noted) {
+      source_watchdog_.on_sample(names.source_id(), now);
+      follower_watch_.on_source(names.source_id(), now);
+      current_epochs_[names.source_id()] = names.epoch();
+      sample_stream_noted = true;
+    }
     rows.emplace_back(to_row(m));
   };
-  const auto estimate_owner = [](const dds::EstimateMsg& m) {
-    return estimator_owner(m.estimator_id().to_string());
+  EstimateNames estimate_names;
+  const auto names_of_estimate = [&](const dds::EstimateMsg& m) -> const EstimateNames& {
+    estimate_names.update(view_of(m.estimator_id()), view_of(m.source_id()), m.epoch());
+    return estimate_names;
   };
   const auto store_estimate = [&](const dds::EstimateMsg& m, const dds::WriterId& from) {
-    const std::string estimator_id = m.estimator_id().to_string();
-    if (origin_filter_.admit(
-            "estimate", estimator_owner(estimator_id),
-            estimator_id + " of " + source_owner(m.source_id().to_string(), m.epoch()), m.seq(),
-            from, estimate_writer_matched) != Refusal::kNone) {
+    const auto& names = names_of_estimate(m);
+    if (origin_filter_.admit("estimate", names.owner(), names.stream(), m.seq(), from,
+                             estimate_writer_matched) != Refusal::kNone) {
       return;
     }
     rows.emplace_back(to_row(m));
@@ -197,22 +216,21 @@ std::size_t LoggerApp::take_all() {
   held_samples_.release(
       now,
       [&](const auto& e) {
-        return origin_filter_.waits_for_owner(
-            source_owner(e.msg.source_id().to_string(), e.msg.epoch()), e.writer,
-            sample_writer_matched);
+        return origin_filter_.waits_for_owner(names_of_sample(e.msg).owner(), e.writer,
+                                              sample_writer_matched);
       },
       [&](const auto& e) { store_sample(e.msg, e.writer); });
   held_estimates_.release(
       now,
       [&](const auto& e) {
-        return origin_filter_.waits_for_owner(estimate_owner(e.msg), e.writer,
+        return origin_filter_.waits_for_owner(names_of_estimate(e.msg).owner(), e.writer,
                                               estimate_writer_matched);
       },
       [&](const auto& e) { store_estimate(e.msg, e.writer); });
   taken += samples_->take(
       [&](const auto& m, const auto& info) {
         const auto from = dds::writer_of(info);
-        if (origin_filter_.waits_for_owner(source_owner(m.source_id().to_string(), m.epoch()), from,
+        if (origin_filter_.waits_for_owner(names_of_sample(m).owner(), from,
                                            sample_writer_matched) &&
             held_samples_.hold(m, from, now)) {
           return;
@@ -223,7 +241,8 @@ std::size_t LoggerApp::take_all() {
   taken += estimates_->take(
       [&](const auto& m, const auto& info) {
         const auto from = dds::writer_of(info);
-        if (origin_filter_.waits_for_owner(estimate_owner(m), from, estimate_writer_matched) &&
+        if (origin_filter_.waits_for_owner(names_of_estimate(m).owner(), from,
+                                           estimate_writer_matched) &&
             held_estimates_.hold(m, from, now)) {
           return;
         }

@@ -1,6 +1,6 @@
 #include "row_queue.hpp"
 
-#include <iterator>
+#include <utility>
 
 namespace grindid::logger {
 
@@ -8,7 +8,7 @@ RowQueue::RowQueue(std::size_t capacity_rows) : capacity_(capacity_rows > 0 ? ca
 
 bool RowQueue::wait_for_room(std::chrono::milliseconds wait) {
   std::unique_lock lock(mutex_);
-  return room_made_.wait_for(lock, wait, [&] { return abandoned_ || rows_.size() < capacity_; });
+  return room_made_.wait_for(lock, wait, [&] { return abandoned_ || queued_rows_ < capacity_; });
 }
 
 void RowQueue::push(Rows& rows) {
@@ -16,15 +16,15 @@ void RowQueue::push(Rows& rows) {
   {
     std::lock_guard lock(mutex_);
     if (!abandoned_) {
-      if (rows_.empty()) {
-        rows_.swap(rows);
-      } else {
-        rows_.insert(rows_.end(), std::make_move_iterator(rows.begin()),
-                     std::make_move_iterator(rows.end()));
-      }
+      queued_rows_ += rows.size();
+      chunks_.push_back(std::move(rows));
+    }
+    rows.clear();  // moved from: empty already, unless abandoned
+    if (!spare_.empty()) {
+      rows.swap(spare_.back());
+      spare_.pop_back();
     }
   }
-  rows.clear();
   rows_arrived_.notify_one();
 }
 
@@ -36,12 +36,18 @@ void RowQueue::close() {
   rows_arrived_.notify_one();
 }
 
-bool RowQueue::pop(Rows& out, std::chrono::milliseconds wait) {
-  out.clear();
+bool RowQueue::pop(Chunks& out, std::chrono::milliseconds wait) {
   std::unique_lock lock(mutex_);
-  rows_arrived_.wait_for(lock, wait, [&] { return closed_ || !rows_.empty(); });
-  if (rows_.empty()) return !closed_;
-  out.swap(rows_);
+  for (auto& chunk : out) {
+    if (spare_.size() >= kSpareChunks) break;
+    chunk.clear();
+    spare_.push_back(std::move(chunk));
+  }
+  out.clear();
+  rows_arrived_.wait_for(lock, wait, [&] { return closed_ || !chunks_.empty(); });
+  if (chunks_.empty()) return !closed_;
+  out.swap(chunks_);
+  queued_rows_ = 0;
   lock.unlock();
   room_made_.notify_one();
   return true;
@@ -51,14 +57,15 @@ void RowQueue::abandon() {
   {
     std::lock_guard lock(mutex_);
     abandoned_ = true;
-    rows_.clear();
+    chunks_.clear();
+    queued_rows_ = 0;
   }
   room_made_.notify_all();
 }
 
 std::size_t RowQueue::size() const {
   std::lock_guard lock(mutex_);
-  return rows_.size();
+  return queued_rows_;
 }
 
 }  // namespace grindid::logger

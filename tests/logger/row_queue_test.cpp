@@ -26,6 +26,15 @@ std::uint64_t seq_of(const store::StoredRow& row) {
   return std::get<store::SampleRow>(row).seq;
 }
 
+// The seqs of a pop's chunks, in the order handed out.
+std::vector<std::uint64_t> seqs_of(const RowQueue::Chunks& chunks) {
+  std::vector<std::uint64_t> seqs;
+  for (const auto& rows : chunks) {
+    for (const auto& row : rows) seqs.push_back(seq_of(row));
+  }
+  return seqs;
+}
+
 TEST(RowQueue, HandsOutWhatWasPushedInOrderAndEndsOnlyWhenClosedAndEmpty) {
   RowQueue queue(100);
   auto first = samples(0, 3);
@@ -35,10 +44,9 @@ TEST(RowQueue, HandsOutWhatWasPushedInOrderAndEndsOnlyWhenClosedAndEmpty) {
   EXPECT_TRUE(first.empty());
   EXPECT_EQ(queue.size(), 5u);
   queue.close();
-  RowQueue::Rows out;
+  RowQueue::Chunks out;
   ASSERT_TRUE(queue.pop(out, 0ms));  // closed, but rows are left: they are handed out first
-  ASSERT_EQ(out.size(), 5u);
-  for (std::uint64_t i = 0; i < 5; ++i) EXPECT_EQ(seq_of(out[i]), i);
+  EXPECT_EQ(seqs_of(out), (std::vector<std::uint64_t>{0, 1, 2, 3, 4}));
   EXPECT_FALSE(queue.pop(out, 0ms));
   EXPECT_TRUE(out.empty());
 }
@@ -49,7 +57,7 @@ TEST(RowQueue, AFullQueueHasNoRoomUntilTheStoreSidePops) {
   auto rows = samples(0, 4);
   queue.push(rows);
   EXPECT_FALSE(queue.wait_for_room(10ms));
-  RowQueue::Rows out;
+  RowQueue::Chunks out;
   ASSERT_TRUE(queue.pop(out, 0ms));
   EXPECT_TRUE(queue.wait_for_room(0ms));
   // An open, empty queue waits and then says there may be more.
@@ -77,15 +85,38 @@ TEST(RowQueue, BackPressureLosesNothingAndBoundsTheQueue) {
   });
   std::uint64_t expected = 0;
   bool in_order = true;
-  RowQueue::Rows out;
+  RowQueue::Chunks out;
   while (queue.pop(out, 100ms)) {
-    for (const auto& row : out) in_order = in_order && seq_of(row) == expected++;
+    for (const auto seq : seqs_of(out)) in_order = in_order && seq == expected++;
     std::this_thread::sleep_for(100us);  // a store slower than the producer
   }
   producer.join();
   EXPECT_TRUE(in_order);
   EXPECT_EQ(expected, kRows);
   EXPECT_LE(largest.load(), 500 + kPerPush);
+}
+
+// The store side's written chunks come back to the DDS side with their storage: in the steady
+// state no round of rows allocates.
+TEST(RowQueue, WrittenChunksComeBackToTheDdsSideWithTheirStorage) {
+  RowQueue queue(1000);
+  auto rows = samples(0, 100);
+  const auto* storage = rows.data();
+  queue.push(rows);
+  EXPECT_TRUE(rows.empty());
+  RowQueue::Chunks out;
+  ASSERT_TRUE(queue.pop(out, 0ms));
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].data(), storage);  // moved, not copied
+  rows = samples(100, 1);
+  queue.push(rows);
+  ASSERT_TRUE(queue.pop(out, 0ms));  // hands the first chunk back
+  EXPECT_EQ(seqs_of(out), std::vector<std::uint64_t>{100});
+  rows = samples(101, 1);
+  queue.push(rows);
+  EXPECT_TRUE(rows.empty());
+  EXPECT_EQ(rows.data(), storage);
+  EXPECT_GE(rows.capacity(), 100u);
 }
 
 // A store thread that died must not leave the DDS side waiting for room for ever.
