@@ -23,8 +23,12 @@ processes:
     executable: grindid-estimator
     # Waits for its two estimate readers (logger, advisor): a stream at --speed 0 can be
     # answered before their readers are matched, and an estimator that has exited sends nothing.
+    # Batches of up to 256 estimates: at speed 0 16 times fewer writes than the default 16; in
+    # real time (speed=1) a batch holds one estimate either way, and the history kept for a
+    # restarted logger is then 1920 batches, 3.75 s (configs/estimator.yaml).
     args: [--config, "${CONFIG_DIR}/estimator.yaml", --id, ukf, --algorithm, ukf,
-           --exit-when-finished, --wait-readers, "2", --wait-timeout, "30"]
+           --exit-when-finished, --wait-readers, "2", --wait-timeout, "30",
+           --estimate-batch, "256"]
     role: worker            # exits by itself once every sample is answered
     # When it fails (non-zero exit or a signal): no (the default: report it, the cell runs on
     # without this worker and grindid-launch exits 1) or on-failure (start it again).
@@ -35,7 +39,8 @@ processes:
   - name: rls
     executable: grindid-estimator
     args: [--config, "${CONFIG_DIR}/estimator.yaml", --id, rls, --algorithm, rls,
-           --exit-when-finished, --wait-readers, "2", --wait-timeout, "30"]
+           --exit-when-finished, --wait-readers, "2", --wait-timeout, "30",
+           --estimate-batch, "256"]
     role: worker
   - name: advisor
     executable: grindid-advisor

@@ -27,3 +27,11 @@ service:
   checkpoint_dir: checkpoints         # filter-state checkpoints <dir>/<id>.checkpoint, relative
                                       # to the working directory; "" turns them off
   checkpoint_period_s: 1.0            # ... rewritten this often while samples are answered
+  # The estimates writer keeps estimates_history estimates for readers that join late or come
+  # back (the logger restarted), in estimates_history / estimate_batch batches. A batch of a
+  # real-time stream holds one estimate, so 16 keeps 30720 batches: 60 s at 512 Hz. At speed 0
+  # (replay, the demo) the batches are full, and each write costs about as much as a batch of
+  # one: 256 (--estimate-batch) writes 16 times fewer, keeping 1920 batches (3.75 s of a
+  # real-time stream). Either way the history stays within about 50 MB.
+  estimate_batch: 16                  # at most this many estimates per EstimateBatch_ (1-256)
+  estimates_history: 491520           # estimates kept for late readers

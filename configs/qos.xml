@@ -88,8 +88,11 @@
     - samples at speed 0: batches of 256 and a depth of history_samples / 256 batches (set in
       code), so the same samples fit in the same memory; the acknowledgement window counts
       batches, so no unacknowledged batch is overwritten however full the batches are;
-    - estimates: an estimator answers at most 16 samples per batch (skipped runs aside), so its
-      30720 batches stay within about 50 MB however fast the samples come, and flat once full.
+    - estimates: an estimator answers at most service.estimate_batch samples per batch (16 by
+      default, 256 in the demo; skipped runs aside) and sets its history to
+      service.estimates_history (491520) estimates' worth of full batches in code (30720 of 16,
+      1920 of 256), so it stays within about 50 MB however fast the samples come, and flat once
+      full.
   - The other histories are small: PREALLOCATED_WITH_REALLOC (PREALLOCATED for these bounded
     types) at their largest size costs little.
   - Data sharing is OFF in every profile. The types are bounded (string<64> ids), so Fast DDS
@@ -219,8 +222,9 @@
     </data_reader>
 
     <!-- rt/grindid/estimates: reliable, KEEP_ALL, TRANSIENT_LOCAL, one EstimateBatch_ per batch of
-         samples per estimator (at most 16 estimates: see above); 30720 batches are 60 s at
-         512 Hz in real time. The writer's history is allocated whole (see above). -->
+         samples per estimator (at most service.estimate_batch estimates: see above); 30720
+         batches are 60 s at 512 Hz in real time. grindid-estimator sets the limits in code;
+         these are for other programs. The writer's history is allocated whole (see above). -->
     <data_writer profile_name="grindid_estimates_writer">
       <topic>
         <historyQos>

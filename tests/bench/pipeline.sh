@@ -121,13 +121,17 @@ bare() {  # bare RUN LABEL MODE BATCH
   fi
 }
 
-start_estimators() {  # start_estimators DIR ALGORITHM...  (pids into est_pids)
-  local dir=$1
-  shift
+# As in configs/demo.yaml: batches of up to 256 estimates at speed 0 (one per sample in real
+# time anyway), and each estimator waits for its estimate readers (the logger, the latency
+# listener) so none of its answers precede them.
+start_estimators() {  # start_estimators DIR READERS ALGORITHM...  (pids into est_pids)
+  local dir=$1 readers=$2
+  shift 2
   est_pids=()
   for id in "$@"; do
     "$bin/grindid-estimator" --config "$root/configs/estimator.yaml" --id "$id" --algorithm "$id" \
-      --exit-when-finished --checkpoint-dir "" --domain "$domain" >"$dir/$id.log" 2>&1 &
+      --exit-when-finished --checkpoint-dir "" --estimate-batch 256 --wait-readers "$readers" \
+      --wait-timeout 30 --domain "$domain" >"$dir/$id.log" 2>&1 &
     est_pids+=($!)
   done
 }
@@ -148,7 +152,7 @@ shape() {  # shape RUN LABEL SPEED WITH_LOGGER ALGORITHM...
   [ "$speed" = 0 ] || listen=1
   (
     cd "$dir" || exit 1
-    start_estimators "$dir" "$@"
+    start_estimators "$dir" "$((with_logger + listen))" "$@"
     if [ "$with_logger" = 1 ]; then
       "$bin/grindid-logger" --config "$root/configs/logger.yaml" --db "$dir/demo.db" \
         --domain "$domain" >"$dir/logger.log" 2>&1 &

@@ -155,5 +155,25 @@ TEST(EstimatorOptions, BadConfigValuesNameFileLineKey) {
   expect_config_error([&] { estimator::load_options(line); }, unknown, 3, "extra");
 }
 
+// The history keeps estimates_history estimates however many go in a batch.
+TEST(EstimatorOptions, EstimateHistoryInBatchesKeepsTheSameEstimates) {
+  estimator::CommandLine line;
+  auto options = estimator::load_options(line);
+  EXPECT_EQ(options.estimate_batch, 16u);
+  EXPECT_EQ(estimator::estimate_history_batches(options), 30720u);
+  line.estimate_batch = 256;
+  options = estimator::load_options(line);
+  EXPECT_EQ(estimator::estimate_history_batches(options), 1920u);
+  options.estimates_history = 1000;  // rounded up: never fewer estimates than asked for
+  EXPECT_EQ(estimator::estimate_history_batches(options), 4u);
+
+  const auto file = write_config("est_batch.yaml",
+                                 "estimator:\n  algorithm: ukf\nservice:\n  estimate_batch: 257\n");
+  estimator::CommandLine from_file;
+  from_file.common.config_file = file;
+  expect_config_error([&] { estimator::load_options(from_file); }, file, 4,
+                      "service.estimate_batch");
+}
+
 }  // namespace
 }  // namespace grindid

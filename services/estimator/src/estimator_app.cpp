@@ -38,9 +38,27 @@ using Clock = std::chrono::steady_clock;
 // continuous stream.
 constexpr std::size_t kMaxTake = 512;
 
-// At most this many estimates per EstimateBatch_: the estimates history (30720 batches,
-// configs/qos.xml) then stays within about 50 MB however fast the samples come.
-constexpr std::size_t kMaxEstimateBatch = 16;
+// An estimator runs at most this many estimates ahead of the slowest estimate reader's
+// acknowledgements (128 batches of 256 at speed 0; in real time, a wait of one round trip every
+// minute or so). A reader whose history is full (the logger behind its database) refuses what
+// comes next without acknowledging it and the writer resends it later: without a window the
+// estimator kept sending, and at speed 0 most of its CPU went into resending batches the logger
+// had refused.
+constexpr std::size_t kAckWindowEstimates = 32768;
+// A reader that acknowledges nothing for this long (gone without unmatching yet, or stalled)
+// no longer holds the estimator back; the writer's KEEP_ALL history bounds what it may miss.
+constexpr std::chrono::milliseconds kAckWindowStall{5000};
+constexpr std::chrono::milliseconds kAckWaitSlice{50};
+
+// Waits until every matched estimate reader acknowledged every estimate, in slices so a stop is
+// seen promptly, for at most kAckWindowStall.
+void wait_for_readers_to_confirm(dds::TypedWriter<EstimateBatchMsg>& estimates,
+                                 const dds::KeepWaiting& keep_waiting) {
+  const auto give_up_at = Clock::now() + kAckWindowStall;
+  while (!estimates.wait_for_acknowledgments(kAckWaitSlice)) {
+    if ((keep_waiting && !keep_waiting()) || Clock::now() >= give_up_at) return;
+  }
+}
 
 }  // namespace
 
@@ -90,15 +108,25 @@ int EstimatorApp::run() {
   dds::load_qos_profiles(options_.qos_file);
   dds::Participant participant(dds::ParticipantOptions{
       options_.domain_id, options_.participant_profile, "grindid-estimator/" + config.id});
-  dds::TypedWriter<EstimateBatchMsg> estimates(participant, dds::kEstimatesWriterProfile);
+  // The history in batches that keep estimates_history estimates (estimator_options.hpp),
+  // allocated whole as the profile's (configs/qos.xml).
+  const auto history_batches = static_cast<std::int32_t>(estimate_history_batches(options_));
+  dds::TypedWriter<EstimateBatchMsg> estimates(
+      participant, dds::kEstimatesWriterProfile, dds::MessageTraits<EstimateBatchMsg>::topic,
+      [history_batches](dds::fdds::DataWriterQos& qos) {
+        qos.resource_limits().max_samples = history_batches;
+        qos.resource_limits().max_samples_per_instance = history_batches;
+        qos.resource_limits().allocated_samples = history_batches;
+      });
   dds::TypedWriter<EstimatorStatusMsg> status(participant, dds::kEstimatorStatusWriterProfile);
   dds::TypedReader<SourceStatusMsg> sources(participant, dds::kSourceStatusReaderProfile);
   dds::ContactSampleReader samples(participant, dds::kSamplesReaderProfile);
   dds::DataWaiter waiter;
   waiter.watch(samples.get());
   waiter.watch(sources.get());
-  spdlog::info("{}: {} on domain {}, QoS {}", config.id, answerer.estimator().summary(),
-               options_.domain_id, options_.qos_file);
+  spdlog::info("{}: {} on domain {}, QoS {}; estimates at most {} per batch, history {} batches",
+               config.id, answerer.estimator().summary(), options_.domain_id, options_.qos_file,
+               options_.estimate_batch, history_batches);
 
   const auto keep_waiting = [this] { return !stop_requested(); };
   if (options_.wait_readers > 0) {
@@ -146,11 +174,17 @@ int EstimatorApp::run() {
   // The answers go out as one batch per round of the loop (or sooner when one is full or the
   // stream changes), so a batch of samples is answered by a batch of estimates.
   // Skipped samples travel as estimates until the logger records skipped runs.
-  dds::EstimateBatcher answers(kMaxEstimateBatch, dds::EstimateBatcher::Skips::kAsEstimates);
+  dds::EstimateBatcher answers(options_.estimate_batch, dds::EstimateBatcher::Skips::kAsEstimates);
+  std::size_t unconfirmed = 0;  // estimates written since the readers last acknowledged all
   const auto flush_answers = [&] {
     if (answers.empty() || interrupted) return;
     if (!estimates.write(answers.batch(), keep_waiting)) interrupted = true;
+    unconfirmed += answers.batch().estimates().size() + answers.batch().skipped().size();
     answers.clear();
+    if (unconfirmed >= kAckWindowEstimates && !interrupted) {
+      wait_for_readers_to_confirm(estimates, keep_waiting);
+      unconfirmed = 0;
+    }
   };
   const auto publish_answer = [&](const EstimateMsg& estimate) {
     if (answers.add(estimate)) return;

@@ -3,6 +3,7 @@
 #include "grindid/config/estimator_entry.hpp"
 #include "grindid/config/mapping_reader.hpp"
 #include "grindid/config/yaml_document.hpp"
+#include "grindid/dds/batches.hpp"
 #include "grindid/dds/qos_profiles.hpp"
 #include "grindid/dds/settings.hpp"
 #include "grindid/dds/wire_ids.hpp"
@@ -30,6 +31,14 @@ void read_service(const config::MappingReader& node, EstimatorOptions& options) 
       node.optional_positive<double>("checkpoint_period_s", options.checkpoint_period_s);
   options.source_lost_grace_s =
       node.optional_positive<double>("source_lost_grace_s", options.source_lost_grace_s);
+  options.estimate_batch =
+      node.optional_positive<std::size_t>("estimate_batch", options.estimate_batch);
+  if (options.estimate_batch > dds::kMaxBatchPoints) {
+    node.fail("estimate_batch", "at most " + std::to_string(dds::kMaxBatchPoints) +
+                                    " (what an EstimateBatch_ holds)");
+  }
+  options.estimates_history =
+      node.optional_positive<std::size_t>("estimates_history", options.estimates_history);
   node.reject_unknown_keys();
 }
 
@@ -67,6 +76,11 @@ void add_command_line(CLI::App& cli, CommandLine& line) {
                  "folder of the filter-state checkpoints (<id>.checkpoint; default: checkpoints "
                  "in the working directory, \"\" turns them off); a restart with the same --id "
                  "resumes from it on the same stream");
+  cli.add_option("--estimate-batch", line.estimate_batch,
+                 "at most this many estimates per EstimateBatch_, 1-256 (default 16; the "
+                 "history keeps service.estimates_history estimates either way, so a larger "
+                 "batch keeps fewer batches: see configs/estimator.yaml)")
+      ->check(CLI::Range(std::size_t{1}, dds::kMaxBatchPoints));
   cli.add_option("--checkpoint-period", line.checkpoint_period_s,
                  "seconds between checkpoints while samples are answered (default 1)")
       ->check(CLI::PositiveNumber);
@@ -101,11 +115,17 @@ EstimatorOptions load_options(const CommandLine& line) {
   if (line.checkpoint_dir) options.checkpoint_dir = *line.checkpoint_dir;
   if (line.checkpoint_period_s) options.checkpoint_period_s = *line.checkpoint_period_s;
   if (line.source_lost_grace_s) options.source_lost_grace_s = *line.source_lost_grace_s;
+  if (line.estimate_batch) options.estimate_batch = *line.estimate_batch;
   // Validates the (possibly overridden) algorithm and tuning before any DDS entity exists.
   estimation::make_estimator(options.estimator);
   dds::check_wire_id("estimator.id / --id", options.estimator.id);
   dds::check_wire_id("service.source_id / --source-id", options.source_id);
   return options;
+}
+
+std::size_t estimate_history_batches(const EstimatorOptions& options) {
+  const auto batch = std::max<std::size_t>(options.estimate_batch, 1);
+  return std::max<std::size_t>((options.estimates_history + batch - 1) / batch, 1);
 }
 
 }  // namespace grindid::estimator

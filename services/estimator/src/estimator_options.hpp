@@ -25,6 +25,7 @@ struct CommandLine {
   std::optional<std::string> checkpoint_dir;
   std::optional<double> checkpoint_period_s;
   std::optional<double> source_lost_grace_s;
+  std::optional<std::size_t> estimate_batch;
 };
 
 void add_command_line(CLI::App& cli, CommandLine& line);
@@ -55,7 +56,18 @@ struct EstimatorOptions {
   // while samples are answered and at the end.
   std::string checkpoint_dir = "checkpoints";
   double checkpoint_period_s = 1.0;
+  // At most this many estimates per EstimateBatch_ (1..256). The estimates writer keeps
+  // estimates_history estimates, in estimates_history / estimate_batch batches (rounded up):
+  // its memory is bounded by the estimates, and a batch in real time holds one estimate, so a
+  // small estimate_batch keeps a long history of a real-time stream (16: 30720 batches, 60 s
+  // at 512 Hz) and a large one costs fewer writes at speed 0 (256: 16 times fewer, 1920
+  // batches, 3.75 s of a real-time stream).
+  std::size_t estimate_batch = 16;
+  std::size_t estimates_history = 491520;
 };
+
+// The depth of the estimates writer's history, in batches.
+std::size_t estimate_history_batches(const EstimatorOptions& options);
 
 // Reads the config (when given) and applies the command line. Throws ConfigError naming
 // file:line:key, or std::invalid_argument naming the bad estimator field.
