@@ -20,7 +20,7 @@ service:
   queue_s: 30.0                       # queue sensor loop -> DDS writer, in s at the same rate;
                                       # full: real time drops and counts, --speed 0 waits
   ack_stall_timeout_s: 10.0           # --speed 0: longest wait for a reader's acknowledgements
-  status_period_s: 1.0                # SourceStatusV3_ period
+  status_period_s: 1.0                # SourceStatusV3_ period (also while waiting before FINISHED)
   progress_period_s: 2.0              # progress log period
 
 # The simulated cell (keys: sim::SimulationConfig fields); defaults are the five Table 2 levels.

@@ -7,6 +7,11 @@ dds:
   qos_file: qos.xml                   # relative to this file; else FASTRTPS_DEFAULT_PROFILES_FILE
   participant_profile: grindid_participant
 
+service:
+  stop_ack_timeout_s: 5.0             # at the stop, wait this long at most for the readers to
+                                      # acknowledge the advisories (the logger, stopped after
+                                      # the advisor, may be seconds behind at --speed 0)
+
 advisor:
   # When a model is valid for a controller: in contact, settled, certain enough.
   validity:
@@ -44,6 +49,11 @@ advisor:
     factor: 3.0                       # warn at this many times the contact's best window ...
     floor_n: 0.1                      # ... when also above this, N
   # A source that stopped without FINISHED, or an estimator that stopped answering (alarm).
+  # A source without samples whose acquisition still sends its RUNNING status is alive (at
+  # --speed 0 it waits for slow readers' acknowledgements before FINISHED), unless that status
+  # counts more input silences (SourceStatusV3_.silences) than while its samples came: a live
+  # sensor stalled. No sample for silence_s and no status for status_timeout_s: silent.
   silence:
     enabled: true
-    silence_s: 1.0                    # wall time
+    silence_s: 1.0                    # wall time without a sample
+    status_timeout_s: 2.5             # ... and without a RUNNING status (status every 1 s)

@@ -330,7 +330,12 @@
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
 
-    <!-- rt/grindid/source_status: reliable, KEEP_LAST 1, TRANSIENT_LOCAL, ~1 Hz + final FINISHED -->
+    <!-- rt/grindid/source_status: reliable, KEEP_LAST 1, TRANSIENT_LOCAL, ~1 Hz + final FINISHED.
+         A 100 ms heartbeat, as the truth's: a status lost on its way (UDP under load, the reader
+         busy with a burst of samples) is repaired only after the next heartbeat; with the 3 s
+         default a lost FINISHED reached the advisor 2.5 s after the logger had it (its silence
+         rule advised the finished source as silent meanwhile), and the acquisition waited as
+         long for that acknowledgement. -->
     <data_writer profile_name="grindid_source_status_writer">
       <topic>
         <historyQos>
@@ -349,6 +354,12 @@
           <kind>TRANSIENT_LOCAL</kind>
         </durability>
       </qos>
+      <times>
+        <heartbeatPeriod>
+          <sec>0</sec>
+          <nanosec>100000000</nanosec>
+        </heartbeatPeriod>
+      </times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
     <data_reader profile_name="grindid_source_status_reader">
@@ -535,7 +546,10 @@
 
     <!-- rt/grindid/advisories (grindid-advisor -> logger, monitor, people): rare (one per
          episode), every one matters, and a monitor started later should see the recent ones:
-         reliable, TRANSIENT_LOCAL, the last 256 kept. -->
+         reliable, TRANSIENT_LOCAL, the last 256 kept. A 100 ms heartbeat, as the truth's: an
+         advisory lost on its way (a logger seconds behind at speed 0 lets its shared-memory
+         port overflow) is repaired only after the next heartbeat, and with the 3 s default the
+         advisor was stopped, its writer and history gone, before the logger had any. -->
     <data_writer profile_name="grindid_advisories_writer">
       <topic>
         <historyQos>
@@ -554,6 +568,12 @@
           <kind>TRANSIENT_LOCAL</kind>
         </durability>
       </qos>
+      <times>
+        <heartbeatPeriod>
+          <sec>0</sec>
+          <nanosec>100000000</nanosec>
+        </heartbeatPeriod>
+      </times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
     <data_reader profile_name="grindid_advisories_reader">

@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 
 #include "grindid/advisor/advisor.hpp"
@@ -19,13 +20,11 @@ namespace grindid::advisor_service {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-namespace msg = dds::msg;
 
 // Bounds one round of taking so advisories and stop requests are handled under a continuous stream.
 constexpr std::size_t kMaxBatch = 512;
-// As the other services' service.stop_ack_timeout_s default: a dead reader still matched until
-// its lease ends must not hold the stop up.
-constexpr std::chrono::milliseconds kStopAckTimeout{500};
+// How often the stop's wait for the advisories' acknowledgements says how long it has waited.
+constexpr std::chrono::milliseconds kStopAckProgress{1000};
 
 void log_advisory(const advisor::Advisory& a) {
   const auto level = a.severity == advisor::Severity::kAlarm     ? spdlog::level::err
@@ -36,6 +35,36 @@ void log_advisory(const advisor::Advisory& a) {
 }
 
 }  // namespace
+
+void AdvisorApp::wait_for_advisories_acknowledged(dds::TypedWriter<dds::AdvisoryMsg>& advisories) {
+  // The recorder is stopped after the advisor (grindid-launch's service role) and the advisories
+  // go with this writer: give the readers their last ones, bounded (stop_ack_timeout_s).
+  const auto started = Clock::now();
+  const auto give_up_at = started + config::milliseconds_from_seconds(options_.stop_ack_timeout_s);
+  const auto waited_ms = [&] {
+    return std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - started).count();
+  };
+  for (;;) {
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(give_up_at - Clock::now());
+    if (advisories.wait_for_acknowledgments(
+            std::max(std::chrono::milliseconds(0), std::min(left, kStopAckProgress)))) {
+      if (waited_ms() >= kStopAckProgress.count()) {
+        spdlog::info("advisor stopping: the advisories were acknowledged after {} ms", waited_ms());
+      }
+      return;
+    }
+    if (Clock::now() >= give_up_at) break;
+    spdlog::info(
+        "advisor stopping: {} ms waiting for {} reader(s) to acknowledge the advisories "
+        "(at most {:g} s)",
+        waited_ms(), advisories.matched_readers(), options_.stop_ack_timeout_s);
+  }
+  spdlog::warn(
+      "advisor stopping: not every reader acknowledged the advisories within {} ms ({} "
+      "matched): a reader that was behind misses the last ones",
+      waited_ms(), advisories.matched_readers());
+}
 
 AdvisorApp::AdvisorApp(AdvisorOptions options, const app::StopSignal& signal)
     : options_(std::move(options)), signal_(signal) {}
@@ -78,14 +107,14 @@ int AdvisorApp::run() {
     }
   };
   const auto on_source_status = [&](const dds::SourceStatusMsg& s, const auto&) {
-    if (s.state() == msg::SOURCE_FINISHED)
-      advisor.on_finished({s.source_id().to_string(), s.epoch()});
+    advisor.on_source_status(to_source_status_input(s), taken_at);
   };
   const auto keep_waiting = [this] { return !stop_requested(); };
   const auto started = Clock::now();
   const auto deadline = started + config::milliseconds_from_seconds(options_.exit_after_s);
   while (!stop_requested() && (options_.exit_after_s <= 0.0 || Clock::now() < deadline)) {
     waiter.wait(std::chrono::milliseconds(100));
+    taken_at = Clock::now();
     sources.take(on_source_status);
     // Samples first (an estimate takes the power of its sample), then the estimates, then the
     // samples that came meanwhile: the silence rule compares arrival times with the clock, and
@@ -106,12 +135,7 @@ int AdvisorApp::run() {
       ++published_advisories;
     }
   }
-  // The recorder is stopped after the advisor (grindid-launch's service role): give it the last
-  // advisories before the writer goes, bounded like every service's stop.
-  if (!advisories.wait_for_acknowledgments(kStopAckTimeout)) {
-    spdlog::warn("advisor stopping: not every reader acknowledged the advisories within {} ms",
-                 kStopAckTimeout.count());
-  }
+  wait_for_advisories_acknowledged(advisories);
   spdlog::info("advisor stopping: {} contact models and {} advisories published", published_models,
                published_advisories);
   return 0;

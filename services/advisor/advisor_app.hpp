@@ -7,6 +7,8 @@
 
 #include "advisor_options.hpp"
 #include "grindid/app/stop_signal.hpp"
+#include "grindid/dds/messages.hpp"
+#include "grindid/dds/typed_writer.hpp"
 
 namespace grindid::advisor_service {
 
@@ -19,6 +21,9 @@ class AdvisorApp {
 
  private:
   bool stop_requested() const { return stopped_ || signal_.requested(); }
+  // At the stop: waits up to stop_ack_timeout_s for every reader's acknowledgements, saying how
+  // long once a second.
+  void wait_for_advisories_acknowledged(dds::TypedWriter<dds::AdvisoryMsg>& advisories);
 
   AdvisorOptions options_;
   const app::StopSignal& signal_;

@@ -35,6 +35,12 @@ AdvisorOptions load_options(const CommandLine& line) {
     const config::MappingReader root(doc, doc.root(), "");
     dds_settings = dds::parse_dds_settings_of(root, file);
     if (root.has("advisor")) options.rules = parse_rules(root.child("advisor"));
+    if (root.has("service")) {
+      const auto service = root.child("service");
+      options.stop_ack_timeout_s =
+          service.optional_positive<double>("stop_ack_timeout_s", options.stop_ack_timeout_s);
+      service.reject_unknown_keys();
+    }
     root.reject_unknown_keys();
   }
   options.domain_id = app::resolve_domain(line.common, dds_settings.domain);

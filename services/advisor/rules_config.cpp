@@ -58,6 +58,7 @@ void read(const MappingReader& n, advisor::FitRule& r) {
 void read(const MappingReader& n, advisor::SilenceRule& r) {
   r.enabled = n.optional<bool>("enabled", r.enabled);
   r.silence_s = n.optional_positive<double>("silence_s", r.silence_s);
+  r.status_timeout_s = n.optional_positive<double>("status_timeout_s", r.status_timeout_s);
   n.reject_unknown_keys();
 }
 

@@ -30,6 +30,11 @@ advisor::EstimateInput to_estimate_input(const dds::EstimateMsg& e) {
                                 dds::to_estimate(e)};
 }
 
+advisor::SourceStatusInput to_source_status_input(const dds::SourceStatusMsg& s) {
+  return advisor::SourceStatusInput{
+      {s.source_id().to_string(), s.epoch()}, s.state() == dds::msg::SOURCE_FINISHED, s.silences()};
+}
+
 dds::ContactModelMsg to_message(const advisor::ContactModel& m) {
   dds::ContactModelMsg msg;
   msg.source_id(bounded(m.stream.first, dds::kMaxIdLength));

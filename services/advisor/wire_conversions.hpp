@@ -10,6 +10,7 @@ namespace grindid::advisor_service {
 
 advisor::SampleInput to_sample_input(const dds::ContactSampleMsg& sample);
 advisor::EstimateInput to_estimate_input(const dds::EstimateMsg& estimate);
+advisor::SourceStatusInput to_source_status_input(const dds::SourceStatusMsg& status);
 dds::ContactModelMsg to_message(const advisor::ContactModel& model);
 // Strings longer than the wire's bounds are cut (the message) or were refused already (ids).
 dds::AdvisoryMsg to_message(const advisor::Advisory& advisory);

@@ -7,6 +7,7 @@
 #   50 pipeline (2 estimators)  51 mid-run join  52 bad profile  53 replay  55 no readers
 #   58, 59 Cyclone DDS interop (tests/interop)   230 status counters (2 contacts)
 #   217 dead participant (lease)   201 --speed 0 acknowledgement window (small history)
+#   225 status while the source waits for a reader that never acknowledges
 # 140-169: tests/security 140-149, tests/multihost 150-159, tests/install 160, benchmarks 165-166.
 grindid_require_targets(tests/dds grindid-acquisition grindid-estimator)
 

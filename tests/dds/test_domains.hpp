@@ -18,5 +18,6 @@ inline constexpr int kNoReadersProcess = 55;
 inline constexpr int kStatusCounters = 230;
 inline constexpr int kDeadParticipant = 217;
 inline constexpr int kSpeedZeroAckWindow = 201;
+inline constexpr int kStatusWhileWaiting = 225;
 
 }  // namespace grindid::test::domains

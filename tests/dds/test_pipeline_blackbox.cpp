@@ -10,6 +10,7 @@
 #include "grindid/sim/grinding_simulator.hpp"
 #include "grindid/sim/simulation_csv.hpp"
 #include "stream_collector.hpp"
+#include "support/hostage_reader.hpp"
 #include "support/logged_process.hpp"
 #include "support/scratch_dir.hpp"
 #include "test_domains.hpp"
@@ -262,6 +263,30 @@ TEST_F(PipelineBlackbox, SpeedZeroWaitsForAcknowledgementsInsteadOfOverwriting) 
   ASSERT_TRUE(status);
   EXPECT_EQ(status->samples_received(), n);
   EXPECT_EQ(status->samples_missed(), 0u);
+}
+
+// While the acquisition waits for its last acknowledgements (here from a reader that never
+// acknowledges, for service.ack_timeout_s, 2 s), its RUNNING status goes on at its cadence
+// (0.2 s here), so its readers hear a source that waits, not one that is gone (the advisor's
+// silence rule); its FINISHED still comes after the wait. Without the status in the wait, at most
+// one status of the normal cadence falls between the last sample and FINISHED.
+TEST_F(PipelineBlackbox, TheStatusGoesOnWhileTheSourceWaitsForItsLastAcknowledgements) {
+  const int domain = domains::kStatusWhileWaiting;
+  StreamCollector collector(domain);
+  dds::Participant participant(
+      dds::ParticipantOptions{domain, dds::kParticipantProfile, "test-hostage"});
+  HostageReader hostage(participant, 4);
+  auto& acquisition = start(GRINDID_ACQUISITION_EXE,
+                            {"--config", kData + "/slow_reader_sim.yaml", "--domain",
+                             std::to_string(domain), "--wait-readers", "2", "--source-id", "waits"},
+                            "waits_acquisition");
+  expect_clean_exit(acquisition, 30s, "grindid-acquisition");
+  EXPECT_NE(acquisition.log().find("not every sample was acknowledged"), std::string::npos)
+      << acquisition.log();
+  ASSERT_TRUE(collector.finished("waits")) << "no FINISHED status";
+  EXPECT_EQ(collector.sample_seqs().size(), collector.finished("waits")->samples_published());
+  // About 2 s / 0.2 s = 10; at least 4 on a loaded machine.
+  EXPECT_GE(collector.running_between_last_sample_and_finished("waits"), 4u);
 }
 
 // Start-up failures: nonzero exit and a message naming the cause.

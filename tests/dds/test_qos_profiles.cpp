@@ -133,6 +133,15 @@ TEST_F(QosProfiles, StatusTopicsKeepTheLatestTransientLocal) {
   }
 }
 
+// A rare message lost on its way is repaired after the writer's next heartbeat: with the 3 s
+// default a lost FINISHED made the advisor call a finished source silent, and a lost advisory
+// went with the advisor's writer at its stop before the logger had it.
+TEST_F(QosProfiles, RareButAwaitedMessagesAreRepairedWithinATenthOfASecond) {
+  for (const char* profile : {kSourceStatusWriterProfile, kAdvisoriesWriterProfile}) {
+    EXPECT_NEAR(heartbeat_s(writer(profile)), 0.100, 1e-9) << profile;
+  }
+}
+
 TEST_F(QosProfiles, TruthIsReliableKeepAllTransientLocal) {
   const auto w = writer(kSimTruthWriterProfile);
   EXPECT_EQ(w.reliability().kind, fdds::RELIABLE_RELIABILITY_QOS);

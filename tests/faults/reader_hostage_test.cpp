@@ -7,16 +7,14 @@
 // blocked for good once that history was full, and the stream stopped at ~1024 samples.
 #include <csignal>
 #include <iostream>
-#include <stdexcept>
 #include <string>
 
 #include "db_checks.hpp"
-#include "grindid/dds/checked.hpp"
-#include "grindid/dds/matching.hpp"
 #include "grindid/dds/participant.hpp"
 #include "grindid/dds/qos_profiles.hpp"
 #include "pipeline_fixture.hpp"
 #include "stop_timing.hpp"
+#include "support/hostage_reader.hpp"
 
 namespace grindid::faults_test {
 namespace {
@@ -25,39 +23,8 @@ using namespace std::chrono_literals;
 using pipeline_test::number_after;
 using pipeline_test::PipelineTest;
 
-namespace fdds = eprosima::fastdds::dds;
-
 // Samples the foreign reader can hold; it never takes any, so it stops acknowledging once full.
 constexpr int kHostageSamples = 4;
-
-// A samples reader on the profile's reliability and durability but with a history of
-// kHostageSamples that nothing ever takes from.
-class HostageReader {
- public:
-  explicit HostageReader(dds::Participant& participant) : participant_(participant) {
-    fdds::DataReaderQos qos;
-    auto* subscriber = participant.subscriber();
-    if (subscriber->get_datareader_qos_from_profile(dds::kSamplesReaderProfile, qos) !=
-        dds::ReturnCode::RETCODE_OK) {
-      throw std::runtime_error(std::string("no profile ") + dds::kSamplesReaderProfile);
-    }
-    qos.history().kind = fdds::KEEP_ALL_HISTORY_QOS;
-    qos.resource_limits().max_samples = kHostageSamples;
-    qos.resource_limits().max_samples_per_instance = kHostageSamples;
-    qos.resource_limits().allocated_samples = kHostageSamples;
-    reader_ = subscriber->create_datareader(participant.topic<dds::ContactBatchMsg>(), qos);
-    if (reader_ == nullptr) throw std::runtime_error("could not create the hostage reader");
-  }
-  ~HostageReader() { participant_.subscriber()->delete_datareader(reader_); }
-  HostageReader(const HostageReader&) = delete;
-  HostageReader& operator=(const HostageReader&) = delete;
-
-  std::size_t matched_writers() const { return dds::matched_writers(reader_); }
-
- private:
-  dds::Participant& participant_;
-  fdds::DataReader* reader_ = nullptr;
-};
 
 // The acquisition's final summary line (the last "finished: ..." of its log).
 std::string final_summary(const std::string& log) {
@@ -74,7 +41,7 @@ TEST_F(PipelineTest, AReaderThatNeverAcknowledgesDoesNotHoldTheSourceHostage) {
 
   dds::load_qos_profiles(dds::default_qos_file());
   dds::Participant participant(dds::ParticipantOptions{kDomain});
-  HostageReader hostage(participant);
+  test::HostageReader hostage(participant, kHostageSamples);
   auto& logger = start_logger(kDomain, db_path);
   // Two sample readers: the logger and the hostage, so the hostage is matched from the start.
   auto& acquisition = start_sim(kDomain, 2, "1", config);

@@ -9,6 +9,8 @@ void SilenceCheck::on_sample(const SampleInput& sample, Clock::time_point arrive
   source.at = arrived;
   source.stamp_s = sample.stamp_s;
   source.warned = false;
+  source.sampled = true;
+  source.silences_sampling = source.silences;
 }
 
 void SilenceCheck::on_estimate(const EstimateInput& input, Clock::time_point arrived) {
@@ -18,12 +20,27 @@ void SilenceCheck::on_estimate(const EstimateInput& input, Clock::time_point arr
   heard.warned = false;
 }
 
-void SilenceCheck::on_finished(const StreamKey& stream) {
-  sources_[stream].finished = true;
+void SilenceCheck::on_status(const SourceStatusInput& status, Clock::time_point arrived) {
+  auto& source = sources_[status.stream];
+  if (status.finished) {
+    source.finished = true;
+    return;
+  }
+  // The first status heard (an advisor started mid-stream) is the baseline: what it counts
+  // happened before.
+  if (!source.status_heard) source.silences_sampling = status.silences;
+  source.status_heard = true;
+  source.status_at = arrived;
+  source.silences = status.silences;
 }
 
 bool SilenceCheck::quiet(const Heard& heard, Clock::time_point now) const {
   return now - heard.at > std::chrono::duration<double>(rule_.silence_s);
+}
+
+bool SilenceCheck::vouched_for_by_status(const Source& source, Clock::time_point now) const {
+  return source.status_heard && source.silences <= source.silences_sampling &&
+         now - source.status_at <= std::chrono::duration<double>(rule_.status_timeout_s);
 }
 
 void SilenceCheck::check(Clock::time_point now, std::vector<Advisory>& out) {
@@ -38,11 +55,25 @@ void SilenceCheck::check(Clock::time_point now, std::vector<Advisory>& out) {
   };
   char message[256];
   for (auto& [stream, source] : sources_) {
-    if (source.finished || source.warned || !quiet(source, now)) continue;
+    if (!source.sampled || source.finished || source.warned || !quiet(source, now) ||
+        vouched_for_by_status(source, now)) {
+      continue;
+    }
     source.warned = true;
-    std::snprintf(message, sizeof message,
-                  "source %s silent for more than %.1f s without finishing (last sample at %.3f s)",
-                  stream.first.c_str(), rule_.silence_s, source.stamp_s);
+    if (source.silences > source.silences_sampling) {
+      std::snprintf(message, sizeof message,
+                    "source %s silent for more than %.1f s: its acquisition counts %llu input "
+                    "silence(s) more since its last sample (at %.3f s)",
+                    stream.first.c_str(), rule_.silence_s,
+                    static_cast<unsigned long long>(source.silences - source.silences_sampling),
+                    source.stamp_s);
+    } else {
+      std::snprintf(message, sizeof message,
+                    "source %s silent for more than %.1f s without finishing (last sample at "
+                    "%.3f s)%s",
+                    stream.first.c_str(), rule_.silence_s, source.stamp_s,
+                    source.status_heard ? ", no status either" : "");
+    }
     advise(stream, "", source.stamp_s, "source_silent", message);
   }
   for (auto& [key, heard] : estimators_) {

@@ -185,6 +185,12 @@ int AcquisitionApp::run() {
     return now;
   };
   source->set_idle_callback([&] { status_if_due(); });
+  // At --speed 0 a full queue waits for the writer, which waits for the slowest reader's
+  // acknowledgements: the status goes on meanwhile, so the readers hear the source is alive.
+  const auto keep_waiting_with_status = [&] {
+    status_if_due();
+    return !stop_requested();
+  };
   source->start();
 
   std::uint64_t from_source = 0;  // handed to the queue (published, dropped or left)
@@ -192,7 +198,7 @@ int AcquisitionApp::run() {
     if (!pacer.wait_until_due(sample->time_s)) break;
     // A sample without its own absolute time gets the time it is published.
     if (std::isnan(sample->utc_s)) sample->utc_s = utc_now_s();
-    if (!queued.offer(*sample, keep_waiting)) break;
+    if (!queued.offer(*sample, keep_waiting_with_status)) break;
     ++from_source;
     last = *sample;
     const auto now = status_if_due();
@@ -217,14 +223,17 @@ int AcquisitionApp::run() {
   dds::AckDeadline deadline(config::milliseconds_from_seconds(options_.ack_timeout_s),
                             config::milliseconds_from_seconds(options_.stop_ack_timeout_s),
                             [this] { return stop_requested(); });
-  queued.drain(deadline);
+  // Until FINISHED (after the acknowledgements) the source is running: its status says so.
+  const auto status_while_waiting = [&] { status_if_due(); };
+  queued.drain(deadline, status_while_waiting);
   if (queued.unpublished() > 0) {
     spdlog::warn("{} queued samples were not published: the writer was behind at the deadline",
                  queued.unpublished());
   }
   const double elapsed = seconds_between(started, Clock::now());
   const double mean_rate = elapsed > 0.0 ? publisher.published() / elapsed : 0.0;
-  const bool acknowledged = publisher.finish(mean_rate, last, deadline, counters());
+  const bool acknowledged =
+      publisher.finish(mean_rate, last, deadline, counters(), status_while_waiting);
   // The second figure includes waiting for every reader's acknowledgement: end to end.
   const double until_acknowledged = seconds_between(started, Clock::now());
   spdlog::info(

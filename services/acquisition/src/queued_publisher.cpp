@@ -47,10 +47,12 @@ bool QueuedPublisher::offer(SourceSample sample, const dds::KeepWaiting& keep_wa
   return true;
 }
 
-void QueuedPublisher::drain(dds::AckDeadline& deadline) {
+void QueuedPublisher::drain(dds::AckDeadline& deadline,
+                            const std::function<void()>& while_waiting) {
   queue_.close();
   while (!writer_ended_ && deadline.remaining().count() > 0) {
     std::this_thread::sleep_for(kDrainPoll);
+    if (while_waiting) while_waiting();
   }
   abandon_ = true;
   if (writer_.joinable()) writer_.join();

@@ -51,7 +51,8 @@ class QueuedPublisher {
 
   // Ends the stream: the thread publishes what is queued until deadline passes, then gives up
   // on the rest (counted in unpublished()). Returns once the thread ended; rethrows its error.
-  void drain(dds::AckDeadline& deadline);
+  // while_waiting (when set) is called every few ms meanwhile (the status cadence goes on).
+  void drain(dds::AckDeadline& deadline, const std::function<void()>& while_waiting = {});
 
   std::uint64_t overflows() const { return overflows_; }
   // Samples queued but never published (left when the drain's deadline passed).

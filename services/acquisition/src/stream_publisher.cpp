@@ -23,6 +23,10 @@ constexpr std::chrono::milliseconds kFinishedStatusWait{250};
 // Slices of the window wait, so a stop is seen promptly.
 constexpr std::chrono::milliseconds kWindowWaitSlice{50};
 
+// Slices of the final wait for the samples' acknowledgements, between which the status cadence
+// goes on: well below the 1 s status period, so a status is at most this late.
+constexpr std::chrono::milliseconds kFinishWaitSlice{250};
+
 dds::WriterQosAdjustment history_of(std::size_t batches) {
   return [batches](dds::fdds::DataWriterQos& qos) {
     const auto depth = static_cast<std::int32_t>(batches);
@@ -159,8 +163,19 @@ void StreamPublisher::publish_status(bool finished, double rate_hz, const Source
   status_.write(status);
 }
 
+bool StreamPublisher::wait_for_samples_acknowledged(dds::AckDeadline& deadline,
+                                                    const std::function<void()>& while_waiting) {
+  for (;;) {
+    const auto left = deadline.remaining();
+    if (samples_.wait_for_acknowledgments(std::min(left, kFinishWaitSlice))) return true;
+    if (left <= kFinishWaitSlice) return false;
+    if (while_waiting) while_waiting();
+  }
+}
+
 bool StreamPublisher::finish(double rate_hz, const SourceSample& last, dds::AckDeadline& deadline,
-                             const dds::SourceCounters& counters) {
+                             const dds::SourceCounters& counters,
+                             const std::function<void()>& while_waiting) {
   const auto started = std::chrono::steady_clock::now();
   const auto waited_ms = [&] {
     return std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() -
@@ -169,7 +184,7 @@ bool StreamPublisher::finish(double rate_hz, const SourceSample& last, dds::AckD
   };
   // FINISHED only once the samples are acknowledged: a reader that got FINISHED before the last
   // samples (another topic, no order between them) would take those for a source running again.
-  bool acknowledged = samples_.wait_for_acknowledgments(deadline);
+  bool acknowledged = wait_for_samples_acknowledged(deadline, while_waiting);
   if (!acknowledged) {
     spdlog::warn("not every sample was acknowledged after {} ms ({} reader(s) matched)",
                  waited_ms(), samples_.matched_readers());

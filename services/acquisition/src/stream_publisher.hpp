@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -59,9 +60,13 @@ class StreamPublisher {
   // Waits for every sample to be acknowledged, then publishes FINISHED with the total and waits
   // for that to be acknowledged too, all within the deadline (FINISHED gets a short wait of its
   // own even when the deadline passed, so the live readers hear it). False when the
-  // acknowledgements did not all come in time.
+  // acknowledgements did not all come in time. The samples' wait goes in slices with
+  // while_waiting (when set) called between them: the caller's RUNNING status cadence, so the
+  // readers hear a source that is alive while a slow reader takes seconds (the advisor's
+  // silence rule, SilenceRule). FINISHED itself stays after the acknowledgements.
   bool finish(double rate_hz, const SourceSample& last, dds::AckDeadline& deadline,
-              const dds::SourceCounters& counters = {});
+              const dds::SourceCounters& counters = {},
+              const std::function<void()>& while_waiting = {});
 
   std::uint64_t published() const { return published_; }
   std::uint64_t batches_published() const { return batches_; }
@@ -71,6 +76,9 @@ class StreamPublisher {
   // At a window's end: waits for the acknowledgements (AckWindow), or until keep_waiting says
   // stop.
   void wait_for_window(const dds::KeepWaiting& keep_waiting);
+  // finish()'s wait for the samples: in slices until the deadline, while_waiting between them.
+  bool wait_for_samples_acknowledged(dds::AckDeadline& deadline,
+                                     const std::function<void()>& while_waiting);
   // The segment's truth, when sample (seq) begins a simulated contact segment; keeps track of
   // the segment.
   bool publish_truth_if_new_segment(const SourceSample& sample, std::uint64_t seq,

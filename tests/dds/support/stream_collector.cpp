@@ -16,6 +16,8 @@ StreamCollector::StreamCollector(int domain_id)
                        std::lock_guard<std::mutex> lock(mutex_);
                        dds::for_each_sample(
                            batch, [&](const ContactSampleMsg& s) { samples_.push_back(s); });
+                       const std::string source_id = batch.source_id().to_string();
+                       if (finished_.count(source_id) == 0) running_since_sample_[source_id] = 0;
                      }),
       estimate_reader_(participant_, dds::kEstimatesReaderProfile,
                        [this](const dds::EstimateBatchMsg& batch, const Info&) {
@@ -29,9 +31,13 @@ StreamCollector::StreamCollector(int domain_id)
                        }),
       source_reader_(participant_, dds::kSourceStatusReaderProfile,
                      [this](const SourceStatusMsg& s, const Info&) {
-                       if (s.state() != msg::SOURCE_FINISHED) return;
                        std::lock_guard<std::mutex> lock(mutex_);
-                       finished_[s.source_id().to_string()] = s;
+                       const std::string source_id = s.source_id().to_string();
+                       if (s.state() == msg::SOURCE_FINISHED) {
+                         finished_[source_id] = s;
+                       } else if (finished_.count(source_id) == 0) {
+                         ++running_since_sample_[source_id];
+                       }
                      }),
       status_reader_(participant_, dds::kEstimatorStatusReaderProfile,
                      [this](const EstimatorStatusMsg& s, const Info&) {
@@ -72,6 +78,14 @@ std::optional<SourceStatusMsg> StreamCollector::finished(const std::string& sour
   const auto found = finished_.find(source_id);
   if (found == finished_.end()) return std::nullopt;
   return found->second;
+}
+
+std::size_t StreamCollector::running_between_last_sample_and_finished(
+    const std::string& source_id) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (finished_.count(source_id) == 0) return 0;
+  const auto found = running_since_sample_.find(source_id);
+  return found == running_since_sample_.end() ? 0 : found->second;
 }
 
 std::optional<EstimatorStatusMsg> StreamCollector::last_status(

@@ -36,6 +36,9 @@ class StreamCollector {
   }
   // The FINISHED status of a source, once seen.
   std::optional<dds::SourceStatusMsg> finished(const std::string& source_id) const;
+  // RUNNING statuses of a source that came after its last sample and before its FINISHED (0
+  // while no FINISHED came).
+  std::size_t running_between_last_sample_and_finished(const std::string& source_id) const;
   std::optional<dds::EstimatorStatusMsg> last_status(const std::string& estimator_id) const;
   std::vector<dds::SimTruthMsg> truths() const;
 
@@ -45,6 +48,7 @@ class StreamCollector {
   std::vector<dds::ContactSampleMsg> samples_;
   std::uint64_t skipped_ = 0;  // samples answered by skipped runs (not in estimates_)
   std::map<std::string, dds::SourceStatusMsg> finished_;
+  std::map<std::string, std::size_t> running_since_sample_;  // until its FINISHED
   std::map<std::string, dds::EstimatorStatusMsg> status_;
   std::vector<dds::SimTruthMsg> truths_;
 

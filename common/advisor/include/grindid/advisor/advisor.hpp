@@ -30,7 +30,9 @@ class Advisor {
 
   void on_sample(const SampleInput& sample, Clock::time_point arrived = Clock::now());
   void on_estimate(const EstimateInput& input, Clock::time_point arrived = Clock::now());
-  void on_finished(const StreamKey& stream) { silence_.on_finished(stream); }
+  void on_source_status(const SourceStatusInput& status, Clock::time_point arrived = Clock::now()) {
+    silence_.on_status(status, arrived);
+  }
   // The wall-clock rules.
   void check(Clock::time_point now = Clock::now()) { silence_.check(now, pending_); }
 

@@ -1,5 +1,5 @@
-// What the advisor and the controller feed read: a sample of a stream and an estimate answering
-// one, as plain values (services/advisor converts the wire types).
+// What the advisor and the controller feed read: a sample of a stream, an estimate answering
+// one and a source's status, as plain values (services/advisor converts the wire types).
 #pragma once
 
 #include <cstdint>
@@ -28,6 +28,14 @@ struct EstimateInput {
   std::uint64_t seq = 0;
   double stamp_s = 0.0;
   estimation::Estimate estimate;  // h, b, n, their sds, innovation, flags
+};
+
+// What the silence rule reads of a source's status (SourceStatusV3_, about 1 Hz while the
+// acquisition runs, and once more when it finishes).
+struct SourceStatusInput {
+  StreamKey stream;
+  bool finished = false;
+  std::uint64_t silences = 0;  // input silences the acquisition counted since its start
 };
 
 }  // namespace grindid::advisor

@@ -78,9 +78,19 @@ struct FitRule {
 // A source that stopped without FINISHED, or an estimator that stopped answering a source that
 // still publishes, for silence_s of wall time (and, for an estimator, while the source's samples
 // have gone silence_s of sample time past its last estimate).
+// A source without samples for silence_s whose acquisition still publishes its RUNNING status
+// (one heard within status_timeout_s) is alive, not silent: at --speed 0 it waits seconds for a
+// slow reader's acknowledgements before its FINISHED. Unless that status counts more input
+// silences (`silences`) than the status heard while its samples still came: a live sensor that
+// stalled while the acquisition lives. So a stalled input is advised once the acquisition
+// counted it (after its silence_timeout_s, 1 s, in the next status, within 1 s more), and a
+// source whose process is gone once it sent neither for silence_s and status_timeout_s.
 struct SilenceRule {
   bool enabled = true;
   double silence_s = 1.0;
+  // More than twice the acquisition's 1 s status period (status_period_s), as the readers'
+  // watchdog's lost_after (source_watchdog.hpp): one late status does not make a source silent.
+  double status_timeout_s = 2.5;
 };
 
 struct AdvisorRules {

@@ -1,6 +1,7 @@
-// SilenceRule (advisor_rules.hpp): a source that stopped publishing without FINISHED, or an
-// estimator that stopped answering a source that still publishes, for silence_s of wall time.
-// Once per silence; heard again, it may warn again.
+// SilenceRule (advisor_rules.hpp): a source that stopped publishing without FINISHED (and whose
+// acquisition no longer vouches for it by its status, or whose status counts a stalled input),
+// or an estimator that stopped answering a source that still publishes, for silence_s of wall
+// time. Once per silence; heard again (a sample, an estimate), it may warn again.
 #pragma once
 
 #include <chrono>
@@ -23,8 +24,9 @@ class SilenceCheck {
 
   void on_sample(const SampleInput& sample, Clock::time_point arrived);
   void on_estimate(const EstimateInput& input, Clock::time_point arrived);
-  // The stream ended cleanly: its silence is no fault.
-  void on_finished(const StreamKey& stream);
+  // FINISHED: the stream ended cleanly, its silence is no fault. RUNNING: the acquisition lives
+  // (see SilenceRule for when that vouches for a source without samples).
+  void on_status(const SourceStatusInput& status, Clock::time_point arrived);
   void check(Clock::time_point now, std::vector<Advisory>& out);
 
  private:
@@ -34,10 +36,17 @@ class SilenceCheck {
     bool warned = false;
   };
   struct Source : Heard {
+    bool sampled = false;  // only a source that sent samples can fall silent
     bool finished = false;
+    bool status_heard = false;
+    Clock::time_point status_at;
+    std::uint64_t silences = 0;           // as its latest status counted
+    std::uint64_t silences_sampling = 0;  // ... the latest status when a sample came
   };
 
   bool quiet(const Heard& heard, Clock::time_point now) const;
+  // Its RUNNING status, recent and counting no input silence since its samples stopped.
+  bool vouched_for_by_status(const Source& source, Clock::time_point now) const;
 
   SilenceRule rule_;
   std::map<StreamKey, Source> sources_;
