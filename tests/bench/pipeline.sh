@@ -18,8 +18,9 @@ Per run, on one DDS domain, with the project's QoS (configs/qos.xml) and deploym
   latency          each shape at --speed 1 (512 Hz) for --latency-s, plus a listener
                    (grindid-estimate-latency-bench) stamping samples and estimates on arrival
   store            grindid-store-bench --bare-sqlite: RecordWriter and a bare SQLite loop
+  updates          grindid-bench: CPU ns per ukf and rls update (not with --quick)
 Columns: samples/s (first write until every reader acknowledged; for a shape until the last
-estimate was acknowledged), its ratio to the bare transport of the same run, CPU seconds per
+estimate was acknowledged and, with the logger, every row was stored), its ratio to the bare transport of the same run, CPU seconds per
 million samples of every process of the shape (utime + stime, start-up included), latency
 percentiles (after the first second) and whether anything was lost (every sample received
 once; every sample answered by each estimator, "missing 0"; the demo: every sample stored
@@ -60,7 +61,7 @@ done
 [ -f "$sim" ] || { echo "pipeline.sh: no simulation config $sim" >&2; exit 2; }
 sim=$(cd "$(dirname "$sim")" && pwd)/$(basename "$sim")
 bin=$(cd "$build/bin" 2>/dev/null && pwd) || { echo "pipeline.sh: no $build/bin" >&2; exit 2; }
-for exe in grindid-acquisition grindid-estimator grindid-logger grindid-offline \
+for exe in grindid-acquisition grindid-estimator grindid-logger grindid-offline grindid-bench \
   grindid-dds-transport-bench grindid-estimate-latency-bench grindid-store-bench; do
   [ -x "$bin/$exe" ] || { echo "pipeline.sh: $bin/$exe is missing (build it)" >&2; exit 2; }
 done
@@ -184,7 +185,10 @@ shape() {  # shape RUN LABEL SPEED WITH_LOGGER ALGORITHM...
       local published
       published=$(sed -n 's/.*finished: \([0-9]*\) samples in.*/\1/p' "$dir/acquisition.log")
       for _ in $(seq 100); do  # up to 20 s for the last commit
-        [ "$(database_complete "$dir/demo.db" "$#" "${published:-0}")" = 1 ] && break
+        if [ "$(database_complete "$dir/demo.db" "$#" "${published:-0}")" = 1 ]; then
+          echo "[$(date +%T.%3N)] every row stored" >"$dir/stored_at"  # the end, end to end
+          break
+        fi
         sleep 0.2
       done
       kill -TERM "$logger_pid"
@@ -213,14 +217,16 @@ shape() {  # shape RUN LABEL SPEED WITH_LOGGER ALGORITHM...
   fi
   if [ "$speed" = 0 ]; then
     # From the acquisition's first write (its finish line minus its acknowledged time) to the
-    # last line of an estimator's summary (printed once its estimates were acknowledged).
+    # last line of an estimator's summary (printed once its estimates were acknowledged) or,
+    # with the logger, to when the database held every row, whichever is later.
     local finish_line until_acked t0 t1 t
     finish_line=$(grep "finished: .* samples in" "$acq_log")
     until_acked=$(sed -n 's/.*acknowledged in \([0-9.]*\) s.*/\1/p' <<<"$finish_line")
     t1=$(stamp_of <<<"$finish_line")
     t0=$(awk -v t="$t1" -v d="${until_acked:-0}" 'BEGIN { print t - d }')
-    for id in "$@"; do
-      t=$(grep "$id: stream complete" "$dir/$id.log" | stamp_of)
+    # With the logger: until every row was stored (found by polling, within 0.2 s).
+    for t in $(for id in "$@"; do grep "$id: stream complete" "$dir/$id.log"; done | stamp_of) \
+      $([ -f "$dir/stored_at" ] && stamp_of <"$dir/stored_at"); do
       [ -z "$t" ] || t1=$(awk -v a="$t1" -v b="$t" -v t0="$t0" \
         'BEGIN { if (b < t0 - 43200) b += 86400; print (b > a ? b : a) }')
     done
@@ -276,6 +282,14 @@ for run in $(seq "$runs"); do
     out=$("$bin/grindid-store-bench" --rows "$rows" --bare-sqlite 2>&1)
     record "$run" store.record_writer "$(sed -n 's/^RecordWriter (SQLite) *\([0-9]*\).*/\1/p' <<<"$out")"
     record "$run" store.bare "$(sed -n 's/^bare SQLite loop *\([0-9]*\).*/\1/p' <<<"$out")"
+  fi
+  if [ "$quick" = 0 ]; then
+    echo "run $run: estimator updates ... (${SECONDS} s)"
+    out=$("$bin/grindid-bench" --benchmark_filter='^bench_update/(ukf|rls)$' \
+      --benchmark_format=csv 2>/dev/null)
+    for id in ukf rls; do  # CPU ns per update (the CSV's fourth column)
+      record "$run" "update.$id" "$(awk -F, -v n="\"bench_update/$id\"" '$1 == n { print $4 }' <<<"$out")"
+    done
   fi
 done
 record 0 load.end "$(cut -d' ' -f1 /proc/loadavg)"
@@ -343,6 +357,11 @@ if "store.bare" in values:
     print("| RecordWriter (SQLite, the logger's) | %s |" % stat(values["store.record_writer"].values()))
     print("| bare SQLite loop, same schema and rows | %s |" % stat(values["store.bare"].values()))
     print("| ratio | %s |" % stat(ratio("store.record_writer", "store.bare"), "{:.2f}"))
+if "update.ukf" in values:
+    print("\n| estimator update, CPU ns (grindid-bench) | median [min-max] |")
+    print("|---|---|")
+    for id in ("ukf", "rls"):
+        print("| %s | %s |" % (id, stat(values["update." + id].values(), "{:.1f}")))
 print("\nload average (1 min) at the start %.2f, at the end %.2f" % (values["load.start"]["0"], values["load.end"]["0"]))
 EOF
 if [ -s "$work/notes" ]; then
