@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "grindid/store/database.hpp"
 #include "grindid/store/queries.hpp"
@@ -18,7 +20,20 @@ std::vector<std::string> columns_of(Database& db, const std::string& table) {
   return names;
 }
 
-// Names of the columns covered by each UNIQUE index of a table, e.g. {"source_id,seq"}.
+// A key as its set of columns: "source_id,epoch,seq" -> "epoch,seq,source_id". The contract
+// is which columns are unique together, not the order the index compares them in.
+std::string key_columns(const std::string& key) {
+  std::vector<std::string> columns;
+  std::stringstream in(key);
+  for (std::string column; std::getline(in, column, ',');) columns.push_back(column);
+  std::sort(columns.begin(), columns.end());
+  std::string sorted;
+  for (const auto& column : columns) sorted += (sorted.empty() ? "" : ",") + column;
+  return sorted;
+}
+
+// The columns covered by each UNIQUE index (a WITHOUT ROWID table's primary key too) of a
+// table, as key_columns.
 std::vector<std::string> unique_keys_of(Database& db, const std::string& table) {
   auto list = db.prepare("PRAGMA index_list(" + table + ")");
   std::vector<std::string> keys;
@@ -27,9 +42,13 @@ std::vector<std::string> unique_keys_of(Database& db, const std::string& table) 
     auto info = db.prepare("PRAGMA index_info(" + list.column_text(1) + ")");
     std::string key;
     while (info.step()) key += (key.empty() ? "" : ",") + info.column_text(2);
-    keys.push_back(key);
+    keys.push_back(key_columns(key));
   }
   return keys;
+}
+
+std::vector<std::string> keys(const std::string& key) {
+  return {key_columns(key)};
 }
 
 TEST(Schema, CreatesTheContractTablesAndColumns) {
@@ -56,12 +75,10 @@ TEST(Schema, HasTheContractUniqueKeys) {
   testing::TempDb temp;
   Database db(temp.path(), Database::Mode::kReadWriteCreate);
   create_schema(db);
-  EXPECT_EQ(unique_keys_of(db, "samples"), std::vector<std::string>{"source_id,epoch,seq"});
-  EXPECT_EQ(unique_keys_of(db, "estimates"),
-            std::vector<std::string>{"estimator_id,source_id,epoch,seq"});
-  EXPECT_EQ(unique_keys_of(db, "truth"), std::vector<std::string>{"source_id,epoch,seq_begin"});
-  EXPECT_EQ(unique_keys_of(db, "advisories"),
-            std::vector<std::string>{"source_id,epoch,estimator_id,code,stamp_s"});
+  EXPECT_EQ(unique_keys_of(db, "samples"), keys("source_id,epoch,seq"));
+  EXPECT_EQ(unique_keys_of(db, "estimates"), keys("estimator_id,source_id,epoch,seq"));
+  EXPECT_EQ(unique_keys_of(db, "truth"), keys("source_id,epoch,seq_begin"));
+  EXPECT_EQ(unique_keys_of(db, "advisories"), keys("source_id,epoch,estimator_id,code,stamp_s"));
   EXPECT_TRUE(unique_keys_of(db, "status").empty());
 }
 
@@ -211,10 +228,9 @@ TEST(Schema, TablesWrittenBeforeEpochsAreRebuiltWithEpochZeroAndTheEpochInTheirK
   for (const auto& [table, expected] : schema_columns()) {
     EXPECT_EQ(columns_of(db, table), expected) << table;
   }
-  EXPECT_EQ(unique_keys_of(db, "samples"), std::vector<std::string>{"source_id,epoch,seq"});
-  EXPECT_EQ(unique_keys_of(db, "estimates"),
-            std::vector<std::string>{"estimator_id,source_id,epoch,seq"});
-  EXPECT_EQ(unique_keys_of(db, "truth"), std::vector<std::string>{"source_id,epoch,seq_begin"});
+  EXPECT_EQ(unique_keys_of(db, "samples"), keys("source_id,epoch,seq"));
+  EXPECT_EQ(unique_keys_of(db, "estimates"), keys("estimator_id,source_id,epoch,seq"));
+  EXPECT_EQ(unique_keys_of(db, "truth"), keys("source_id,epoch,seq_begin"));
   // The old rows are kept, value for value, as epoch 0.
   const auto samples = read_samples(db);
   ASSERT_EQ(samples.size(), 2u);

@@ -13,22 +13,26 @@ CREATE TABLE IF NOT EXISTS runs(run_id INTEGER PRIMARY KEY AUTOINCREMENT, starte
   ended_utc TEXT, domain_id INTEGER, host TEXT, logger_config TEXT, samples_stored INTEGER,
   estimates_stored INTEGER, duplicates_ignored INTEGER, end_state TEXT, advisories_stored INTEGER);
 )sql";
-// Samples and estimates are WITHOUT ROWID tables keyed by their UNIQUE key of before: one B-tree
-// per row written instead of a table and its key's index (the bare insert loop of
-// grindid-store-bench --bare-sqlite went from about 350 k to 410 k rows/s on 1 M rows). A file
-// created before keeps its layout: the same key, the same INSERT OR IGNORE, the same queries.
+// Samples and estimates are WITHOUT ROWID tables keyed by the columns of their UNIQUE key of
+// before, seq first: one B-tree per row written instead of a table and its key's index (the bare
+// insert loop of grindid-store-bench --bare-sqlite went from about 350 k to 410 k rows/s on 1 M
+// rows), and each insert finds its place comparing an integer first, not two ids (a further
+// fifth less CPU: in source-first order, comparing keys was 40 % of the logger's store thread).
+// Rows of one seq from every stream then lie together and new ones go at the end; a reader that
+// wants a stream's rows in order sorts them (the queries say ORDER BY). A file created before
+// keeps its layout: the same key, the same INSERT OR IGNORE, the same queries.
 constexpr const char* kCreateSamples = R"sql(
 CREATE TABLE IF NOT EXISTS samples(run_id INTEGER NOT NULL, source_id TEXT NOT NULL,
   epoch INTEGER NOT NULL DEFAULT 0, seq INTEGER NOT NULL, stamp_s REAL, penetration_m REAL,
   velocity_mps REAL, force_n REAL, power_setpoint_w REAL, in_contact INTEGER, utc_s REAL,
-  PRIMARY KEY(source_id, epoch, seq)) WITHOUT ROWID;
+  PRIMARY KEY(seq, epoch, source_id)) WITHOUT ROWID;
 )sql";
 constexpr const char* kCreateEstimates = R"sql(
 CREATE TABLE IF NOT EXISTS estimates(run_id INTEGER NOT NULL, estimator_id TEXT NOT NULL,
   algorithm TEXT, source_id TEXT NOT NULL, epoch INTEGER NOT NULL DEFAULT 0,
   seq INTEGER NOT NULL, stamp_s REAL, stiffness REAL, damping REAL, exponent REAL,
   stiffness_sd REAL, damping_sd REAL, exponent_sd REAL, predicted_force_n REAL, innovation_n REAL, nis REAL, flags INTEGER,
-  update_ns INTEGER, PRIMARY KEY(estimator_id, source_id, epoch, seq)) WITHOUT ROWID;
+  update_ns INTEGER, PRIMARY KEY(seq, epoch, estimator_id, source_id)) WITHOUT ROWID;
 )sql";
 constexpr const char* kCreateStatus = R"sql(
 CREATE TABLE IF NOT EXISTS status(run_id INTEGER NOT NULL, received_utc TEXT, estimator_id TEXT,
@@ -180,8 +184,14 @@ const std::vector<std::pair<std::string, std::vector<std::string>>>& schema_colu
 void create_schema(Database& db) {
   // WAL lets readers (reports, tests) open the file while the recorder writes, and keeps
   // committed batches intact if the recorder is killed. NORMAL sync is safe with WAL.
+  // 16 KB pages for a new file (an existing one keeps its own): a quarter of the reads and
+  // writes of 4 KB pages for the same rows (grindid-store-bench --bare-sqlite, 600 k rows: 21 k
+  // instead of 74 k system calls), and 16 MB of page cache, so a transaction's pages stay in
+  // memory until its commit.
+  db.exec("PRAGMA page_size=16384");
   db.exec("PRAGMA journal_mode=WAL");
   db.exec("PRAGMA synchronous=NORMAL");
+  db.exec("PRAGMA cache_size=-16384");
   add_columns_of_later_versions(db);
   for (const auto& ddl : kTables) {
     add_epochs(db, ddl);
