@@ -68,8 +68,7 @@ int AdvisorApp::run() {
   const auto on_sample = [&](const dds::ContactSampleMsg& s, const auto&) {
     advisor.on_sample(to_sample_input(s), taken_at);
   };
-  const auto on_estimate = [&](const dds::EstimateMsg& e, const auto&) {
-    const auto input = to_estimate_input(e);
+  const auto on_answer = [&](const advisor::EstimateInput& input) {
     advisor.on_estimate(input, taken_at);
     if (const auto model = feed.on_estimate(input)) {
       // KEEP_LAST 1: never blocks; a slow controller only misses models it would not use.
@@ -77,6 +76,13 @@ int AdvisorApp::run() {
       ++published_models;
     }
   };
+  const auto on_estimate = [&](const dds::EstimateMsg& e, const auto&) {
+    on_answer(to_estimate_input(e));
+  };
+  // Out of contact an estimator answers with skipped runs: for the feed (an invalid model, out of
+  // contact) and the rules (it is not silent) each run is the answer to its last sample.
+  const auto on_skipped = [&](const dds::EstimateBatchMsg& batch, const dds::SkippedRunMsg& run,
+                              const auto&) { on_answer(to_estimate_input(batch, run)); };
   const auto on_source_status = [&](const dds::SourceStatusMsg& s, const auto&) {
     if (s.state() == msg::SOURCE_FINISHED)
       advisor.on_finished({s.source_id().to_string(), s.epoch()});
@@ -97,7 +103,7 @@ int AdvisorApp::run() {
     };
     const auto take_samples = [&] { return samples.take(on_sample, kMaxBatch); };
     drain(take_samples);
-    drain([&] { return estimates.take(on_estimate, {}, kMaxBatch); });
+    drain([&] { return estimates.take(on_estimate, on_skipped, kMaxBatch); });
     drain(take_samples);
     advisor.check(Clock::now());
     for (const auto& a : advisor.take()) {

@@ -1,5 +1,7 @@
 #include "wire_conversions.hpp"
 
+#include <limits>
+
 #include "grindid/dds/conversions.hpp"
 
 namespace grindid::advisor_service {
@@ -28,6 +30,21 @@ advisor::EstimateInput to_estimate_input(const dds::EstimateMsg& e) {
                                 e.seq(),
                                 e.stamp_s(),
                                 dds::to_estimate(e)};
+}
+
+advisor::EstimateInput to_estimate_input(const dds::EstimateBatchMsg& batch,
+                                         const dds::SkippedRunMsg& run) {
+  constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+  estimation::Estimate estimate;
+  estimate.stiffness = estimate.damping = estimate.exponent = kNone;
+  estimate.stiffness_sd = estimate.damping_sd = estimate.exponent_sd = kNone;
+  estimate.predicted_force_n = estimate.innovation_n = estimate.nis = kNone;
+  estimate.flags = run.flags();
+  return advisor::EstimateInput{batch.estimator_id().to_string(),
+                                {batch.source_id().to_string(), batch.epoch()},
+                                run.first_seq() + run.count() - 1,
+                                kNone,
+                                estimate};
 }
 
 dds::ContactModelMsg to_message(const advisor::ContactModel& m) {

@@ -10,6 +10,9 @@ namespace grindid::advisor_service {
 
 advisor::SampleInput to_sample_input(const dds::ContactSampleMsg& sample);
 advisor::EstimateInput to_estimate_input(const dds::EstimateMsg& estimate);
+// A skipped run as the answer to its last sample (advisor_inputs.hpp).
+advisor::EstimateInput to_estimate_input(const dds::EstimateBatchMsg& batch,
+                                         const dds::SkippedRunMsg& run);
 dds::ContactModelMsg to_message(const advisor::ContactModel& model);
 // Strings longer than the wire's bounds are cut (the message) or were refused already (ids).
 dds::AdvisoryMsg to_message(const advisor::Advisory& advisory);

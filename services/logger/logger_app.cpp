@@ -115,13 +115,16 @@ int LoggerApp::run(const app::StopSignal* signal) {
         "implausible seqs: not stored",
         origin_filter_.foreign(), origin_filter_.implausible());
   }
-  if (const auto held = held_samples_.size() + held_estimates_.size(); held > 0) {
+  if (const auto held = held_samples_.size() + held_estimates_.size() + held_skips_.size();
+      held > 0) {
     spdlog::warn(
         "{} row(s) from a new participant were still held at the stop, their stream's owner "
         "still matched: not stored",
         held);
   }
-  if (const auto full = held_samples_.overflowed() + held_estimates_.overflowed(); full > 0) {
+  if (const auto full =
+          held_samples_.overflowed() + held_estimates_.overflowed() + held_skips_.overflowed();
+      full > 0) {
     spdlog::warn("{} row(s) did not fit the hold for a stream's new participant: refused", full);
   }
   if (const auto refused = advisory_filter_.refused(); refused > 0) {
@@ -212,6 +215,20 @@ std::size_t LoggerApp::take_all() {
     }
     rows.emplace_back(to_row(m));
   };
+  // A skipped run is one estimator's answer to a run of seqs of the stream, owned as its
+  // estimates are; its first seq is the one checked.
+  const auto names_of_skip = [&](const store::SkipRow& row) -> const EstimateNames& {
+    estimate_names.update(row.estimator_id, row.source_id, row.epoch);
+    return estimate_names;
+  };
+  const auto store_skip = [&](const store::SkipRow& row, const dds::WriterId& from) {
+    const auto& names = names_of_skip(row);
+    if (origin_filter_.admit("skipped run", names.owner(), names.stream(), row.first_seq, from,
+                             estimate_writer_matched) != Refusal::kNone) {
+      return;
+    }
+    rows.emplace_back(row);
+  };
   // Held rows first, so that a stream's rows keep their order.
   held_samples_.release(
       now,
@@ -227,6 +244,13 @@ std::size_t LoggerApp::take_all() {
                                               estimate_writer_matched);
       },
       [&](const auto& e) { store_estimate(e.msg, e.writer); });
+  held_skips_.release(
+      now,
+      [&](const auto& e) {
+        return origin_filter_.waits_for_owner(names_of_skip(e.msg).owner(), e.writer,
+                                              estimate_writer_matched);
+      },
+      [&](const auto& e) { store_skip(e.msg, e.writer); });
   taken += samples_->take(
       [&](const auto& m, const auto& info) {
         const auto from = dds::writer_of(info);
@@ -248,15 +272,15 @@ std::size_t LoggerApp::take_all() {
         }
         store_estimate(m, from);
       },
-      [&](const dds::EstimateBatchMsg& batch, const dds::SkippedRunMsg& run, const auto&) {
-        unstored_skips_ += run.count();
-        skip_log_.warn(
-            "skipped run",
-            fmt::format("{}: a run of {} samples of {} answered without an update "
-                        "(seq {}): this logger does not store skipped runs ({} samples "
-                        "so far)",
-                        batch.estimator_id().to_string(), run.count(),
-                        batch.source_id().to_string(), run.first_seq(), unstored_skips_));
+      [&](const dds::EstimateBatchMsg& batch, const dds::SkippedRunMsg& run, const auto& info) {
+        const auto from = dds::writer_of(info);
+        auto row = to_row(batch, run);
+        if (origin_filter_.waits_for_owner(names_of_skip(row).owner(), from,
+                                           estimate_writer_matched) &&
+            held_skips_.hold(row, from, now)) {
+          return;
+        }
+        store_skip(row, from);
       },
       kTakeBatch);
   taken += estimator_status_->take([&](const auto& m, const auto& info) {

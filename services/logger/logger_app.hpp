@@ -96,18 +96,15 @@ class LoggerApp {
   std::map<std::string, std::uint64_t> current_epochs_;
   dds::SourceWatchdog source_watchdog_;
   OriginFilter origin_filter_;
-  // Runs of samples an estimator answered without an update (EstimateBatch_ skipped): the store
-  // has no table for them yet, so they are counted and logged, not recorded.
-  std::uint64_t unstored_skips_ = 0;
-  app::RateLimitedLog skip_log_{std::chrono::seconds(10), 1};
   AdvisoryFilter advisory_filter_;
-  // Samples and estimates of a stream from a new participant while its owner is still matched
-  // (held_rows.hpp): 3 s is the 1.5 s lease with room for a late announcement and a loaded
+  // Samples, estimates and skipped runs of a stream from a new participant while its owner is still
+  // matched (held_rows.hpp): 3 s is the 1.5 s lease with room for a late announcement and a loaded
   // host; 65536 rows are 2 min of a 512 Hz stream.
   static constexpr std::size_t kHeldRows = 65536;
   static constexpr std::chrono::milliseconds kMaxHold{3000};
   HeldRows<dds::ContactSampleMsg> held_samples_{kHeldRows, kMaxHold};
   HeldRows<dds::EstimateMsg> held_estimates_{kHeldRows, kMaxHold};
+  HeldRows<store::SkipRow> held_skips_{kHeldRows, kMaxHold};
   FollowerWatch follower_watch_;
   // Rows between the threads: 131072 rows are about 0.4 s of the store's work at 300 k rows/s,
   // enough to ride out a commit, small enough to be written within the drain at a stop.

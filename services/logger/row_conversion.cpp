@@ -82,4 +82,16 @@ store::AdvisoryRow to_row(const dds::AdvisoryMsg& advisory) {
   return row;
 }
 
+store::SkipRow to_row(const dds::EstimateBatchMsg& batch, const dds::SkippedRunMsg& run) {
+  store::SkipRow row;
+  row.estimator_id = batch.estimator_id().to_string();
+  row.algorithm = batch.algorithm().to_string();
+  row.source_id = batch.source_id().to_string();
+  row.epoch = batch.epoch();
+  row.first_seq = run.first_seq();
+  row.count = run.count();
+  row.flags = run.flags();
+  return row;
+}
+
 }  // namespace grindid::logger

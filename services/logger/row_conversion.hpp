@@ -11,5 +11,7 @@ store::EstimateRow to_row(const dds::EstimateMsg& estimate);
 store::StatusRow to_row(const dds::EstimatorStatusMsg& status);
 store::TruthRow to_row(const dds::SimTruthMsg& truth);
 store::AdvisoryRow to_row(const dds::AdvisoryMsg& advisory);
+// A skipped run with the ids of the batch it came in.
+store::SkipRow to_row(const dds::EstimateBatchMsg& batch, const dds::SkippedRunMsg& run);
 
 }  // namespace grindid::logger

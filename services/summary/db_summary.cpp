@@ -55,6 +55,29 @@ std::vector<analysis::SeriesPoint> series_over_samples(
   return series;
 }
 
+// The estimates of one estimator on one stream joined with their samples, and the samples it
+// skipped as runs as the estimates they stand for (store::skipped_estimates: their time, power
+// and contact come from the samples in series_over_samples).
+std::vector<store::EstimateWithSample> answer_series(store::StoreReader& db,
+                                                     const std::string& estimator_id,
+                                                     store::RowFilter filter, std::uint64_t epoch) {
+  auto series = db.read_estimate_series(estimator_id, *filter.source_id, filter.run_id, epoch);
+  filter.estimator_id = estimator_id;
+  const auto skips = db.read_skips(filter);
+  if (skips.empty()) return series;
+  std::vector<store::EstimateRow> estimates;
+  estimates.reserve(series.size());
+  for (const auto& point : series) estimates.push_back(point.estimate);
+  for (auto& held : store::skipped_estimates(estimates, skips)) {
+    store::EstimateWithSample point;
+    point.estimate = std::move(held);
+    series.push_back(std::move(point));
+  }
+  std::stable_sort(series.begin(), series.end(),
+                   [](const auto& a, const auto& b) { return a.estimate.seq < b.estimate.seq; });
+  return series;
+}
+
 // The truth of a segment is the last truth row published before the segment ended
 // (the simulator publishes one when each contact segment starts).
 std::vector<analysis::SegmentTruth> truth_for(const std::vector<analysis::SegmentSummary>& segments,
@@ -103,11 +126,10 @@ std::vector<SourceSummary> summarize(store::StoreReader& db, const SummaryOption
     summary.table.settled_fraction = options.settled_fraction;
     const auto samples = db.read_samples(source_filter);
     for (const auto& estimator : db.list_estimators(source_filter)) {
-      summary.estimators.emplace_back(estimator.estimator_id + " (" + estimator.algorithm + ")",
-                                      estimator.estimates);
+      summary.estimators.push_back({estimator.estimator_id + " (" + estimator.algorithm + ")",
+                                    estimator.estimates, estimator.skipped_samples});
       const auto series = series_over_samples(
-          samples,
-          db.read_estimate_series(estimator.estimator_id, source, options.run_id, stream.epoch));
+          samples, answer_series(db, estimator.estimator_id, source_filter, stream.epoch));
       summary.table.estimators.push_back(
           {estimator.estimator_id, analysis::settled_by_segment(series, options.settled_fraction)});
     }
@@ -135,8 +157,12 @@ std::string format_summary(const std::vector<SourceSummary>& summaries) {
     text << "source " << summary.name << ": " << summary.samples << " samples, "
          << summary.in_contact_samples << " in contact\n";
     if (summary.cut_off) text << "  " << *summary.cut_off << "\n";
-    for (const auto& [name, count] : summary.estimators) {
-      text << "  " << name << ": " << count << " estimates\n";
+    for (const auto& estimator : summary.estimators) {
+      text << "  " << estimator.name << ": " << estimator.estimates << " estimates";
+      if (estimator.skipped_as_runs > 0) {
+        text << ", " << estimator.skipped_as_runs << " samples skipped as runs";
+      }
+      text << "\n";
     }
     if (summary.estimators.empty()) {
       text << "  no estimates recorded\n";

@@ -18,7 +18,12 @@ struct SourceSummary {
   std::string name;
   std::int64_t samples = 0;
   std::int64_t in_contact_samples = 0;
-  std::vector<std::pair<std::string, std::int64_t>> estimators;  // "id (algorithm)", estimates
+  struct Estimator {
+    std::string name;  // "id (algorithm)"
+    std::int64_t estimates = 0;
+    std::int64_t skipped_as_runs = 0;  // samples answered by skip rows instead
+  };
+  std::vector<Estimator> estimators;
   analysis::SettledTable table;
   // Set when the source's recorded status history ends silent or lost: the stream was cut off
   // (the source died), not finished.

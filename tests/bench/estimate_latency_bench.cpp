@@ -30,6 +30,9 @@ using SampleKey = std::pair<std::uint64_t, std::uint64_t>;  // epoch, seq
 struct EstimatorLatencies {
   std::vector<double> latencies_us;
   std::size_t without_sample = 0;  // the listener never saw the sample it answers
+  // Samples answered out of contact by skipped runs: no estimate, no sample time, so not in the
+  // latencies (which are those of the estimates, the answers a controller waits for).
+  std::uint64_t skipped_in_runs = 0;
 };
 
 }  // namespace
@@ -60,6 +63,7 @@ int main(int argc, char** argv) {
         const auto now = Clock::now();
         std::lock_guard lock(mutex);
         auto& mine = by_estimator[batch.estimator_id().to_string()];
+        for (const auto& run : batch.skipped()) mine.skipped_in_runs += run.count();
         for (const auto& e : batch.estimates()) {
           if (e.stamp_s() < options.skip_s) continue;
           const auto it = sample_arrival.find(SampleKey{batch.epoch(), e.seq()});
@@ -79,10 +83,12 @@ int main(int argc, char** argv) {
     std::sort(mine.latencies_us.begin(), mine.latencies_us.end());
     const auto& v = mine.latencies_us;
     std::printf(
-        "estimator %s: estimates %zu, without their sample %zu, sample -> estimate us: p50 %.0f "
-        "p99 %.0f max %.0f\n",
-        id.c_str(), v.size(), mine.without_sample, grindid::bench::sorted_percentile(v, 0.5),
-        grindid::bench::sorted_percentile(v, 0.99), v.empty() ? 0.0 : v.back());
+        "estimator %s: estimates %zu, without their sample %zu, skipped in runs %llu, sample -> "
+        "estimate us: p50 %.0f p99 %.0f max %.0f\n",
+        id.c_str(), v.size(), mine.without_sample,
+        static_cast<unsigned long long>(mine.skipped_in_runs),
+        grindid::bench::sorted_percentile(v, 0.5), grindid::bench::sorted_percentile(v, 0.99),
+        v.empty() ? 0.0 : v.back());
   }
   return by_estimator.empty() ? 1 : 0;
 }

@@ -40,6 +40,8 @@ EOF
 build=""
 runs=3 domain=207 latency_s=20 rows=300000 quick=0 keep=0
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+# shellcheck source=../support/answered.sh
+. "$root/tests/support/answered.sh"
 sim=$root/configs/sim.yaml
 while [ $# -gt 0 ]; do
   case $1 in
@@ -135,9 +137,10 @@ start_estimators() {  # start_estimators DIR ALGORITHM...  (pids into est_pids)
 # Every sample stored once, every in-contact sample answered by each estimator (the database).
 database_complete() {  # database_complete DB ESTIMATORS PUBLISHED
   sqlite3 "$1" "SELECT (SELECT count(*) = $3 AND count(DISTINCT seq) = $3 FROM samples) AND
-    (SELECT count(*) FROM (SELECT e.estimator_id, count(*) AS n FROM estimates e JOIN samples s
-       USING(source_id, epoch, seq) WHERE s.in_contact GROUP BY e.estimator_id)
-     WHERE n = (SELECT count(*) FROM samples WHERE in_contact)) = $2" 2>/dev/null
+    (SELECT count(*) FROM
+       (SELECT estimator_id FROM estimates UNION SELECT estimator_id FROM estimate_skips) x
+     WHERE (SELECT count(*) FROM samples s WHERE s.in_contact AND $(answered_by x.estimator_id))
+       = (SELECT count(*) FROM samples WHERE in_contact)) = $2" 2>/dev/null
 }
 
 shape() {  # shape RUN LABEL SPEED WITH_LOGGER ALGORITHM...

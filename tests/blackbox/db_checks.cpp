@@ -1,6 +1,9 @@
 #include "db_checks.hpp"
 
+#include <algorithm>
 #include <regex>
+
+#include "grindid/store/queries.hpp"
 
 namespace grindid::pipeline_test {
 namespace {
@@ -20,11 +23,21 @@ std::vector<std::uint64_t> sample_seqs(store::Database& db, const std::string& s
   return seqs(db, "SELECT seq FROM samples WHERE source_id = ?1 ORDER BY seq", {source_id});
 }
 
-std::vector<std::uint64_t> estimate_seqs(store::Database& db, const std::string& estimator_id,
+std::vector<std::uint64_t> answered_seqs(store::Database& db, const std::string& estimator_id,
                                          const std::string& source_id) {
-  return seqs(db,
-              "SELECT seq FROM estimates WHERE estimator_id = ?1 AND source_id = ?2 ORDER BY seq",
-              {estimator_id, source_id});
+  auto answered =
+      seqs(db, "SELECT seq FROM estimates WHERE estimator_id = ?1 AND source_id = ?2 ORDER BY seq",
+           {estimator_id, source_id});
+  store::RowFilter filter;
+  filter.estimator_id = estimator_id;
+  filter.source_id = source_id;
+  for (const auto& skip : store::read_skips(db, filter)) {
+    for (std::uint64_t i = 0; i < skip.count; ++i) answered.push_back(skip.first_seq + i);
+  }
+  std::sort(answered.begin(), answered.end());
+  // Once each: the runs of a restarted estimator may overlap those it sent before.
+  answered.erase(std::unique(answered.begin(), answered.end()), answered.end());
+  return answered;
 }
 
 bool contiguous(const std::vector<std::uint64_t>& values) {
@@ -39,7 +52,9 @@ std::int64_t unanswered_in_contact(store::Database& db, const std::string& estim
   auto query = db.prepare(
       "SELECT COUNT(*) FROM samples s WHERE s.source_id = ?2 AND s.in_contact != 0 AND NOT "
       "EXISTS (SELECT 1 FROM estimates e WHERE e.estimator_id = ?1 AND e.source_id = s.source_id "
-      "AND e.epoch = s.epoch AND e.seq = s.seq)");
+      "AND e.epoch = s.epoch AND e.seq = s.seq) AND NOT EXISTS (SELECT 1 FROM estimate_skips k "
+      "WHERE k.estimator_id = ?1 AND k.source_id = s.source_id AND k.epoch = s.epoch AND "
+      "k.first_seq <= s.seq AND s.seq < k.first_seq + k.count)");
   query.bind(1, estimator_id).bind(2, source_id);
   query.step();
   return query.column_int64(0);

@@ -12,12 +12,13 @@ namespace grindid::pipeline_test {
 
 // Seqs of one source's samples, ascending.
 std::vector<std::uint64_t> sample_seqs(store::Database& db, const std::string& source_id);
-// Seqs of one estimator's estimates on one source, ascending.
-std::vector<std::uint64_t> estimate_seqs(store::Database& db, const std::string& estimator_id,
+// Seqs one estimator answered on one source, ascending and each once: its estimates and the
+// samples its skip rows (runs skipped out of contact) cover.
+std::vector<std::uint64_t> answered_seqs(store::Database& db, const std::string& estimator_id,
                                          const std::string& source_id);
 // True when seqs are first, first+1, ..., first+size-1.
 bool contiguous(const std::vector<std::uint64_t>& seqs);
-// In-contact samples of source that estimator did not answer.
+// In-contact samples of source that estimator did not answer (with an estimate or a skip row).
 std::int64_t unanswered_in_contact(store::Database& db, const std::string& estimator_id,
                                    const std::string& source_id);
 // The last status row of an estimator (std::nullopt when it sent none).

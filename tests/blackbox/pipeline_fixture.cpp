@@ -143,13 +143,13 @@ std::uint64_t PipelineTest::simulated_samples(const std::string& config_path) {
 }
 
 bool PipelineTest::wait_for_recorded(const std::string& db_path, std::int64_t samples,
-                                     std::int64_t estimates, std::chrono::milliseconds timeout) {
+                                     std::int64_t answers, std::chrono::milliseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   while (std::chrono::steady_clock::now() < deadline) {
     try {
       store::Database db(db_path, store::Database::Mode::kReadOnly);
       if (store::count_samples(db) >= samples &&
-          (estimates == 0 || store::count_estimates(db) >= estimates)) {
+          (answers == 0 || store::count_answered(db) >= answers)) {
         return true;
       }
     } catch (const store::StoreError&) {

@@ -62,9 +62,10 @@ class PipelineTest : public ::testing::Test {
   static std::string bin(const std::string& executable);
 
   // Polls the database (WAL: readable while the logger writes) until it holds at least samples
-  // samples and estimates estimates; false on timeout.
+  // samples and answers answered samples (store::count_answered: estimates and the samples of
+  // skip rows); false on timeout.
   static bool wait_for_recorded(const std::string& db_path, std::int64_t samples,
-                                std::int64_t estimates, std::chrono::milliseconds timeout);
+                                std::int64_t answers, std::chrono::milliseconds timeout);
   static bool wait_for_recorded_samples(const std::string& db_path, std::int64_t count,
                                         std::chrono::milliseconds timeout) {
     return wait_for_recorded(db_path, count, 0, timeout);

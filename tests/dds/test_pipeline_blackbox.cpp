@@ -91,7 +91,7 @@ TEST_F(PipelineBlackbox, TwoEstimatorsAnswerEverySampleExactlyOnce) {
 
   for (const char* id : {"ukf-a", "rls-b"}) {
     // The estimators waited for acknowledgements before exiting: nothing may be in flight.
-    EXPECT_TRUE(is_contiguous(collector.estimate_seqs(id), 0, n - 1)) << id;
+    EXPECT_TRUE(is_contiguous(collector.answered_seqs(id), 0, n - 1)) << id;
     const auto status = collector.last_status(id);
     ASSERT_TRUE(status) << id;
     EXPECT_TRUE(status->finished()) << id;
@@ -101,20 +101,20 @@ TEST_F(PipelineBlackbox, TwoEstimatorsAnswerEverySampleExactlyOnce) {
     EXPECT_EQ(status->updates() + status->skipped() + status->rejected(), n) << id;
   }
 
-  // Flags follow the samples: fused in contact, skipped outside it.
-  const auto samples = collector.samples();
-  const auto rls_estimates = collector.estimates("rls-b");
-  ASSERT_EQ(rls_estimates.size(), samples.size());
+  // Flags follow the samples: fused in contact, skipped outside it, where the skipped samples go
+  // as runs (the seqs above) and no estimate answers a sample out of contact.
+  const auto samples = collector.samples();  // seq i at i: contiguous from 0 (above)
+  ASSERT_EQ(samples.size(), n);
   std::size_t updated = 0;
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    const auto flags = rls_estimates[i].flags();
-    EXPECT_EQ(rls_estimates[i].stamp_s(), samples[i].stamp_s());
-    if (!samples[i].in_contact()) {
-      EXPECT_EQ(flags, estimation::kSkippedNoContact) << "seq " << i;
-    }
-    if (flags & estimation::kUpdated) ++updated;
+  for (const auto& estimate : collector.estimates("rls-b")) {
+    ASSERT_LT(estimate.seq(), n);
+    const auto& sample = samples[estimate.seq()];
+    EXPECT_EQ(estimate.stamp_s(), sample.stamp_s());
+    EXPECT_TRUE(sample.in_contact()) << "seq " << estimate.seq();
+    if (estimate.flags() & estimation::kUpdated) ++updated;
   }
-  EXPECT_GT(updated, 300u);  // about 1.2 s of contact at 512 Hz
+  EXPECT_GT(updated, 300u);            // about 1.2 s of contact at 512 Hz
+  EXPECT_GT(collector.skipped(), 0u);  // the samples before and after the contact
   EXPECT_EQ(collector.truths().size(), 1u);
   EXPECT_EQ(collector.truths().at(0).stiffness(), 1.64e4);
 }
@@ -139,7 +139,7 @@ TEST_F(PipelineBlackbox, StatusCarriesTheReopenedCount) {
   const auto finished = collector.finished("two");
   ASSERT_TRUE(finished) << "no FINISHED status";
   const auto estimates = collector.estimates("rls-r");
-  ASSERT_EQ(estimates.size(), finished->samples_published());
+  ASSERT_EQ(collector.answered_seqs("rls-r").size(), finished->samples_published());
   std::uint64_t reopened = 0, repaired = 0;
   for (const auto& e : estimates) {
     if (e.flags() & estimation::kReopened) ++reopened;
@@ -182,8 +182,8 @@ TEST_F(PipelineBlackbox, SecondEstimatorJoinsMidRun) {
   const auto finished = collector.finished("sim-6");
   ASSERT_TRUE(finished);
   const std::uint64_t n = finished->samples_published();
-  EXPECT_TRUE(is_contiguous(collector.estimate_seqs("early"), 0, n - 1));
-  const auto late_seqs = collector.estimate_seqs("late");
+  EXPECT_TRUE(is_contiguous(collector.answered_seqs("early"), 0, n - 1));
+  const auto late_seqs = collector.answered_seqs("late");
   ASSERT_FALSE(late_seqs.empty()) << late.log();
   // It joined after 500 samples, but the samples' durable history gave it those as well.
   EXPECT_EQ(late_seqs.front(), 0u);
@@ -257,7 +257,7 @@ TEST_F(PipelineBlackbox, SpeedZeroWaitsForAcknowledgementsInsteadOfOverwriting) 
   const std::uint64_t n = finished->samples_published();
   ASSERT_GT(n, 2000u);
   EXPECT_TRUE(is_contiguous(collector.sample_seqs(), 0, n - 1));
-  EXPECT_TRUE(is_contiguous(collector.estimate_seqs("rls-w"), 0, n - 1));
+  EXPECT_TRUE(is_contiguous(collector.answered_seqs("rls-w"), 0, n - 1));
   const auto status = collector.last_status("rls-w");
   ASSERT_TRUE(status);
   EXPECT_EQ(status->samples_received(), n);

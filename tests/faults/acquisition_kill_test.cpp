@@ -156,7 +156,7 @@ TEST_P(AcquisitionKilledAndRestarted, TheRestartIsANewEpochAndWhatWasPublishedIs
     for (const auto& stream : {killed, restarted}) {
       auto filter = stream_filter(stream);
       filter.estimator_id = estimator;
-      const auto answered = store::count_estimates(db, filter);
+      const auto answered = store::count_answered(db, filter);
       const auto stored = store::count_samples(db, stream_filter(stream));
       if (stream.epoch == restarted.epoch) {
         EXPECT_EQ(answered, stored) << "epoch " << stream.epoch;

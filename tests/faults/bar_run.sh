@@ -10,6 +10,8 @@ set -euo pipefail
 build=${1:?usage: bar_run.sh BUILD_DIR [DOMAIN]}
 domain=${2:-174}
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+# shellcheck source=../support/answered.sh
+. "$root/tests/support/answered.sh"
 bin=$(cd "$build/bin" && pwd)
 work=$(mktemp -d "${TMPDIR:-/tmp}/grindid-bar.XXXXXX")
 db=$work/bar.db
@@ -68,15 +70,15 @@ wait "$ukf" || true
 wait "$rls" || true
 echo "logger stop after SIGTERM: $(stop_time "$logger") s"
 
-sqlite3 "$db" <<'EOF'
+sqlite3 "$db" <<EOF
 .headers on
 SELECT (SELECT COUNT(*) FROM samples) AS rows, (SELECT COUNT(DISTINCT seq) FROM samples) AS distinct_seqs,
        (SELECT MAX(seq) + 1 FROM samples) AS published;
-SELECT e.estimator_id, COUNT(*) AS in_contact_answered,
+SELECT 'ukf' AS estimator_id, (SELECT COUNT(*) FROM samples s WHERE s.in_contact AND $(answered_by "'ukf'")) AS in_contact_answered,
        (SELECT COUNT(*) FROM samples WHERE in_contact) AS in_contact_samples
-  FROM estimates e JOIN samples s
-    ON s.source_id = e.source_id AND s.epoch = e.epoch AND s.seq = e.seq
-  WHERE s.in_contact GROUP BY e.estimator_id;
+UNION ALL
+SELECT 'rls', (SELECT COUNT(*) FROM samples s WHERE s.in_contact AND $(answered_by "'rls'")),
+       (SELECT COUNT(*) FROM samples WHERE in_contact);
 SELECT run_id, end_state FROM runs;
 EOF
 grep -h "resumed from checkpoint" "$work"/ukf.log || echo "ukf did not resume"

@@ -39,12 +39,12 @@ void KillRestartTest::expect_every_sample_stored_and_answered(
   EXPECT_TRUE(pipeline_test::contiguous(samples));
   for (const auto& estimator : estimators) {
     SCOPED_TRACE(estimator);
-    const auto estimates = pipeline_test::estimate_seqs(db, estimator, source);
+    const auto estimates = pipeline_test::answered_seqs(db, estimator, source);
     EXPECT_EQ(estimates.size(), expected);
     EXPECT_TRUE(pipeline_test::contiguous(estimates));
     EXPECT_EQ(pipeline_test::unanswered_in_contact(db, estimator, source), 0);
   }
-  EXPECT_EQ(store::count_estimates(db), static_cast<std::int64_t>(expected * estimators.size()));
+  EXPECT_EQ(store::count_answered(db), static_cast<std::int64_t>(expected * estimators.size()));
 }
 
 std::string seed_name(const ::testing::TestParamInfo<KillCase>& info) {

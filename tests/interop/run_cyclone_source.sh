@@ -4,6 +4,8 @@
 # usage: run_cyclone_source.sh BIN_DIR CYCLONE_PUBLISHER DOMAIN
 set -u
 bin=$1 publisher=$2 domain=$3
+# shellcheck source=../support/answered.sh
+. "$(dirname "${BASH_SOURCE[0]}")/../support/answered.sh"
 work=$(mktemp -d)
 pids=()
 cleanup() {
@@ -34,14 +36,15 @@ logger_rc=$?
 
 q() { sqlite3 "$work/run.db" "$1"; }
 samples=$(q "SELECT count(DISTINCT seq) || '/' || count(*) FROM samples WHERE source_id = 'cyclone'")
-estimates=$(q "SELECT count(DISTINCT seq) || '/' || count(*) FROM estimates
-  WHERE source_id = 'cyclone' AND estimator_id = 'ukf-cyclone'")
+# Answered: the estimates and the samples of the skipped runs, each sample once.
+answered=$(q "SELECT count(*) || '/' || $(answered_count ukf-cyclone cyclone) FROM samples s
+  WHERE s.source_id = 'cyclone' AND $(answered_by "'ukf-cyclone'")")
 stiffness=$(q "SELECT stiffness FROM estimates WHERE source_id = 'cyclone' ORDER BY seq DESC LIMIT 1")
 echo "publisher exit $publisher_rc, estimator exit $estimator_rc, logger exit $logger_rc"
-echo "samples distinct/rows $samples, estimates distinct/rows $estimates, last h $stiffness"
+echo "samples distinct/rows $samples, answered samples/answers $answered, last h $stiffness"
 ok=1
 [ $publisher_rc -eq 0 ] && [ $estimator_rc -eq 0 ] && [ $logger_rc -eq 0 ] || ok=0
-[ "$samples" = "$count/$count" ] && [ "$estimates" = "$count/$count" ] || ok=0
+[ "$samples" = "$count/$count" ] && [ "$answered" = "$count/$count" ] || ok=0
 # The publisher's contact has h = 1.64e4 N/m: the estimate must have found it (1 %).
 awk -v h="$stiffness" 'BEGIN { exit !(h > 16236 && h < 16564) }' || ok=0
 if [ $ok -ne 1 ]; then

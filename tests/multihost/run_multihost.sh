@@ -19,6 +19,8 @@
 set -u
 set +m
 scenario=$1 bin=$2 short_sim=$3 long_sim=$4 domain=$5
+# shellcheck source=../support/answered.sh
+. "$(dirname "${BASH_SOURCE[0]}")/../support/answered.sh"
 
 if [ "$(id -u)" -ne 0 ]; then
   echo "SKIPPED: multi-host tests need root for ip netns (run ctest as root)"
@@ -179,8 +181,7 @@ check "every sample stored exactly once ($stored)" \
 in_contact=$(q "SELECT count(*) FROM samples WHERE source_id = '$source_id' AND in_contact")
 for estimator in ukf-mh rls-mh; do
   unanswered=$(q "SELECT count(*) FROM samples s WHERE s.source_id = '$source_id' AND s.in_contact
-    AND NOT EXISTS (SELECT 1 FROM estimates e WHERE e.estimator_id = '$estimator'
-    AND e.source_id = s.source_id AND e.epoch = s.epoch AND e.seq = s.seq)")
+    AND NOT $(answered_by "'$estimator'")")
   check "$estimator answered all $in_contact in-contact samples ($unanswered unanswered)" \
     '[ "$in_contact" -gt 0 ] && [ "$unanswered" = 0 ]'
 done

@@ -97,10 +97,10 @@ TEST_F(EstimatorRestartTest, AKilledEstimatorResumesFromItsCheckpointAndMissesNo
   EXPECT_EQ(sample_seqs(db, sources[0]).size(), expected);
   const auto restarted = estimates_of(db, "ukf-restarted");
   const auto uninterrupted = estimates_of(db, "ukf-reference");
-  EXPECT_EQ(uninterrupted.size(), expected);
-  // An estimate of every sample, from both processes together.
-  EXPECT_EQ(restarted.size(), expected);
-  const auto seqs = estimate_seqs(db, "ukf-restarted", sources[0]);
+  EXPECT_EQ(answered_seqs(db, "ukf-reference", sources[0]).size(), expected);
+  // An answer to every sample (an estimate, or out of contact a skipped run), from both processes
+  // together.
+  const auto seqs = answered_seqs(db, "ukf-restarted", sources[0]);
   ASSERT_FALSE(seqs.empty());
   EXPECT_EQ(seqs.front(), 0u);
   EXPECT_EQ(seqs.back(), expected - 1);
@@ -174,7 +174,7 @@ TEST_F(EstimatorRestartTest, ADamagedCheckpointIsReportedAndTheEstimatorStartsFr
       << log;
   EXPECT_NE(log.find("starting fresh"), std::string::npos) << log;
   store::Database db(db_path, store::Database::Mode::kReadOnly);
-  const auto seqs = estimate_seqs(db, "ukf", "sim-7");
+  const auto seqs = answered_seqs(db, "ukf", "sim-7");
   EXPECT_EQ(seqs.size(), short_sim_samples());
   EXPECT_TRUE(contiguous(seqs));
   for (const auto& [seq, row] : estimates_of(db, "ukf")) {

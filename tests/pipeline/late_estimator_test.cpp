@@ -31,8 +31,8 @@ TEST_F(PipelineTest, ASecondEstimatorStartedMidRunJoinsAndPublishes) {
   ASSERT_EQ(logger.wait_or_kill(30s), 0);
 
   store::Database db(db_path, store::Database::Mode::kReadOnly);
-  EXPECT_EQ(estimate_seqs(db, "ukf", "sim-7").size(), expected);
-  const auto late = estimate_seqs(db, "rls", "sim-7");
+  EXPECT_EQ(answered_seqs(db, "ukf", "sim-7").size(), expected);
+  const auto late = answered_seqs(db, "rls", "sim-7");
   ASSERT_FALSE(late.empty()) << "the late estimator published nothing";
   EXPECT_EQ(late.front(), 0u);  // it joined after the start, but the history had seq 0 ...
   EXPECT_EQ(late.size(), expected);

@@ -41,7 +41,7 @@ TEST_F(PipelineTest, FullRunRecordsEverySampleOnceAndEveryEstimate) {
   for (const char* estimator : {"ukf", "rls"}) {
     SCOPED_TRACE(estimator);
     EXPECT_EQ(unanswered_in_contact(db, estimator, kSource), 0);
-    const auto answered = estimate_seqs(db, estimator, kSource);
+    const auto answered = answered_seqs(db, estimator, kSource);
     EXPECT_EQ(answered.size(), expected);  // estimators answer every sample
     EXPECT_TRUE(contiguous(answered));
     const auto status = last_status(db, estimator);
@@ -56,7 +56,14 @@ TEST_F(PipelineTest, FullRunRecordsEverySampleOnceAndEveryEstimate) {
   ASSERT_TRUE(runs[0].ended_utc);
   EXPECT_EQ(runs[0].domain_id, kDomain);
   EXPECT_EQ(runs[0].samples_stored, static_cast<std::int64_t>(expected));
-  EXPECT_EQ(runs[0].estimates_stored, static_cast<std::int64_t>(2 * expected));
+  // Out of contact the estimators answer with skipped runs, stored as skip rows: with the
+  // estimates they answer every sample, and the run row counts both.
+  const auto skips = store::read_skips(db);
+  EXPECT_GT(skips.size(), 0u);
+  EXPECT_EQ(runs[0].skips_stored, static_cast<std::int64_t>(skips.size()));
+  EXPECT_EQ(*runs[0].estimates_stored + store::count_skipped_samples(db),
+            static_cast<std::int64_t>(2 * expected));
+  EXPECT_LT(*runs[0].estimates_stored, static_cast<std::int64_t>(2 * expected));
   EXPECT_EQ(runs[0].duplicates_ignored, 0);
 }
 

@@ -108,14 +108,22 @@ TEST_F(PipelineTest, ReplayThroughDdsGivesTheOfflineEstimates) {
   for (auto& row : store::read_estimates(db)) {
     recorded.emplace(std::make_pair(row.estimator_id, row.seq), row);
   }
+  // Out of contact the estimators answer with skipped runs, which carry only the flags.
+  std::map<std::pair<std::string, std::uint64_t>, std::uint32_t> skipped;
+  for (const auto& run : store::read_skips(db)) {
+    for (std::uint64_t i = 0; i < run.count; ++i) {
+      skipped.emplace(std::make_pair(run.estimator_id, run.first_seq + i), run.flags);
+    }
+  }
 
   // 1. Against grindid-offline's own output, field by field, exactly.
   const auto offline = read_offline_csv(offline_csv);
   ASSERT_FALSE(offline.empty());
-  EXPECT_EQ(offline.size(), recorded.size());
+  EXPECT_EQ(offline.size(), recorded.size() + skipped.size());
   std::size_t mismatches = 0;
   for (const auto& row : offline) {
     const auto found = recorded.find({row.estimator_id, row.seq});
+    if (found == recorded.end() && skipped.count({row.estimator_id, row.seq})) continue;
     if (found == recorded.end()) {
       if (++mismatches < 5)
         ADD_FAILURE() << "no recorded estimate " << row.estimator_id << " " << row.seq;
@@ -142,6 +150,14 @@ TEST_F(PipelineTest, ReplayThroughDdsGivesTheOfflineEstimates) {
       const auto expected = estimator->update(
           {record.time_s, record.penetration_m, record.velocity_mps, record.force_n});
       const auto found = recorded.find({estimator_config.id, record.seq});
+      if (const auto run = skipped.find({estimator_config.id, record.seq}); run != skipped.end()) {
+        EXPECT_EQ(found, recorded.end()) << "seq " << record.seq << " answered twice";
+        if (run->second != expected.flags && ++different < 5) {
+          ADD_FAILURE() << "seq " << record.seq << ": skipped with flags " << run->second
+                        << ", core flags " << expected.flags;
+        }
+        continue;
+      }
       ASSERT_NE(found, recorded.end()) << "seq " << record.seq;
       const auto& got = found->second;
       const bool same =

@@ -108,17 +108,19 @@ TEST_F(StreamEpochTest, ALiveSourceRestartedUnderItsIdIsASecondStreamAndIsAnswer
       if (row.state == "finished") finished = row.samples_published == expected;
     }
     EXPECT_TRUE(finished);
-    // The estimator answered every sample of both.
+    // The estimator answered every sample of both (an estimate each, or out of contact a place in
+    // a skipped run).
     filter.estimator_id = "ukf";
     answers.push_back(store::read_estimates(db, filter));
-    ASSERT_EQ(answers.back().size(), expected);
+    ASSERT_EQ(store::count_answered(db, filter), static_cast<std::int64_t>(expected));
     for (const auto& point : store::read_estimate_series(db, "ukf", kLiveSource, {}, stream.epoch))
       ASSERT_TRUE(point.has_sample);
   }
   // Fresh filters for the second start: the same lines give the same estimates, bit for bit (a
   // filter that went on from the first stream's state would not).
+  ASSERT_EQ(answers[0].size(), answers[1].size());
   std::size_t different = 0;
-  for (std::size_t i = 0; i < expected; ++i) {
+  for (std::size_t i = 0; i < answers[0].size(); ++i) {
     const auto& a = answers[0][i];
     const auto& b = answers[1][i];
     if (a.seq != b.seq || a.stiffness != b.stiffness || a.damping != b.damping) ++different;
@@ -170,11 +172,15 @@ TEST_F(StreamEpochTest, ASourceRestartedBeforeItsKilledPredecessorIsDroppedLoses
   filter.source_id = kLiveSource;
   filter.epoch = std::max(streams[0].epoch, streams[1].epoch);  // live epochs: the start time
   EXPECT_EQ(seqs_of(store::read_samples(db, filter)).size(), expected);
-  // Every sample of the restarted stream has its estimate, from seq 0 on.
+  // Every sample of the restarted stream is answered (estimates and skipped runs), from seq 0 on.
   filter.estimator_id = "ukf";
+  EXPECT_EQ(store::count_answered(db, filter), static_cast<std::int64_t>(expected));
   const auto estimates = store::read_estimates(db, filter);
-  ASSERT_EQ(estimates.size(), expected);
-  EXPECT_EQ(estimates.front().seq, 0u);
+  const auto skips = store::read_skips(db, filter);
+  ASSERT_FALSE(estimates.empty() && skips.empty());
+  EXPECT_EQ(std::min(estimates.empty() ? expected : estimates.front().seq,
+                     skips.empty() ? expected : skips.front().first_seq),
+            0u);
 }
 
 TEST_F(StreamEpochTest, TheSameRecordingReplayedTwiceIsStoredOnce) {

@@ -56,7 +56,8 @@ class PgPipeline : public PipelineTest {
   std::string uri_;
 };
 
-// seqs of one source's samples, and per estimator the seqs it answered.
+// seqs of one source's samples, and per estimator the seqs it answered (estimates and the samples
+// of its skip rows).
 struct Recorded {
   std::vector<std::uint64_t> samples;
   std::set<std::uint64_t> in_contact;
@@ -72,6 +73,9 @@ Recorded recorded(store::StoreReader& db, const std::string& source) {
     if (s.in_contact) r.in_contact.insert(s.seq);
   }
   for (const auto& e : db.read_estimates(filter)) r.answered[e.estimator_id].insert(e.seq);
+  for (const auto& k : db.read_skips(filter)) {
+    for (std::uint64_t i = 0; i < k.count; ++i) r.answered[k.estimator_id].insert(k.first_seq + i);
+  }
   return r;
 }
 

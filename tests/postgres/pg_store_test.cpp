@@ -122,6 +122,20 @@ void record(RecordWriter& writer, const std::string& source) {
   advisory.stamp_s = 1e-7 / 3.0;
   advisory.value = kMissing;
   writer.add(advisory);
+  // Skipped runs of a third estimator, one resent (a duplicate).
+  SkipRow skip;
+  skip.estimator_id = "kf";
+  skip.algorithm = "kf";
+  skip.source_id = source;
+  skip.epoch = 1766250000123456ULL;
+  skip.first_seq = 0;
+  skip.count = 100;
+  skip.flags = 2;
+  writer.add(skip);
+  writer.add(skip);
+  skip.first_seq = 500;
+  skip.count = 100;
+  writer.add(skip);
 }
 
 // Every query's answer as text, all columns, doubles exactly; runs without their clock times.
@@ -133,7 +147,8 @@ std::string dump(StoreReader& db) {
             std::to_string(r.estimates_stored.value_or(-1)) + " " +
             std::to_string(r.duplicates_ignored.value_or(-1)) + " " + r.end_state.value_or("-") +
             " " + std::to_string(r.domain_id.value_or(-1)) + " " +
-            std::to_string(r.advisories_stored.value_or(-1)) + "\n";
+            std::to_string(r.advisories_stored.value_or(-1)) + " " +
+            std::to_string(r.skips_stored.value_or(-1)) + "\n";
   }
   const RowFilter all;
   for (const auto& a : db.read_advisories(all)) {
@@ -141,6 +156,11 @@ std::string dump(StoreReader& db) {
             std::to_string(a.epoch) + " " + a.estimator_id + " " + number(a.stamp_s) + " " +
             a.severity + " " + a.code + " " + a.message + " " + number(a.value) + " " +
             number(a.reference) + " " + number(a.limit) + "\n";
+  }
+  for (const auto& k : db.read_skips(all)) {
+    text += "skip " + std::to_string(k.run_id) + " " + k.estimator_id + " " + k.algorithm + " " +
+            k.source_id + " " + std::to_string(k.epoch) + " " + std::to_string(k.first_seq) + " " +
+            std::to_string(k.count) + " " + std::to_string(k.flags) + "\n";
   }
   for (const auto& s : db.read_samples(all)) {
     text += "sample " + s.source_id + " " + std::to_string(s.epoch) + " " + std::to_string(s.seq) +
@@ -174,7 +194,7 @@ std::string dump(StoreReader& db) {
   }
   for (const auto& e : db.list_estimators(all)) {
     text += "estimator " + e.estimator_id + " " + e.algorithm + " " + std::to_string(e.estimates) +
-            "\n";
+            " " + std::to_string(e.skipped_samples) + "\n";
   }
   for (const auto& p : db.read_estimate_series("ukf", "sim-7", 1, std::nullopt)) {
     text += "series " + std::to_string(p.estimate.seq) + " " + number(p.power_setpoint_w) + " " +
@@ -186,6 +206,9 @@ std::string dump(StoreReader& db) {
   text += "counts " + std::to_string(db.count_samples(filter)) + " " +
           std::to_string(db.count_in_contact_samples(filter)) + " " +
           std::to_string(db.count_estimates(filter)) + "\n";
+  filter.estimator_id = "kf";
+  text += "answered " + std::to_string(db.count_skipped_samples(filter)) + " " +
+          std::to_string(db.count_answered(filter)) + "\n";
   return text;
 }
 
@@ -218,6 +241,8 @@ TEST_F(PgStore, EveryQueryGivesTheSameRowsAsFromSqlite) {
   EXPECT_EQ(counted[1].estimate_duplicates, 1u);
   EXPECT_EQ(counted[1].advisories_stored, 2u);
   EXPECT_EQ(counted[1].advisory_duplicates, 1u);
+  EXPECT_EQ(counted[1].skips_stored, 2u);
+  EXPECT_EQ(counted[1].skip_duplicates, 1u);
   EXPECT_EQ(counted[1].rows_stored(), counted[0].rows_stored());
   EXPECT_EQ(counted[1].duplicates(), counted[0].duplicates());
 
@@ -227,6 +252,7 @@ TEST_F(PgStore, EveryQueryGivesTheSameRowsAsFromSqlite) {
   const auto expected = dump(*sqlite);
   EXPECT_NE(expected.find("sample sim-7 1766250000123456 599"), std::string::npos);
   EXPECT_NE(expected.find("advisory 1 sim-7 1766250000123456 ukf "), std::string::npos) << expected;
+  EXPECT_NE(expected.find("answered 200 200"), std::string::npos) << expected;
   EXPECT_EQ(dump(*pg), expected);
 }
 
@@ -235,13 +261,15 @@ TEST_F(PgStore, AVersion1DatabaseReadsAsWithoutAdvisoriesAndGainsThemWhenRecorde
     RecordWriter writer(uri_, RunStart{116, "cell-4", ""});
     writer.close();
   }
-  // Back to version 1, as the previous release left it.
+  // Back to version 1, as the release before the advisories left it.
   server_->psql(uri_,
+                "DROP TABLE estimate_skips; ALTER TABLE runs DROP COLUMN skips_stored; "
                 "DROP TABLE advisories; ALTER TABLE runs DROP COLUMN advisories_stored; "
-                "DELETE FROM schema_version WHERE version = 2;");
+                "DELETE FROM schema_version WHERE version >= 2;");
   {
     const auto db = open_store_reader(uri_);
     EXPECT_TRUE(db->read_advisories({}).empty());
+    EXPECT_TRUE(db->read_skips({}).empty());
     ASSERT_EQ(db->list_runs().size(), 1u);
     EXPECT_FALSE(db->list_runs()[0].advisories_stored.has_value());
   }
@@ -256,6 +284,37 @@ TEST_F(PgStore, AVersion1DatabaseReadsAsWithoutAdvisoriesAndGainsThemWhenRecorde
   EXPECT_FALSE(runs[0].advisories_stored.has_value());
   EXPECT_EQ(runs[1].advisories_stored, 2);
   EXPECT_EQ(db->read_advisories({}).size(), 2u);
+  EXPECT_EQ(runs[1].skips_stored, 2);
+}
+
+TEST_F(PgStore, AVersion2DatabaseReadsAsWithoutSkipsAndGainsThemWhenRecordedInto) {
+  {
+    RecordWriter writer(uri_, RunStart{117, "cell-5", ""});
+    writer.close();
+  }
+  // Back to version 2, as the release before the estimate skips left it.
+  server_->psql(uri_,
+                "DROP TABLE estimate_skips; ALTER TABLE runs DROP COLUMN skips_stored; "
+                "DELETE FROM schema_version WHERE version = 3;");
+  {
+    const auto db = open_store_reader(uri_);
+    EXPECT_TRUE(db->read_skips({}).empty());
+    EXPECT_EQ(db->count_skipped_samples({}), 0);
+    ASSERT_EQ(db->list_runs().size(), 1u);
+    EXPECT_EQ(db->list_runs()[0].advisories_stored, 0);
+    EXPECT_FALSE(db->list_runs()[0].skips_stored.has_value());
+  }
+  {
+    RecordWriter writer(uri_, RunStart{117, "cell-5", ""});
+    record(writer, "sim-9");
+    writer.close();
+  }
+  const auto db = open_store_reader(uri_);
+  const auto runs = db->list_runs();
+  ASSERT_EQ(runs.size(), 2u);
+  EXPECT_FALSE(runs[0].skips_stored.has_value());
+  EXPECT_EQ(runs[1].skips_stored, 2);
+  EXPECT_EQ(db->count_skipped_samples({}), 200);
 }
 
 TEST_F(PgStore, TwoRecordersWriteIntoOneDatabaseAtOnce) {
@@ -284,7 +343,7 @@ TEST_F(PgStore, TwoRecordersWriteIntoOneDatabaseAtOnce) {
     for (const auto& s : samples) ASSERT_EQ(s.source_id, source);
     EXPECT_EQ(db->count_estimates(filter), 1200);
   }
-  EXPECT_EQ(runs[0].duplicates_ignored, 3);  // a sample, an estimate, an advisory
+  EXPECT_EQ(runs[0].duplicates_ignored, 4);  // a sample, an estimate, an advisory, a skip
 }
 
 TEST_F(PgStore, AServerRestartMidRunLosesNothing) {

@@ -12,6 +12,8 @@
 # usage: run_secure_pipeline.sh BIN_DIR SETUP_SH CYCLONE_SUBSCRIBER CYCLONE_PUBLISHER SIM_CONFIG DOMAIN
 set -u
 bin=$1 setup=$2 cyclone_sub=$3 cyclone_pub=$4 sim=$5 domain=$6
+# shellcheck source=../support/answered.sh
+. "$(dirname "${BASH_SOURCE[0]}")/../support/answered.sh"
 
 work=$(mktemp -d)
 pids=()
@@ -147,8 +149,7 @@ in_contact=$(sql "$db" "SELECT count(*) FROM samples WHERE source_id = 'secure' 
 check "the stream has in-contact samples ($in_contact)" '[ "$in_contact" -gt 0 ]'
 for estimator in ukf-secure rls-secure; do
   unanswered=$(sql "$db" "SELECT count(*) FROM samples s WHERE s.source_id = 'secure' AND
-    s.in_contact AND NOT EXISTS (SELECT 1 FROM estimates e WHERE e.estimator_id = '$estimator'
-    AND e.source_id = s.source_id AND e.epoch = s.epoch AND e.seq = s.seq)")
+    s.in_contact AND NOT $(answered_by "'$estimator'")")
   check "$estimator answered every in-contact sample ($unanswered unanswered)" '[ "$unanswered" = 0 ]'
 done
 models=$(sed -n 's/.*advisor stopping: \([0-9]*\) contact models.*/\1/p' "$work/advisor.log")

@@ -141,11 +141,14 @@ TEST(Advisories, CountsPerCodeAndSeverityAreSortedByCodeThenSeverity) {
   EXPECT_TRUE(count_advisories({}).empty());
 }
 
-// The file as the previous release wrote it: every other table, no advisories table and no
-// runs.advisories_stored (SQLite 3.35+ drops a column).
+// The file as the release before the advisories wrote it: every other table, no advisories table
+// and no runs.advisories_stored, nor what came after them (the estimate skips; SQLite 3.35+ drops
+// a column).
 void make_previous_schema(const std::string& path) {
   Database db(path, Database::Mode::kReadWriteCreate);
   create_schema(db);
+  db.exec("DROP TABLE estimate_skips");
+  db.exec("ALTER TABLE runs DROP COLUMN skips_stored");
   db.exec("DROP TABLE advisories");
   db.exec("ALTER TABLE runs DROP COLUMN advisories_stored");
   db.exec(

@@ -48,8 +48,9 @@ TEST(Schema, CreatesTheContractTablesAndColumns) {
   }
   EXPECT_EQ(columns_of(db, "estimates").size(), 18u);
   EXPECT_EQ(columns_of(db, "status").size(), 12u);
-  EXPECT_EQ(columns_of(db, "runs").size(), 11u);
+  EXPECT_EQ(columns_of(db, "runs").size(), 12u);
   EXPECT_EQ(columns_of(db, "advisories").size(), 12u);
+  EXPECT_EQ(columns_of(db, "estimate_skips").size(), 8u);
 }
 
 TEST(Schema, HasTheContractUniqueKeys) {
@@ -62,6 +63,8 @@ TEST(Schema, HasTheContractUniqueKeys) {
   EXPECT_EQ(unique_keys_of(db, "truth"), std::vector<std::string>{"source_id,epoch,seq_begin"});
   EXPECT_EQ(unique_keys_of(db, "advisories"),
             std::vector<std::string>{"source_id,epoch,estimator_id,code,stamp_s"});
+  EXPECT_EQ(unique_keys_of(db, "estimate_skips"),
+            std::vector<std::string>{"estimator_id,source_id,epoch,first_seq,count"});
   EXPECT_TRUE(unique_keys_of(db, "status").empty());
 }
 

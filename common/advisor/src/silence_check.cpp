@@ -1,5 +1,6 @@
 #include "grindid/advisor/silence_check.hpp"
 
+#include <cmath>
 #include <cstdio>
 
 namespace grindid::advisor {
@@ -14,7 +15,8 @@ void SilenceCheck::on_sample(const SampleInput& sample, Clock::time_point arrive
 void SilenceCheck::on_estimate(const EstimateInput& input, Clock::time_point arrived) {
   auto& heard = estimators_[std::pair(input.estimator_id, input.stream)];
   heard.at = arrived;
-  heard.stamp_s = input.stamp_s;
+  // A skipped run has no sample time: the last estimate's names the silence.
+  if (std::isfinite(input.stamp_s)) heard.stamp_s = input.stamp_s;
   heard.warned = false;
 }
 

@@ -86,7 +86,11 @@ std::string render_html_page(const RunData& data, const std::vector<HtmlSection>
       << html_escape(data.run.host.empty() ? "?" : data.run.host) << ", domain "
       << (data.run.domain_id ? std::to_string(*data.run.domain_id) : std::string("?"))
       << ", samples stored " << data.run.samples_stored.value_or(-1) << ", estimates stored "
-      << data.run.estimates_stored.value_or(-1) << ".</p>\n";
+      << data.run.estimates_stored.value_or(-1)
+      // Runs recorded before the table existed have no count.
+      << (data.run.skips_stored ? ", skipped runs stored " + std::to_string(*data.run.skips_stored)
+                                : std::string())
+      << ".</p>\n";
   for (const auto& section : sections) {
     out << "<h2>" << html_escape(section.heading) << "</h2>\n";
     if (!section.paragraph.empty()) out << "<p>" << html_escape(section.paragraph) << "</p>\n";

@@ -323,20 +323,31 @@ Table estimator_table(const SourceAnalysis& a, const std::vector<store::StatusRo
   Table t;
   t.name = "estimators";
   t.title = "Estimators, source " + a.source->name;
-  t.note = "Totals over the whole run; updates..finished from the estimator's last status message.";
-  t.columns = {{"source_id", "source"},         {"estimator_id", "estimator"},
-               {"algorithm", "algorithm"},      {"estimates", "estimates"},
-               {"status_updates", "updates"},   {"status_skipped", "skipped"},
-               {"status_rejected", "rejected"}, {"status_repaired", "repaired"},
-               {"status_reopened", "reopened"}, {"status_samples_received", "received"},
-               {"finished", "finished"},        {"config_summary", "config"}};
+  t.note =
+      "Totals over the whole run; skipped as runs: samples answered out of contact by a skipped "
+      "run "
+      "instead of an estimate; updates..finished from the estimator's last status message.";
+  t.columns = {{"source_id", "source"},
+               {"estimator_id", "estimator"},
+               {"algorithm", "algorithm"},
+               {"estimates", "estimates"},
+               {"skipped_as_runs", "skipped as runs"},
+               {"status_updates", "updates"},
+               {"status_skipped", "skipped"},
+               {"status_rejected", "rejected"},
+               {"status_repaired", "repaired"},
+               {"status_reopened", "reopened"},
+               {"status_samples_received", "received"},
+               {"finished", "finished"},
+               {"config_summary", "config"}};
   for (const auto& series : a.source->estimators) {
     const store::StatusRow* last = nullptr;
     for (const auto& s : status) {
       if (s.estimator_id == series.estimator_id) last = &s;
     }
-    std::vector<Cell> row = {text(a.source->name), text(series.estimator_id),
-                             text(series.algorithm), integer(series.rows.size())};
+    std::vector<Cell> row = {
+        text(a.source->name), text(series.estimator_id), text(series.algorithm),
+        integer(series.rows.size() - series.skipped_as_runs), integer(series.skipped_as_runs)};
     if (last) {
       for (std::uint64_t v : {last->updates, last->skipped, last->rejected, last->repaired}) {
         row.push_back(static_cast<std::int64_t>(v));

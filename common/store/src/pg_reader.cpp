@@ -1,5 +1,6 @@
-// The queries of queries.hpp in PostgreSQL's dialect. The schema there is the current one or
-// version 1 (before the advisories: read as none, runs.advisories_stored as NULL); ids sort
+// The queries of queries.hpp in PostgreSQL's dialect. The schema there is the current one or an
+// older version (1 before the advisories, 2 before the estimate skips: read as none, their count
+// in runs as NULL); ids sort
 // bytewise (COLLATE "C" columns), and status and source_status keep insertion order by row_id,
 // as SQLite's rowid.
 #include <utility>
@@ -72,9 +73,10 @@ class PgReader : public StoreReader {
  public:
   explicit PgReader(const StoreUri& uri)
       : db_(uri, "grindid-reader"),
-        has_advisories_(check_pg_schema(db_, PgSchemaCheck::kCurrentOrVersion1)),
-        select_runs_(std::string(kRunColumns) + (has_advisories_ ? "advisories_stored" : "NULL") +
-                     " FROM runs") {
+        version_(check_pg_schema(db_, PgSchemaCheck::kCurrentOrOlder)),
+        select_runs_(std::string(kRunColumns) +
+                     (version_ >= kVersionOfAdvisories ? "advisories_stored" : "NULL") + ", " +
+                     (version_ >= kVersionOfSkips ? "skips_stored" : "NULL") + " FROM runs") {
     // Each query sees what was committed when it ran, as with SQLite: a reader may watch a run
     // being recorded.
   }
@@ -131,7 +133,7 @@ class PgReader : public StoreReader {
   }
 
   std::vector<AdvisoryRow> read_advisories(const RowFilter& filter) override {
-    if (!has_advisories_) return {};
+    if (version_ < kVersionOfAdvisories) return {};
     const auto where = where_for(filter, false);
     return rows_of<AdvisoryRow>(
         db_.exec(std::string("SELECT ") + mapping::kAdvisoryColumns + " FROM advisories" +
@@ -140,6 +142,16 @@ class PgReader : public StoreReader {
                      " ORDER BY stamp_s NULLS FIRST, source_id, epoch, estimator_id, code",
                  where.params),
         mapping::advisory_from<PgRow>);
+  }
+
+  std::vector<SkipRow> read_skips(const RowFilter& filter) override {
+    if (version_ < kVersionOfSkips) return {};
+    const auto where = where_for(filter, true);
+    return rows_of<SkipRow>(
+        db_.exec(std::string("SELECT ") + mapping::kSkipColumns + " FROM estimate_skips" +
+                     where.sql + " ORDER BY estimator_id, source_id, epoch, first_seq",
+                 where.params),
+        mapping::skip_from<PgRow>);
   }
 
   std::int64_t count_samples(const RowFilter& filter) override {
@@ -169,7 +181,7 @@ class PgReader : public StoreReader {
 
   std::vector<EstimatorInfo> list_estimators(const RowFilter& filter) override {
     const auto where = where_for(filter, true);
-    return rows_of<EstimatorInfo>(
+    auto estimators = rows_of<EstimatorInfo>(
         db_.exec("SELECT estimator_id, MAX(algorithm), source_id, COUNT(*), epoch FROM estimates" +
                      where.sql +
                      " GROUP BY estimator_id, source_id, epoch"
@@ -179,6 +191,7 @@ class PgReader : public StoreReader {
           return EstimatorInfo{row.column_text(0), row.column_text(1), row.column_text(2),
                                row.column_int64(3), mapping::as_uint(row.column_int64(4))};
         });
+    return with_skips(std::move(estimators), read_skips(filter));
   }
 
   std::vector<EstimateWithSample> read_estimate_series(
@@ -212,8 +225,11 @@ class PgReader : public StoreReader {
   }
 
   PgConnection db_;
-  bool has_advisories_;      // false for a version-1 database
-  std::string select_runs_;  // with advisories_stored, NULL when the database has none
+  // The schema versions that added the advisories and the estimate skips (pg_schema.cpp).
+  static constexpr int kVersionOfAdvisories = 2;
+  static constexpr int kVersionOfSkips = 3;
+  int version_;              // check_pg_schema's
+  std::string select_runs_;  // the counts a database of an older version lacks as NULL
 };
 
 }  // namespace

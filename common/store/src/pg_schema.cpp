@@ -66,13 +66,35 @@ ALTER TABLE runs ADD COLUMN advisories_stored BIGINT;
   return sql;
 }
 
+// Version 3: the estimators' skipped runs (keyed as in SQLite) and their count in the run row.
+const std::string& version3() {
+  static const std::string sql = std::string(R"sql(
+CREATE TABLE estimate_skips(run_id BIGINT NOT NULL, estimator_id TEXT COLLATE "C" NOT NULL,
+  algorithm TEXT COLLATE "C", source_id TEXT COLLATE "C" NOT NULL,
+  epoch BIGINT NOT NULL DEFAULT 0, first_seq BIGINT NOT NULL, count BIGINT NOT NULL,
+  flags BIGINT, UNIQUE()sql") + mapping::kSkipKey +
+                                 R"sql());
+CREATE INDEX estimate_skips_by_run ON estimate_skips(run_id);
+ALTER TABLE runs ADD COLUMN skips_stored BIGINT;
+)sql";
+  return sql;
+}
+
 // migrations[i] brings a database from version i to version i + 1. Append, never edit.
-const char* const kMigrations[] = {kVersion1, version2().c_str()};
+const char* const kMigrations[] = {kVersion1, version2().c_str(), version3().c_str()};
 const int kVersion = static_cast<int>(sizeof kMigrations / sizeof kMigrations[0]);
 
-// What version 1 lacked, which a reader of such a database does without.
-constexpr const char* kTableOfVersion2 = "advisories";
-constexpr const char* kRunColumnOfVersion2 = "advisories_stored";
+// What each version after the first added: one table and its count, the last column of runs. A
+// reader of an older database does without them.
+struct LaterVersion {
+  const char* table;
+  const char* run_column;
+};
+constexpr LaterVersion kLaterVersions[] = {{"advisories", "advisories_stored"},
+                                           {"estimate_skips", "skips_stored"}};
+static_assert(sizeof kLaterVersions / sizeof kLaterVersions[0] ==
+                  sizeof kMigrations / sizeof kMigrations[0] - 1,
+              "every migration after the first names what it added");
 
 int current_version(PgConnection& db) {
   const auto result = db.exec("SELECT MAX(version) FROM schema_version");
@@ -114,7 +136,7 @@ void create_pg_schema(PgConnection& db) {
   check_pg_schema(db, PgSchemaCheck::kCurrent);
 }
 
-bool check_pg_schema(PgConnection& db, PgSchemaCheck check) {
+int check_pg_schema(PgConnection& db, PgSchemaCheck check) {
   std::map<std::string, std::vector<std::string>> actual;
   const auto result = db.exec(
       "SELECT table_name, column_name FROM information_schema.columns "
@@ -123,13 +145,25 @@ bool check_pg_schema(PgConnection& db, PgSchemaCheck check) {
   for (int i = 0; i < result.rows(); ++i) {
     actual[result.row(i).column_text(0)].push_back(result.row(i).column_text(1));
   }
-  // A version-1 database (no logger has migrated it yet) lacks the advisories and their count.
-  const bool version1 = check == PgSchemaCheck::kCurrentOrVersion1 &&
-                        actual.find(kTableOfVersion2) == actual.end() && actual.count("runs") &&
-                        !actual["runs"].empty() && actual["runs"].back() != kRunColumnOfVersion2;
+  // An older database (no logger has migrated it yet) lacks the tables of later versions and
+  // their counts.
+  int version = kVersion;
+  if (check == PgSchemaCheck::kCurrentOrOlder) {
+    version = 1;
+    for (const auto& later : kLaterVersions) {
+      if (actual.find(later.table) == actual.end()) break;
+      ++version;
+    }
+  }
+  const auto added_later = [version](const std::string& table) {
+    for (int v = version; v < kVersion; ++v) {
+      if (table == kLaterVersions[v - 1].table) return true;
+    }
+    return false;
+  };
   for (auto [table, expected] : schema_columns()) {
-    if (version1 && table == kTableOfVersion2) continue;
-    if (version1 && table == "runs") expected.pop_back();
+    if (added_later(table)) continue;
+    if (table == "runs") expected.resize(expected.size() - (kVersion - version));
     const auto found = actual.find(table);
     if (found == actual.end())
       throw StoreError(db.location() + ": table '" + table + "' is missing");
@@ -138,7 +172,7 @@ bool check_pg_schema(PgConnection& db, PgSchemaCheck check) {
                        "' has other columns than the grindid schema (not a grindid database?)");
     }
   }
-  return !version1;
+  return version;
 }
 
 }  // namespace grindid::store

@@ -15,12 +15,13 @@ int pg_schema_version();
 void create_pg_schema(PgConnection& db);
 
 enum class PgSchemaCheck {
-  kCurrent,           // a recorder's: create_pg_schema has migrated the database
-  kCurrentOrVersion1  // a reader's: it does not migrate, and reads a version-1 database as such
+  kCurrent,        // a recorder's: create_pg_schema has migrated the database
+  kCurrentOrOlder  // a reader's: it does not migrate, and reads an older database as such
 };
 
-// Throws StoreError unless every table exists with the expected columns (those of version 1
-// accepted when check allows it). Returns false for a version-1 database (no advisories table).
-bool check_pg_schema(PgConnection& db, PgSchemaCheck check);
+// Throws StoreError unless every table exists with the expected columns (those of an older
+// version accepted when check allows it). Returns the version found: 1 without the advisories,
+// 2 without the estimate skips, pg_schema_version() for a current database.
+int check_pg_schema(PgConnection& db, PgSchemaCheck check);
 
 }  // namespace grindid::store

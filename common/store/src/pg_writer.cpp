@@ -58,8 +58,9 @@ constexpr TableSql kSourceStatusTable{"source_status",
 constexpr TableSql kAdvisoryTable{
     "advisories", mapping::kAdvisoryColumns,
     "source_id, epoch, estimator_id, code, encode(float8send(stamp_s), 'hex')", 5};
+constexpr TableSql kSkipTable{"estimate_skips", mapping::kSkipColumns, mapping::kSkipKey, 5};
 constexpr const TableSql* kKeyedTables[] = {&kSampleTable, &kEstimateTable, &kTruthTable,
-                                            &kAdvisoryTable};
+                                            &kAdvisoryTable, &kSkipTable};
 
 const TableSql& sql_of(const SampleRow&) {
   return kSampleTable;
@@ -78,6 +79,9 @@ const TableSql& sql_of(const SourceStatusRow&) {
 }
 const TableSql& sql_of(const AdvisoryRow&) {
   return kAdvisoryTable;
+}
+const TableSql& sql_of(const SkipRow&) {
+  return kSkipTable;
 }
 
 std::string staging_of(const TableSql& sql) {
@@ -114,6 +118,10 @@ void add_values(PgCopyText& p, std::int64_t run_id, const AdvisoryRow& r) {
   p.add(r.stamp_s).add(r.severity).add(r.code).add(r.message).add(r.value).add(r.reference);
   p.add(r.limit);
 }
+void add_values(PgCopyText& p, std::int64_t run_id, const SkipRow& r) {
+  p.add(run_id).add(r.estimator_id).add(r.algorithm).add(r.source_id).add(r.epoch);
+  p.add(r.first_seq).add(r.count).add(std::int64_t{r.flags});
+}
 
 // The unique key as the RETURNING clause gives it back, columns joined by a unit separator.
 constexpr char kSeparator = '\x1f';
@@ -146,6 +154,9 @@ std::string bits_text(double value) {
 }
 std::string key_of(const AdvisoryRow& r) {
   return join({r.source_id, text(r.epoch), r.estimator_id, r.code, bits_text(r.stamp_s)});
+}
+std::string key_of(const SkipRow& r) {
+  return join({r.estimator_id, r.source_id, text(r.epoch), text(r.first_seq), text(r.count)});
 }
 std::string key_of(const StatusRow&) {
   return {};
@@ -221,7 +232,9 @@ std::int64_t PgStoreWriter::close_crashed_runs() {
                   "estimates_stored = "
                   "(SELECT COUNT(*) FROM estimates e WHERE e.run_id = runs.run_id), "
                   "advisories_stored = "
-                  "(SELECT COUNT(*) FROM advisories a WHERE a.run_id = runs.run_id) "
+                  "(SELECT COUNT(*) FROM advisories a WHERE a.run_id = runs.run_id), "
+                  "skips_stored = "
+                  "(SELECT COUNT(*) FROM estimate_skips k WHERE k.run_id = runs.run_id) "
                   "WHERE ended_utc IS NULL AND end_state IS NULL AND pg_try_advisory_lock(") +
           kRunLockSpace + ", run_id::integer) RETURNING run_id",
       params);
@@ -267,6 +280,7 @@ void PgStoreWriter::write_batch(std::int64_t run_id, const std::deque<StoredRow>
   std::vector<const TruthRow*> truth;
   std::vector<const SourceStatusRow*> source_status;
   std::vector<const AdvisoryRow*> advisories;
+  std::vector<const SkipRow*> skips;
   for (std::size_t i = 0; i < count; ++i) {
     std::visit(
         [&](const auto& row) {
@@ -281,9 +295,11 @@ void PgStoreWriter::write_batch(std::int64_t run_id, const std::deque<StoredRow>
             truth.push_back(&row);
           } else if constexpr (std::is_same_v<T, SourceStatusRow>) {
             source_status.push_back(&row);
-          } else {
-            static_assert(std::is_same_v<T, AdvisoryRow>, "a row type without a table");
+          } else if constexpr (std::is_same_v<T, AdvisoryRow>) {
             advisories.push_back(&row);
+          } else {
+            static_assert(std::is_same_v<T, SkipRow>, "a row type without a table");
+            skips.push_back(&row);
           }
         },
         rows[i]);
@@ -296,6 +312,7 @@ void PgStoreWriter::write_batch(std::int64_t run_id, const std::deque<StoredRow>
     insert_rows(db_, run_id, truth, tally);
     insert_rows(db_, run_id, source_status, tally);
     insert_rows(db_, run_id, advisories, tally);
+    insert_rows(db_, run_id, skips, tally);
     db_.exec("COMMIT");
   } catch (const StoreError&) {
     db_.rollback_quietly();
@@ -308,10 +325,11 @@ void PgStoreWriter::close_run(std::int64_t run_id, const WriterCounters& counter
   PgParams params;
   params.add(utc_now_iso8601()).add(counters.samples_stored).add(counters.estimates_stored);
   params.add(counters.duplicates()).add(std::string(kRunStopped)).add(run_id);
-  params.add(counters.advisories_stored);
+  params.add(counters.advisories_stored).add(counters.skips_stored);
   db_.exec(
       "UPDATE runs SET ended_utc = $1, samples_stored = $2, estimates_stored = $3, "
-      "duplicates_ignored = $4, end_state = $5, advisories_stored = $7 WHERE run_id = $6",
+      "duplicates_ignored = $4, end_state = $5, advisories_stored = $7, skips_stored = $8 "
+      "WHERE run_id = $6",
       params);
   db_.exec("SELECT pg_advisory_unlock_all()");
   // Fresh statistics for the report that usually follows: on a new database autovacuum has not

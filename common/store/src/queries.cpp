@@ -1,6 +1,7 @@
 #include "grindid/store/queries.hpp"
 
 #include <algorithm>
+#include <iterator>
 #include <map>
 #include <tuple>
 
@@ -60,15 +61,16 @@ std::int64_t count(Database& db, const std::string& sql, const RowFilter& filter
   return statement.column_int64(0);
 }
 
-// A file written before runs.end_state or runs.advisories_stored existed is read with that
-// column as NULL.
+// A file written before runs.end_state, runs.advisories_stored or runs.skips_stored existed is
+// read with that column as NULL.
 std::string select_runs(Database& db) {
   auto column_or_null = [&db](const char* column) {
     return table_has_column(db, "runs", column) ? std::string(column) : std::string("NULL");
   };
   return "SELECT run_id, started_utc, ended_utc, domain_id, host, logger_config, "
          "samples_stored, estimates_stored, duplicates_ignored, " +
-         column_or_null("end_state") + ", " + column_or_null("advisories_stored") + " FROM runs";
+         column_or_null("end_state") + ", " + column_or_null("advisories_stored") + ", " +
+         column_or_null("skips_stored") + " FROM runs";
 }
 
 int severity_rank(const std::string& severity) {
@@ -191,6 +193,19 @@ std::vector<AdvisoryRow> read_advisories(Database& db, const RowFilter& filter) 
   return rows;
 }
 
+std::vector<SkipRow> read_skips(Database& db, const RowFilter& filter) {
+  if (!table_has_column(db, "estimate_skips", "first_seq")) return {};
+  const auto where = where_for(filter, true, true, "", "epoch");
+  auto statement =
+      prepare_filtered(db,
+                       std::string("SELECT ") + mapping::kSkipColumns + " FROM estimate_skips" +
+                           where.sql + " ORDER BY estimator_id, source_id, epoch, first_seq",
+                       filter);
+  std::vector<SkipRow> rows;
+  while (statement.step()) rows.push_back(mapping::skip_from(statement));
+  return rows;
+}
+
 std::vector<AdvisoryCount> count_advisories(const std::vector<AdvisoryRow>& advisories) {
   std::vector<AdvisoryCount> counts;
   for (const auto& advisory : advisories) {
@@ -252,6 +267,32 @@ std::int64_t count_estimates(Database& db, const RowFilter& filter) {
                filter);
 }
 
+std::int64_t count_skipped_samples(Database& db, const RowFilter& filter) {
+  return covered_samples(read_skips(db, filter));
+}
+
+std::int64_t covered_samples(const std::vector<SkipRow>& skips) {
+  // Ordered by (estimator, stream, first_seq): a run overlapping the one before it in the same
+  // series adds only its part beyond that one's end.
+  std::int64_t covered = 0;
+  const SkipRow* last = nullptr;
+  std::uint64_t end = 0;  // one past the last seq covered in last's series
+  for (const auto& skip : skips) {
+    const bool same_series = last && skip.estimator_id == last->estimator_id &&
+                             skip.source_id == last->source_id && skip.epoch == last->epoch;
+    const std::uint64_t begin = same_series ? std::max(skip.first_seq, end) : skip.first_seq;
+    const std::uint64_t run_end = skip.first_seq + skip.count;
+    if (run_end > begin) covered += static_cast<std::int64_t>(run_end - begin);
+    end = same_series ? std::max(end, run_end) : run_end;
+    last = &skip;
+  }
+  return covered;
+}
+
+std::int64_t count_answered(Database& db, const RowFilter& filter) {
+  return count_estimates(db, filter) + count_skipped_samples(db, filter);
+}
+
 std::vector<std::string> list_sources(Database& db, const RowFilter& filter) {
   auto statement = prepare_filtered(
       db,
@@ -291,7 +332,68 @@ std::vector<EstimatorInfo> list_estimators(Database& db, const RowFilter& filter
                           statement.column_text(2), statement.column_int64(3),
                           as_uint(statement.column_int64(4))});
   }
+  return with_skips(std::move(estimators), read_skips(db, filter));
+}
+
+std::vector<EstimatorInfo> with_skips(std::vector<EstimatorInfo> estimators,
+                                      const std::vector<SkipRow>& skips) {
+  auto key = [](const EstimatorInfo& e) {
+    return std::make_tuple(std::cref(e.estimator_id), std::cref(e.source_id), e.epoch);
+  };
+  // skips in read_skips order: the rows of one series are consecutive.
+  for (auto first = skips.begin(); first != skips.end();) {
+    const auto end = std::find_if(first, skips.end(), [&](const SkipRow& k) {
+      return k.estimator_id != first->estimator_id || k.source_id != first->source_id ||
+             k.epoch != first->epoch;
+    });
+    EstimatorInfo of_skip{first->estimator_id, first->algorithm, first->source_id, 0, first->epoch};
+    auto it = std::lower_bound(estimators.begin(), estimators.end(), of_skip,
+                               [&](const auto& a, const auto& b) { return key(a) < key(b); });
+    if (it == estimators.end() || key(*it) != key(of_skip)) {
+      it = estimators.insert(it, std::move(of_skip));
+    }
+    it->skipped_samples = covered_samples(std::vector<SkipRow>(first, end));
+    first = end;
+  }
   return estimators;
+}
+
+std::vector<EstimateRow> skipped_estimates(const std::vector<EstimateRow>& estimates,
+                                           const std::vector<SkipRow>& skips) {
+  std::vector<EstimateRow> answers;
+  for (const auto& skip : skips) {
+    EstimateRow held;
+    held.run_id = skip.run_id;
+    held.estimator_id = skip.estimator_id;
+    held.algorithm = skip.algorithm;
+    held.source_id = skip.source_id;
+    held.epoch = skip.epoch;
+    const auto after =
+        std::lower_bound(estimates.begin(), estimates.end(), skip.first_seq,
+                         [](const EstimateRow& e, std::uint64_t seq) { return e.seq < seq; });
+    if (after != estimates.begin()) {
+      const EstimateRow& before = *std::prev(after);
+      held.stiffness = before.stiffness;
+      held.damping = before.damping;
+      held.exponent = before.exponent;
+      held.stiffness_sd = before.stiffness_sd;
+      held.damping_sd = before.damping_sd;
+      held.exponent_sd = before.exponent_sd;
+    }
+    held.innovation_n = 0.0;
+    held.nis = 0.0;
+    held.flags = skip.flags;
+    for (std::uint64_t i = 0; i < skip.count; ++i) {
+      held.seq = skip.first_seq + i;
+      // Once per sample: the runs of a restarted estimator may overlap.
+      if (!answers.empty() && answers.back().estimator_id == held.estimator_id &&
+          answers.back().seq >= held.seq) {
+        continue;
+      }
+      answers.push_back(held);
+    }
+  }
+  return answers;
 }
 
 std::vector<EstimateWithSample> read_estimate_series(Database& db, const std::string& estimator_id,

@@ -62,6 +62,10 @@ void RecordWriter::add(const AdvisoryRow& row) {
   enqueue(std::move(stamped), "advisories", counters_.advisories_dropped);
 }
 
+void RecordWriter::add(const SkipRow& row) {
+  enqueue(row, "estimate_skips", counters_.skips_dropped);
+}
+
 void RecordWriter::enqueue(Row row, const char* table, std::uint64_t& dropped) {
   if (closed_) throw StoreError(path() + ": write after the run was closed");
   if (pending_.size() >= options_.max_backlog_rows) {
@@ -129,10 +133,12 @@ void RecordWriter::write_batch(std::size_t rows) {
   counters_.truth_stored += c.truth_stored;
   counters_.source_status_stored += c.source_status_stored;
   counters_.advisories_stored += c.advisories_stored;
+  counters_.skips_stored += c.skips_stored;
   counters_.sample_duplicates += c.sample_duplicates;
   counters_.estimate_duplicates += c.estimate_duplicates;
   counters_.truth_duplicates += c.truth_duplicates;
   counters_.advisory_duplicates += c.advisory_duplicates;
+  counters_.skip_duplicates += c.skip_duplicates;
   if (on_duplicate_) {
     // Totals as they were when each duplicate was met, in order.
     std::uint64_t total = counters_.duplicates() - tally.duplicates.size();
@@ -190,9 +196,11 @@ void RecordWriter::close() {
               ++counters_.truth_dropped;
             } else if constexpr (std::is_same_v<T, SourceStatusRow>) {
               ++counters_.source_status_dropped;
-            } else {
-              static_assert(std::is_same_v<T, AdvisoryRow>, "a row type without a counter");
+            } else if constexpr (std::is_same_v<T, AdvisoryRow>) {
               ++counters_.advisories_dropped;
+            } else {
+              static_assert(std::is_same_v<T, SkipRow>, "a row type without a counter");
+              ++counters_.skips_dropped;
             }
           },
           row);

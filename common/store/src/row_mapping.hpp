@@ -27,7 +27,7 @@ std::optional<std::int64_t> optional_int(const Cursor& row, int column) {
 }
 
 // run_id, started_utc, ended_utc, domain_id, host, logger_config, samples_stored,
-// estimates_stored, duplicates_ignored, end_state, advisories_stored
+// estimates_stored, duplicates_ignored, end_state, advisories_stored, skips_stored
 template <class Cursor>
 RunRow run_from(const Cursor& row) {
   RunRow run;
@@ -42,6 +42,7 @@ RunRow run_from(const Cursor& row) {
   run.duplicates_ignored = optional_int(row, 8);
   if (!row.is_null(9)) run.end_state = row.column_text(9);
   run.advisories_stored = optional_int(row, 10);
+  run.skips_stored = optional_int(row, 11);
   return run;
 }
 
@@ -174,6 +175,29 @@ AdvisoryRow advisory_from(const Cursor& row) {
   a.reference = row.column_double(10);
   a.limit = row.column_double(11);
   return a;
+}
+
+// The estimate_skips table's columns in the order skip_from reads them and both stores' writers
+// write them: the one list of them for every SELECT, INSERT and COPY.
+inline constexpr const char* kSkipColumns =
+    "run_id, estimator_id, algorithm, source_id, epoch, first_seq, count, flags";
+// Keyed like estimates, with the run's length: a resent batch (a restarted logger reading
+// TRANSIENT_LOCAL history) is stored once and counted as a duplicate, but a longer run from the
+// same first seq (an estimator resumed from a checkpoint answers the rest of the run again, in
+// batches cut elsewhere) is stored beside the shorter one, not lost as its duplicate.
+inline constexpr const char* kSkipKey = "estimator_id, source_id, epoch, first_seq, count";
+template <class Cursor>
+SkipRow skip_from(const Cursor& row) {
+  SkipRow k;
+  k.run_id = row.column_int64(0);
+  k.estimator_id = row.column_text(1);
+  k.algorithm = row.column_text(2);
+  k.source_id = row.column_text(3);
+  k.epoch = as_uint(row.column_int64(4));
+  k.first_seq = as_uint(row.column_int64(5));
+  k.count = as_uint(row.column_int64(6));
+  k.flags = static_cast<std::uint32_t>(row.column_int64(7));
+  return k;
 }
 
 }  // namespace grindid::store::mapping

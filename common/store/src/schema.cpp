@@ -11,7 +11,8 @@ namespace {
 constexpr const char* kCreateRuns = R"sql(
 CREATE TABLE IF NOT EXISTS runs(run_id INTEGER PRIMARY KEY AUTOINCREMENT, started_utc TEXT NOT NULL,
   ended_utc TEXT, domain_id INTEGER, host TEXT, logger_config TEXT, samples_stored INTEGER,
-  estimates_stored INTEGER, duplicates_ignored INTEGER, end_state TEXT, advisories_stored INTEGER);
+  estimates_stored INTEGER, duplicates_ignored INTEGER, end_state TEXT, advisories_stored INTEGER,
+  skips_stored INTEGER);
 )sql";
 constexpr const char* kCreateSamples = R"sql(
 CREATE TABLE IF NOT EXISTS samples(run_id INTEGER NOT NULL, source_id TEXT NOT NULL,
@@ -56,6 +57,15 @@ CREATE TABLE IF NOT EXISTS advisories(run_id INTEGER NOT NULL, received_utc TEXT
   return ddl;
 }
 
+const std::string& create_estimate_skips() {
+  static const std::string ddl = std::string(R"sql(
+CREATE TABLE IF NOT EXISTS estimate_skips(run_id INTEGER NOT NULL, estimator_id TEXT NOT NULL,
+  algorithm TEXT, source_id TEXT NOT NULL, epoch INTEGER NOT NULL DEFAULT 0,
+  first_seq INTEGER NOT NULL, count INTEGER NOT NULL, flags INTEGER, UNIQUE()sql") +
+                                 mapping::kSkipKey + "));";
+  return ddl;
+}
+
 struct TableDdl {
   const char* table;
   const char* create;
@@ -67,7 +77,8 @@ const TableDdl kTables[] = {{"runs", kCreateRuns, false},
                             {"status", kCreateStatus, false},
                             {"truth", kCreateTruth, true},
                             {"source_status", kCreateSourceStatus, true},
-                            {"advisories", create_advisories().c_str(), true}};
+                            {"advisories", create_advisories().c_str(), true},
+                            {"estimate_skips", create_estimate_skips().c_str(), true}};
 
 std::vector<std::string> table_columns(Database& db, const std::string& table) {
   auto info = db.prepare("PRAGMA table_info(" + table + ")");
@@ -76,9 +87,10 @@ std::vector<std::string> table_columns(Database& db, const std::string& table) {
   return names;
 }
 
-// A database written before samples.utc_s, status.reopened, runs.end_state or
-// runs.advisories_stored existed gets the column (NULL in its old rows), so a new logger keeps
-// appending to an old file. (Its missing tables, such as advisories, create_schema creates.)
+// A database written before samples.utc_s, status.reopened, runs.end_state,
+// runs.advisories_stored or runs.skips_stored existed gets the column (NULL in its old rows), so a
+// new logger keeps appending to an old file. (Its missing tables, such as advisories and
+// estimate_skips, create_schema creates.)
 void add_columns_of_later_versions(Database& db) {
   if (const auto runs = table_columns(db, "runs");
       !runs.empty() && runs.back() == "duplicates_ignored") {
@@ -86,6 +98,10 @@ void add_columns_of_later_versions(Database& db) {
   }
   if (const auto runs = table_columns(db, "runs"); !runs.empty() && runs.back() == "end_state") {
     db.exec("ALTER TABLE runs ADD COLUMN advisories_stored INTEGER");
+  }
+  if (const auto runs = table_columns(db, "runs");
+      !runs.empty() && runs.back() == "advisories_stored") {
+    db.exec("ALTER TABLE runs ADD COLUMN skips_stored INTEGER");
   }
   const auto samples = table_columns(db, "samples");
   if (!samples.empty() && samples.back() == "in_contact") {
@@ -151,7 +167,7 @@ const std::vector<std::pair<std::string, std::vector<std::string>>>& schema_colu
       {"runs",
        {"run_id", "started_utc", "ended_utc", "domain_id", "host", "logger_config",
         "samples_stored", "estimates_stored", "duplicates_ignored", "end_state",
-        "advisories_stored"}},
+        "advisories_stored", "skips_stored"}},
       {"samples",
        {"run_id", "source_id", "epoch", "seq", "stamp_s", "penetration_m", "velocity_mps",
         "force_n", "power_setpoint_w", "in_contact", "utc_s"}},
@@ -169,6 +185,7 @@ const std::vector<std::pair<std::string, std::vector<std::string>>>& schema_colu
        {"run_id", "received_utc", "source_id", "epoch", "source_kind", "state", "origin",
         "samples_published", "quiet_s", "queue_overflows"}},
       {"advisories", column_names(mapping::kAdvisoryColumns)},
+      {"estimate_skips", column_names(mapping::kSkipColumns)},
   };
   return kColumns;
 }

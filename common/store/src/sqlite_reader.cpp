@@ -42,6 +42,9 @@ std::vector<SourceStatusRow> SqliteReader::read_source_status(const RowFilter& f
 std::vector<AdvisoryRow> SqliteReader::read_advisories(const RowFilter& filter) {
   return store::read_advisories(db_, filter);
 }
+std::vector<SkipRow> SqliteReader::read_skips(const RowFilter& filter) {
+  return store::read_skips(db_, filter);
+}
 std::int64_t SqliteReader::count_samples(const RowFilter& filter) {
   return store::count_samples(db_, filter);
 }

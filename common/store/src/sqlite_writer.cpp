@@ -34,6 +34,11 @@ std::string insert_advisory_sql() {
          ") VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12)";
 }
 
+std::string insert_skip_sql() {
+  return std::string("INSERT OR IGNORE INTO estimate_skips(") + mapping::kSkipColumns +
+         ") VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)";
+}
+
 std::int64_t as_int(std::uint64_t value) {
   return static_cast<std::int64_t>(value);
 }
@@ -61,7 +66,8 @@ SqliteStoreWriter::SqliteStoreWriter(const std::string& path)
       insert_status_(db_, kInsertStatus),
       insert_truth_(db_, kInsertTruth),
       insert_source_status_(db_, kInsertSourceStatus),
-      insert_advisory_(db_, insert_advisory_sql()) {}
+      insert_advisory_(db_, insert_advisory_sql()),
+      insert_skip_(db_, insert_skip_sql()) {}
 
 // A run still open in the file lost its recorder (killed, or the machine went down): mark it
 // crashed, with the rows it had committed, before this recorder's run begins. ended_utc stays
@@ -71,7 +77,8 @@ std::int64_t SqliteStoreWriter::close_crashed_runs() {
       "UPDATE runs SET end_state = ?1, "
       "samples_stored = (SELECT COUNT(*) FROM samples s WHERE s.run_id = runs.run_id), "
       "estimates_stored = (SELECT COUNT(*) FROM estimates e WHERE e.run_id = runs.run_id), "
-      "advisories_stored = (SELECT COUNT(*) FROM advisories a WHERE a.run_id = runs.run_id) "
+      "advisories_stored = (SELECT COUNT(*) FROM advisories a WHERE a.run_id = runs.run_id), "
+      "skips_stored = (SELECT COUNT(*) FROM estimate_skips k WHERE k.run_id = runs.run_id) "
       "WHERE ended_utc IS NULL AND end_state IS NULL");
   close.bind(1, std::string(kRunCrashed));
   close.step();
@@ -179,6 +186,17 @@ bool SqliteStoreWriter::insert(std::int64_t run_id, const AdvisoryRow& row) {
   return db_.changes() > 0;
 }
 
+// In mapping::kSkipColumns order.
+bool SqliteStoreWriter::insert(std::int64_t run_id, const SkipRow& row) {
+  auto& s = insert_skip_;
+  s.bind(1, run_id).bind_unowned(2, row.estimator_id).bind_unowned(3, row.algorithm);
+  s.bind_unowned(4, row.source_id).bind(5, as_int(row.epoch)).bind(6, as_int(row.first_seq));
+  s.bind(7, as_int(row.count)).bind(8, std::int64_t{row.flags});
+  s.step();
+  s.reset();
+  return db_.changes() > 0;
+}
+
 void SqliteStoreWriter::abandon_transaction() {
   // A statement that failed mid-step keeps its error until reset.
   insert_sample_.reset();
@@ -187,6 +205,7 @@ void SqliteStoreWriter::abandon_transaction() {
   insert_truth_.reset();
   insert_source_status_.reset();
   insert_advisory_.reset();
+  insert_skip_.reset();
   // SQLite rolls some failed transactions back by itself (a full disk may); roll back the rest.
   if (db_.in_transaction()) {
     try {
@@ -200,11 +219,12 @@ void SqliteStoreWriter::abandon_transaction() {
 void SqliteStoreWriter::close_run(std::int64_t run_id, const WriterCounters& counters) {
   auto update = db_.prepare(
       "UPDATE runs SET ended_utc = ?1, samples_stored = ?2, estimates_stored = ?3, "
-      "duplicates_ignored = ?4, end_state = ?5, advisories_stored = ?7 WHERE run_id = ?6");
+      "duplicates_ignored = ?4, end_state = ?5, advisories_stored = ?7, skips_stored = ?8 "
+      "WHERE run_id = ?6");
   update.bind(1, utc_now_iso8601()).bind(2, as_int(counters.samples_stored));
   update.bind(3, as_int(counters.estimates_stored)).bind(4, as_int(counters.duplicates()));
   update.bind(5, std::string(kRunStopped)).bind(6, run_id);
-  update.bind(7, as_int(counters.advisories_stored));
+  update.bind(7, as_int(counters.advisories_stored)).bind(8, as_int(counters.skips_stored));
   update.step();
   // Fold the WAL back into the main file so a closed database is a single self-contained file.
   db_.exec("PRAGMA wal_checkpoint(TRUNCATE)");

@@ -24,6 +24,7 @@ class SqliteStoreWriter : public StoreWriter {
   bool insert(std::int64_t run_id, const TruthRow& row);
   bool insert(std::int64_t run_id, const SourceStatusRow& row);
   bool insert(std::int64_t run_id, const AdvisoryRow& row);
+  bool insert(std::int64_t run_id, const SkipRow& row);
   void abandon_transaction();
 
   Database db_;
@@ -33,6 +34,7 @@ class SqliteStoreWriter : public StoreWriter {
   Statement insert_truth_;
   Statement insert_source_status_;
   Statement insert_advisory_;
+  Statement insert_skip_;
 };
 
 }  // namespace grindid::store

@@ -66,6 +66,18 @@ void BatchTally::count(const AdvisoryRow& row, bool inserted) {
                                             " code=" + row.code + " stamp_s=" + stamp);
 }
 
+void BatchTally::count(const SkipRow& row, bool inserted) {
+  if (inserted) {
+    ++counted.skips_stored;
+    return;
+  }
+  ++counted.skip_duplicates;
+  duplicates.emplace_back("estimate_skips", "estimator_id=" + row.estimator_id + " " +
+                                                stream_key(row.source_id, row.epoch) +
+                                                " first_seq=" + std::to_string(row.first_seq) +
+                                                " count=" + std::to_string(row.count));
+}
+
 std::unique_ptr<StoreWriter> open_store_writer(const std::string& uri) {
   const StoreUri parsed = parse_store_uri(uri);
   if (parsed.kind == StoreUri::Kind::kPostgres) return std::make_unique<PgStoreWriter>(parsed);

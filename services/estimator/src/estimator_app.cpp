@@ -145,8 +145,8 @@ int EstimatorApp::run() {
   Clock::time_point taken_at = Clock::now();
   // The answers go out as one batch per round of the loop (or sooner when one is full or the
   // stream changes), so a batch of samples is answered by a batch of estimates.
-  // Skipped samples travel as estimates until the logger records skipped runs.
-  dds::EstimateBatcher answers(kMaxEstimateBatch, dds::EstimateBatcher::Skips::kAsEstimates);
+  // Samples skipped out of contact go as one SkippedRun_ per run, not one estimate each.
+  dds::EstimateBatcher answers(kMaxEstimateBatch, dds::EstimateBatcher::Skips::kAsRuns);
   const auto flush_answers = [&] {
     if (answers.empty() || interrupted) return;
     if (!estimates.write(answers.batch(), keep_waiting)) interrupted = true;

@@ -46,6 +46,18 @@ EstimateUpdate to_update(const dds::EstimateMsg& m) {
   return u;
 }
 
+// A skipped run as the answer to its last sample, without values (MonitorModel::on_skipped_run).
+EstimateUpdate to_update(const dds::EstimateBatchMsg& batch, const dds::SkippedRunMsg& run) {
+  EstimateUpdate u;
+  u.estimator_id = batch.estimator_id().to_string();
+  u.algorithm = batch.algorithm().to_string();
+  u.source_id = batch.source_id().to_string();
+  u.epoch = batch.epoch();
+  u.seq = run.first_seq() + run.count() - 1;
+  u.flags = run.flags();
+  return u;
+}
+
 EstimatorStatusUpdate to_update(const dds::EstimatorStatusMsg& m) {
   EstimatorStatusUpdate u;
   u.estimator_id = m.estimator_id().to_string();
@@ -139,7 +151,8 @@ class FeedListener : public fdds::DataReaderListener {
   void deliver_all(const Single& sample, const fdds::SampleInfo& info) {
     deliver(to_update(sample), info);
   }
-  // A batch of estimates: each one (a batch that cannot be right shows nothing of it).
+  // A batch of estimates: each estimate and skipped run (a batch that cannot be right shows
+  // nothing of it).
   void deliver_all(const dds::EstimateBatchMsg& batch, const fdds::SampleInfo& info) {
     if (const auto problem = dds::batch_problem(batch)) {
       invalid_log_.warn("refused batch",
@@ -149,7 +162,10 @@ class FeedListener : public fdds::DataReaderListener {
     }
     dds::for_each_answer(
         batch, [&](const dds::EstimateMsg& e) { deliver(to_update(e), info); },
-        [](const dds::SkippedRunMsg&) {});
+        [&](const dds::SkippedRunMsg& run) {
+          model_.on_skipped_run(to_update(batch, run), writer_key(info.publication_handle),
+                                Clock::now());
+        });
   }
   void deliver(const EstimateUpdate& u, const fdds::SampleInfo& info) {
     model_.on_estimate(u, writer_key(info.publication_handle), Clock::now());

@@ -72,6 +72,27 @@ void MonitorModel::on_estimate(const EstimateUpdate& update, const std::string& 
   if (update.flags & estimation::kReopened) ++e.reopened_seen;
 }
 
+void MonitorModel::on_skipped_run(const EstimateUpdate& update, const std::string& writer,
+                                  TimePoint now) {
+  EstimateUpdate shown = update;
+  {
+    std::lock_guard lock(mutex_);
+    const auto it = estimators_.find(update.estimator_id);
+    if (it != estimators_.end() && it->second.latest &&
+        it->second.latest->source_id == update.source_id &&
+        it->second.latest->epoch == update.epoch) {
+      const EstimateUpdate& last = *it->second.latest;
+      shown.stiffness = last.stiffness;
+      shown.damping = last.damping;
+      shown.exponent = last.exponent;
+      shown.stiffness_sd = last.stiffness_sd;
+      shown.damping_sd = last.damping_sd;
+      shown.exponent_sd = last.exponent_sd;
+    }
+  }
+  on_estimate(shown, writer, now);
+}
+
 void MonitorModel::on_estimator_status(const EstimatorStatusUpdate& update,
                                        const std::string& writer, TimePoint now) {
   std::lock_guard lock(mutex_);

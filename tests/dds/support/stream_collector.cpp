@@ -20,12 +20,19 @@ StreamCollector::StreamCollector(int domain_id)
       estimate_reader_(participant_, dds::kEstimatesReaderProfile,
                        [this](const dds::EstimateBatchMsg& batch, const Info&) {
                          std::lock_guard<std::mutex> lock(mutex_);
+                         auto& answered = answered_[batch.estimator_id().to_string()];
                          dds::for_each_answer(
                              batch,
                              [&](const EstimateMsg& e) {
                                estimates_[e.estimator_id().to_string()].push_back(e);
+                               answered.push_back(e.seq());
                              },
-                             [&](const dds::SkippedRunMsg& run) { skipped_ += run.count(); });
+                             [&](const dds::SkippedRunMsg& run) {
+                               skipped_ += run.count();
+                               for (std::uint64_t i = 0; i < run.count(); ++i) {
+                                 answered.push_back(run.first_seq() + i);
+                               }
+                             });
                        }),
       source_reader_(participant_, dds::kSourceStatusReaderProfile,
                      [this](const SourceStatusMsg& s, const Info&) {
@@ -50,10 +57,10 @@ std::vector<EstimateMsg> StreamCollector::estimates(const std::string& estimator
   return found == estimates_.end() ? std::vector<EstimateMsg>{} : found->second;
 }
 
-std::vector<std::uint64_t> StreamCollector::estimate_seqs(const std::string& estimator_id) const {
-  std::vector<std::uint64_t> seqs;
-  for (const auto& e : estimates(estimator_id)) seqs.push_back(e.seq());
-  return seqs;
+std::vector<std::uint64_t> StreamCollector::answered_seqs(const std::string& estimator_id) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto found = answered_.find(estimator_id);
+  return found == answered_.end() ? std::vector<std::uint64_t>{} : found->second;
 }
 
 std::vector<ContactSampleMsg> StreamCollector::samples() const {

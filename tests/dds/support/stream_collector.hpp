@@ -24,8 +24,9 @@ class StreamCollector {
  public:
   explicit StreamCollector(int domain_id);
 
-  // Seqs of the estimates of one estimator, in arrival order.
-  std::vector<std::uint64_t> estimate_seqs(const std::string& estimator_id) const;
+  // Seqs one estimator answered, in arrival order: its estimates and the samples of its skipped
+  // runs.
+  std::vector<std::uint64_t> answered_seqs(const std::string& estimator_id) const;
   std::vector<dds::EstimateMsg> estimates(const std::string& estimator_id) const;
   std::vector<std::uint64_t> sample_seqs() const;
   std::vector<dds::ContactSampleMsg> samples() const;
@@ -42,6 +43,7 @@ class StreamCollector {
  private:
   mutable std::mutex mutex_;
   std::map<std::string, std::vector<dds::EstimateMsg>> estimates_;
+  std::map<std::string, std::vector<std::uint64_t>> answered_;  // per estimator, arrival order
   std::vector<dds::ContactSampleMsg> samples_;
   std::uint64_t skipped_ = 0;  // samples answered by skipped runs (not in estimates_)
   std::map<std::string, dds::SourceStatusMsg> finished_;

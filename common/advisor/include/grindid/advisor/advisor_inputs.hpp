@@ -22,6 +22,9 @@ struct SampleInput {
   bool in_contact = false;
 };
 
+// An estimate, or a run of samples the estimator skipped out of contact (a SkippedRun_): then
+// the answer to the run's last sample with the run's flags, and no sample time or values (NaN):
+// the run carries none. Out of contact, no rule uses them; the silence rule hears the estimator.
 struct EstimateInput {
   std::string estimator_id;
   StreamKey stream;

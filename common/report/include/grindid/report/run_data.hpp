@@ -10,11 +10,14 @@
 
 namespace grindid::report {
 
-// The estimates of one estimator on one source, ordered by seq.
+// The answers of one estimator to one source, ordered by seq: its estimates and, for the samples
+// it skipped as runs (estimate_skips), the estimates they stand for (store::skipped_estimates).
 struct EstimatorSeries {
   std::string estimator_id;
   std::string algorithm;
   std::vector<store::EstimateRow> rows;
+  // Of rows, those that stand for samples skipped as runs rather than recorded estimates.
+  std::uint64_t skipped_as_runs = 0;
 };
 
 // One acquisition stream of a run, (source_id, epoch), with everything that answered it.

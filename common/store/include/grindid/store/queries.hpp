@@ -14,8 +14,9 @@
 
 namespace grindid::store {
 
-// Empty members match everything. estimator_id only applies to estimates and status, epoch to
-// the tables of streams (samples, estimates, truth, source_status, advisories).
+// Empty members match everything. estimator_id only applies to estimates, estimate_skips and
+// status, epoch to the tables of streams (samples, estimates, truth, source_status, advisories,
+// estimate_skips).
 struct RowFilter {
   std::optional<std::int64_t> run_id;
   std::optional<std::string> source_id;
@@ -55,9 +56,21 @@ struct AdvisoryCount {
 // Per (code, severity), sorted by code, then severity (info, warning, alarm, others by name).
 std::vector<AdvisoryCount> count_advisories(const std::vector<AdvisoryRow>& advisories);
 
+// Ordered by estimator_id, source_id, epoch, first_seq; empty for a file written before the
+// table existed.
+std::vector<SkipRow> read_skips(Database& db, const RowFilter& filter = {});
+
 std::int64_t count_samples(Database& db, const RowFilter& filter = {});
 std::int64_t count_in_contact_samples(Database& db, const RowFilter& filter = {});
 std::int64_t count_estimates(Database& db, const RowFilter& filter = {});
+// Samples covered by skip rows (each once: the runs of a restarted estimator may overlap those it
+// sent before); 0 before the table existed.
+std::int64_t count_skipped_samples(Database& db, const RowFilter& filter = {});
+// The same of skip rows in read_skips order, for any store.
+std::int64_t covered_samples(const std::vector<SkipRow>& skips);
+// Samples the estimators answered: an estimate row each, or a place in a skip row. The one rule
+// for "every sample answered" checks.
+std::int64_t count_answered(Database& db, const RowFilter& filter = {});
 
 // Distinct source ids of the samples table, sorted.
 std::vector<std::string> list_sources(Database& db, const RowFilter& filter = {});
@@ -70,9 +83,15 @@ struct EstimatorInfo {
   std::string source_id;
   std::int64_t estimates = 0;
   std::uint64_t epoch = 0;
+  std::int64_t skipped_samples = 0;  // answered by skip rows instead of estimates
 };
-// One entry per (estimator_id, source_id, epoch) in the estimates table, sorted.
+// One entry per (estimator_id, source_id, epoch) in the estimates or estimate_skips table,
+// sorted.
 std::vector<EstimatorInfo> list_estimators(Database& db, const RowFilter& filter = {});
+// The estimators of the estimates table (sorted, as list_estimators) with the samples their skip
+// rows cover added, and those with skip rows only added: for any store.
+std::vector<EstimatorInfo> with_skips(std::vector<EstimatorInfo> estimators,
+                                      const std::vector<SkipRow>& skips);
 
 // One estimate with the sample it answers: what settled-estimate and Table-2 comparisons need.
 struct EstimateWithSample {
@@ -87,6 +106,15 @@ std::vector<EstimateWithSample> read_estimate_series(Database& db, const std::st
                                                      const std::string& source_id,
                                                      std::optional<std::int64_t> run_id = {},
                                                      std::optional<std::uint64_t> epoch = {});
+
+// The estimates skip rows stand for, as the estimator would have sent them one by one: one per
+// covered sample, with the run's flags and the h, b, n and sds of the estimate before it (an
+// estimator's state does not change while it skips; NaN before its first estimate), innovation
+// and NIS 0, and no predicted force, sample time (NaN: the caller has the samples) or cost (0).
+// estimates: one estimator's on one stream, ordered by seq; skips: its skip rows of that stream.
+// For analyses that look at every answered sample (settled windows, segment counts).
+std::vector<EstimateRow> skipped_estimates(const std::vector<EstimateRow>& estimates,
+                                           const std::vector<SkipRow>& skips);
 
 // Streams whose last recorded state is silent or lost: cut off, not finished.
 std::vector<SourceStatusRow> truncated_sources(Database& db, const RowFilter& filter = {});

@@ -43,9 +43,9 @@ struct WriterOptions {
   std::chrono::milliseconds retry_max{5000};
 };
 
-// An INSERT OR IGNORE that hit an existing unique key. table: "samples", "estimates", "truth"
-// or "advisories";
-// key: e.g. "source_id=sim-1 seq=42"; total: duplicates so far (all tables).
+// An INSERT OR IGNORE that hit an existing unique key. table: "samples", "estimates", "truth",
+// "advisories" or "estimate_skips"; key: e.g. "source_id=sim-1 seq=42"; total: duplicates so far
+// (all tables).
 struct Duplicate {
   std::string table;
   std::string key;
@@ -88,6 +88,7 @@ class RecordWriter {
   void add(const TruthRow& row);
   void add(const SourceStatusRow& row);
   void add(const AdvisoryRow& row);
+  void add(const SkipRow& row);
 
   // Commits when a batch is full or old enough (while failing: when the back-off has passed);
   // returns true if everything pending was committed.

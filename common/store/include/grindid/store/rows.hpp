@@ -112,6 +112,21 @@ struct AdvisoryRow {
   double limit = kMissing;      // the threshold of |value - reference| it crossed
 };
 
+// A run of samples one estimator answered without an update (a SkippedRun_ of EstimateBatch_,
+// out of contact): seqs first_seq .. first_seq + count - 1 of the stream, all with these
+// EstimateFlag bits. It stands for count estimates that were not sent, so a sample is answered
+// when an estimate or a skip row covers its seq.
+struct SkipRow {
+  std::int64_t run_id = 0;
+  std::string estimator_id;
+  std::string algorithm;
+  std::string source_id;
+  std::uint64_t epoch = 0;
+  std::uint64_t first_seq = 0;
+  std::uint64_t count = 0;
+  std::uint32_t flags = 0;
+};
+
 struct RunRow {
   std::int64_t run_id = 0;
   std::string started_utc;
@@ -124,6 +139,8 @@ struct RunRow {
   std::optional<std::int64_t> duplicates_ignored;
   // Empty in runs recorded before the advisories table existed.
   std::optional<std::int64_t> advisories_stored;
+  // Skip rows (not the samples they cover); empty in runs recorded before the table existed.
+  std::optional<std::int64_t> skips_stored;
   // How the run ended: kRunStopped (its recorder closed it), kRunCrashed (its recorder died; the
   // next recorder on the file closed it, counting the rows it had committed); empty while open.
   std::optional<std::string> end_state;

@@ -1,6 +1,6 @@
 // The recording schema (design contract): tables runs, samples, estimates, status, truth,
-// source_status and advisories (both added later: an older file gets them when a logger opens
-// it).
+// source_status, advisories and estimate_skips (the last three added later: an older file gets
+// them when a logger opens it).
 #pragma once
 
 #include <string>

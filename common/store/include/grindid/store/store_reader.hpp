@@ -30,6 +30,7 @@ class StoreReader {
   virtual std::vector<TruthRow> read_truth(const RowFilter& filter) = 0;
   virtual std::vector<SourceStatusRow> read_source_status(const RowFilter& filter) = 0;
   virtual std::vector<AdvisoryRow> read_advisories(const RowFilter& filter) = 0;
+  virtual std::vector<SkipRow> read_skips(const RowFilter& filter) = 0;
   virtual std::int64_t count_samples(const RowFilter& filter) = 0;
   virtual std::int64_t count_in_contact_samples(const RowFilter& filter) = 0;
   virtual std::int64_t count_estimates(const RowFilter& filter) = 0;
@@ -38,6 +39,14 @@ class StoreReader {
   virtual std::vector<EstimateWithSample> read_estimate_series(
       const std::string& estimator_id, const std::string& source_id,
       std::optional<std::int64_t> run_id, std::optional<std::uint64_t> epoch) = 0;
+
+  // As store::count_skipped_samples and store::count_answered.
+  std::int64_t count_skipped_samples(const RowFilter& filter) {
+    return covered_samples(read_skips(filter));
+  }
+  std::int64_t count_answered(const RowFilter& filter) {
+    return count_estimates(filter) + count_skipped_samples(filter);
+  }
 
   std::vector<SourceStatusRow> truncated_sources(const RowFilter& filter) {
     return store::truncated_sources(read_source_status(filter));
@@ -58,6 +67,7 @@ class SqliteReader : public StoreReader {
   std::vector<TruthRow> read_truth(const RowFilter& filter) override;
   std::vector<SourceStatusRow> read_source_status(const RowFilter& filter) override;
   std::vector<AdvisoryRow> read_advisories(const RowFilter& filter) override;
+  std::vector<SkipRow> read_skips(const RowFilter& filter) override;
   std::int64_t count_samples(const RowFilter& filter) override;
   std::int64_t count_in_contact_samples(const RowFilter& filter) override;
   std::int64_t count_estimates(const RowFilter& filter) override;

@@ -32,10 +32,12 @@ struct WriterCounters {
   std::uint64_t truth_stored = 0;
   std::uint64_t source_status_stored = 0;
   std::uint64_t advisories_stored = 0;
+  std::uint64_t skips_stored = 0;  // skip rows, not the samples they cover
   std::uint64_t sample_duplicates = 0;
   std::uint64_t estimate_duplicates = 0;
   std::uint64_t truth_duplicates = 0;
   std::uint64_t advisory_duplicates = 0;
+  std::uint64_t skip_duplicates = 0;
   std::uint64_t transactions = 0;  // commits so far
   // Rows refused because the backlog was full while the store was failing, or still uncommitted
   // when the run was closed.
@@ -45,23 +47,25 @@ struct WriterCounters {
   std::uint64_t truth_dropped = 0;
   std::uint64_t source_status_dropped = 0;
   std::uint64_t advisories_dropped = 0;
+  std::uint64_t skips_dropped = 0;
   std::uint64_t failed_writes = 0;  // transactions rolled back by a transient error
 
   std::uint64_t rows_stored() const {
     return samples_stored + estimates_stored + status_stored + truth_stored + source_status_stored +
-           advisories_stored;
+           advisories_stored + skips_stored;
   }
   std::uint64_t rows_dropped() const {
     return samples_dropped + estimates_dropped + status_dropped + truth_dropped +
-           source_status_dropped + advisories_dropped;
+           source_status_dropped + advisories_dropped + skips_dropped;
   }
   std::uint64_t duplicates() const {
-    return sample_duplicates + estimate_duplicates + truth_duplicates + advisory_duplicates;
+    return sample_duplicates + estimate_duplicates + truth_duplicates + advisory_duplicates +
+           skip_duplicates;
   }
 };
 
-using StoredRow =
-    std::variant<SampleRow, EstimateRow, StatusRow, TruthRow, SourceStatusRow, AdvisoryRow>;
+using StoredRow = std::variant<SampleRow, EstimateRow, StatusRow, TruthRow, SourceStatusRow,
+                               AdvisoryRow, SkipRow>;
 
 // What one batch did, applied to the counters only once its transaction has committed (a rolled
 // back batch is written again later and must not be counted twice).
@@ -76,6 +80,7 @@ struct BatchTally {
   void count(const TruthRow& row, bool inserted);
   void count(const SourceStatusRow& row, bool inserted);
   void count(const AdvisoryRow& row, bool inserted);
+  void count(const SkipRow& row, bool inserted);
 };
 
 class StoreWriter {

@@ -110,6 +110,10 @@ class MonitorModel {
 
   // writer: an id of the DDS writer the message came from (so its departure can be matched).
   void on_estimate(const EstimateUpdate& update, const std::string& writer, TimePoint now);
+  // A run of samples the estimator skipped out of contact (a SkippedRun_), as the answer to its
+  // last sample (update.seq) with the run's flags and no values: it answers like an estimate
+  // (presence, rate, age) and keeps showing the last estimated h, b, n of the stream.
+  void on_skipped_run(const EstimateUpdate& update, const std::string& writer, TimePoint now);
   void on_estimator_status(const EstimatorStatusUpdate& update, const std::string& writer,
                            TimePoint now);
   void on_source_status(const SourceStatusUpdate& update, const std::string& writer, TimePoint now);
