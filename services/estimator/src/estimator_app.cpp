@@ -173,8 +173,8 @@ int EstimatorApp::run() {
   Clock::time_point taken_at = Clock::now();
   // The answers go out as one batch per round of the loop (or sooner when one is full or the
   // stream changes), so a batch of samples is answered by a batch of estimates.
-  // Skipped samples travel as estimates until the logger records skipped runs.
-  dds::EstimateBatcher answers(options_.estimate_batch, dds::EstimateBatcher::Skips::kAsEstimates);
+  // Samples skipped out of contact go as one SkippedRun_ per run, not one estimate each.
+  dds::EstimateBatcher answers(options_.estimate_batch, dds::EstimateBatcher::Skips::kAsRuns);
   std::size_t unconfirmed = 0;  // estimates written since the readers last acknowledged all
   const auto flush_answers = [&] {
     if (answers.empty() || interrupted) return;
