@@ -30,3 +30,10 @@ add_test(NAME bench.pipeline_script_smoke
     --sim ${PROJECT_SOURCE_DIR}/tests/pipeline/configs/short_sim.yaml --latency-s 1 --rows 3000
     --domain 208)
 set_tests_properties(bench.pipeline_script_smoke PROPERTIES TIMEOUT 60)
+# tests/bench/scale.sh on 2 cells for 2 s (the scale benchmark is 20 cells for 30 s, by hand), so
+# the script does not rot: it fails when a part fails to run or loses a row. Domain 231 (scale.sh's
+# range: 230-232; 230 is its default for runs by hand).
+add_test(NAME bench.scale_script_smoke
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scale.sh ${CMAKE_BINARY_DIR} --cells 2 --seconds 2
+    --domain 231)
+set_tests_properties(bench.scale_script_smoke PROPERTIES TIMEOUT 60)

@@ -1,16 +1,16 @@
 // Sample -> estimate latency as a reader on the same host sees it: subscribes to the samples and
 // to rt/grindid/estimates, stamps each on arrival with one clock (std::steady_clock), and prints
-// per estimator the percentiles of estimate arrival - sample arrival of the same (epoch, seq),
-// leaving out the first --skip-s of sample time (start-up), after --seconds or at SIGTERM. Run by
-// tests/bench/pipeline.sh at
-// --speed 1; a benchmark, not a test.
+// per estimator the percentiles of estimate arrival - sample arrival of the same (source_id, epoch,
+// seq), leaving out the first --skip-s of sample time (start-up), after --seconds or at SIGTERM.
+// Keyed by source too: several cells may share the domain (tests/bench/scale.sh). Run by
+// tests/bench/pipeline.sh and scale.sh at --speed 1; a benchmark, not a test.
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
 #include <map>
 #include <mutex>
 #include <string>
-#include <utility>
+#include <tuple>
 #include <vector>
 
 #include "grindid/app/stop_signal.hpp"
@@ -25,7 +25,7 @@ namespace {
 
 namespace gdds = grindid::dds;
 using Clock = std::chrono::steady_clock;
-using SampleKey = std::pair<std::uint64_t, std::uint64_t>;  // epoch, seq
+using SampleKey = std::tuple<std::string, std::uint64_t, std::uint64_t>;  // source, epoch, seq
 
 struct EstimatorLatencies {
   std::vector<double> latencies_us;
@@ -49,20 +49,22 @@ int main(int argc, char** argv) {
   gdds::TypedReader<gdds::ContactBatchMsg> samples(
       participant, gdds::kSamplesReaderProfile, [&](const gdds::ContactBatchMsg& b, const auto&) {
         const auto now = Clock::now();
+        const auto source = b.source_id().to_string();
         std::lock_guard lock(mutex);
         for (std::size_t i = 0; i < b.points().size(); ++i) {
-          sample_arrival.emplace(SampleKey{b.epoch(), b.first_seq() + i}, now);
+          sample_arrival.emplace(SampleKey{source, b.epoch(), b.first_seq() + i}, now);
         }
       });
   gdds::TypedReader<gdds::EstimateBatchMsg> estimates(
       participant, gdds::kEstimatesReaderProfile,
       [&](const gdds::EstimateBatchMsg& batch, const auto&) {
         const auto now = Clock::now();
+        const auto source = batch.source_id().to_string();
         std::lock_guard lock(mutex);
         auto& mine = by_estimator[batch.estimator_id().to_string()];
         for (const auto& e : batch.estimates()) {
           if (e.stamp_s() < options.skip_s) continue;
-          const auto it = sample_arrival.find(SampleKey{batch.epoch(), e.seq()});
+          const auto it = sample_arrival.find(SampleKey{source, batch.epoch(), e.seq()});
           if (it == sample_arrival.end()) {
             ++mine.without_sample;
             continue;

@@ -82,19 +82,8 @@ trap cleanup EXIT
 samples=$(($(wc -l <"$work/sim.csv") - 1))
 rm -f "$work/sim.csv"
 
-# Waits for PID; after SECONDS sends SIGTERM (and records it) so a stuck process cannot hang the run.
-wait_bounded() {  # wait_bounded PID SECONDS WHAT
-  local waited=0
-  while kill -0 "$1" 2>/dev/null && [ "$waited" -lt "$(($2 * 10))" ]; do
-    sleep 0.1
-    waited=$((waited + 1))
-  done
-  if kill -0 "$1" 2>/dev/null; then
-    echo "$3 still running after $2 s: stopped" >>"$work/problems"
-    kill -TERM "$1" 2>/dev/null
-  fi
-  wait "$1"
-}
+# shellcheck source=SCRIPTDIR/wait_bounded.sh
+. "$root/tests/bench/wait_bounded.sh"
 record() { printf '%s\t%s\t%s\n' "$1" "$2" "$3" >>"$results"; }  # record RUN KEY VALUE
 # The children's utime + stime of the subshell that ran a shape: `times`' second line.
 cpu_of_times() { awk 'NR == 2 { split($1, u, /[ms]/); split($2, s, /[ms]/); print u[1] * 60 + u[2] + s[1] * 60 + s[2] }'; }
@@ -138,12 +127,8 @@ start_estimators() {  # start_estimators DIR READERS ALGORITHM...  (pids into es
 }
 
 # Every sample stored once, every in-contact sample answered by each estimator (the database).
-database_complete() {  # database_complete DB ESTIMATORS PUBLISHED
-  sqlite3 "$1" "SELECT (SELECT count(*) = $3 AND count(DISTINCT seq) = $3 FROM samples) AND
-    (SELECT count(*) FROM (SELECT e.estimator_id, count(*) AS n FROM estimates e JOIN samples s
-       USING(source_id, epoch, seq) WHERE s.in_contact GROUP BY e.estimator_id)
-     WHERE n = (SELECT count(*) FROM samples WHERE in_contact)) = $2" 2>/dev/null
-}
+# shellcheck source=SCRIPTDIR/db_complete.sh
+. "$root/tests/bench/db_complete.sh"
 
 shape() {  # shape RUN LABEL SPEED WITH_LOGGER ALGORITHM...
   local run=$1 label=$2 speed=$3 with_logger=$4
@@ -202,7 +187,7 @@ shape() {  # shape RUN LABEL SPEED WITH_LOGGER ALGORITHM...
   )
   local acq_log=$dir/acquisition.log published ok=1
   published=$(sed -n 's/.*finished: \([0-9]*\) samples in.*/\1/p' "$acq_log")
-  grep -q "all acknowledged in .*unpublished at the end 0," "$acq_log" || ok=0
+  grep -q "), all acknowledged in .*unpublished at the end 0," "$acq_log" || ok=0
   for id in "$@"; do
     grep -q "$id: stream complete .*: ${published:-x} samples answered .* 0 missing," \
       "$dir/$id.log" || ok=0
@@ -364,15 +349,7 @@ if "update.ukf" in values:
         print("| %s | %s |" % (id, stat(values["update." + id].values(), "{:.1f}")))
 print("\nload average (1 min) at the start %.2f, at the end %.2f" % (values["load.start"]["0"], values["load.end"]["0"]))
 EOF
-if [ -s "$work/notes" ]; then
-  echo
-  echo "notes:"
-  cat "$work/notes"
-fi
-if [ -s "$work/problems" ]; then
-  echo
-  echo "problems:"
-  cat "$work/problems"
-  status=1
-fi
+# shellcheck source=SCRIPTDIR/notes_and_problems.sh
+. "$root/tests/bench/notes_and_problems.sh"
+print_notes_and_problems || status=1
 exit $status
