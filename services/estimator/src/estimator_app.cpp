@@ -9,6 +9,7 @@
 
 #include "checkpoint_keeper.hpp"
 #include "grindid/config/duration.hpp"
+#include "grindid/dds/ack_deadline.hpp"
 #include "grindid/dds/batch_readers.hpp"
 #include "grindid/dds/batches.hpp"
 #include "grindid/dds/conversions.hpp"
@@ -48,17 +49,6 @@ constexpr std::size_t kAckWindowEstimates = 32768;
 // A reader that acknowledges nothing for this long (gone without unmatching yet, or stalled)
 // no longer holds the estimator back; the writer's KEEP_ALL history bounds what it may miss.
 constexpr std::chrono::milliseconds kAckWindowStall{5000};
-constexpr std::chrono::milliseconds kAckWaitSlice{50};
-
-// Waits until every matched estimate reader acknowledged every estimate, in slices so a stop is
-// seen promptly, for at most kAckWindowStall.
-void wait_for_readers_to_confirm(dds::TypedWriter<EstimateBatchMsg>& estimates,
-                                 const dds::KeepWaiting& keep_waiting) {
-  const auto give_up_at = Clock::now() + kAckWindowStall;
-  while (!estimates.wait_for_acknowledgments(kAckWaitSlice)) {
-    if ((keep_waiting && !keep_waiting()) || Clock::now() >= give_up_at) return;
-  }
-}
 
 }  // namespace
 
@@ -182,7 +172,10 @@ int EstimatorApp::run() {
     unconfirmed += answers.batch().estimates().size() + answers.batch().skipped().size();
     answers.clear();
     if (unconfirmed >= kAckWindowEstimates && !interrupted) {
-      wait_for_readers_to_confirm(estimates, keep_waiting);
+      // In slices, cut short by a stop (dds::AckDeadline).
+      dds::AckDeadline window_end(kAckWindowStall, std::chrono::milliseconds(0),
+                                  [this] { return stop_requested(); });
+      estimates.wait_for_acknowledgments(window_end);
       unconfirmed = 0;
     }
   };
