@@ -17,3 +17,13 @@ database_complete() {
               AND $(answered_by x.estimator_id))
        = (SELECT count(*) FROM samples s WHERE $source AND s.in_contact)) = $2" 2>/dev/null
 }
+
+# rows_counted DB ESTIMATORS PUBLISHED: prints 1 once the database holds PUBLISHED samples and, per
+# estimator, as many answers (estimate rows plus the samples of skip rows), else 0. Counts only:
+# cheap enough to poll while the logger writes, where database_complete takes seconds on a 1 M
+# sample run; a poll that sees 1 is then confirmed with database_complete.
+rows_counted() {
+  sqlite3 "$1" "SELECT (SELECT count(*) FROM samples) = $3 AND
+    (SELECT count(*) FROM estimates) + (SELECT coalesce(sum(count), 0) FROM estimate_skips)
+      >= $2 * $3" 2>/dev/null
+}

@@ -169,9 +169,15 @@ shape() {  # shape RUN LABEL SPEED WITH_LOGGER ALGORITHM...
     if [ "$with_logger" = 1 ]; then
       local published
       published=$(sed -n 's/.*finished: \([0-9]*\) samples in.*/\1/p' "$dir/acquisition.log")
+      local polled_at
       for _ in $(seq 100); do  # up to 20 s for the last commit
-        if [ "$(database_complete "$dir/demo.db" "$#" "${published:-0}")" = 1 ]; then
-          echo "[$(date +%T.%3N)] every row stored" >"$dir/stored_at"  # the end, end to end
+        # The end, end to end: when the poll that first counted every row began (the rows were
+        # in by then; the whole check, seconds long on 1 M samples, only confirms them).
+        polled_at=$(date +%T.%3N)
+        if [ "$(rows_counted "$dir/demo.db" "$#" "${published:-0}")" = 1 ]; then
+          if [ "$(database_complete "$dir/demo.db" "$#" "${published:-0}")" = 1 ]; then
+            echo "[$polled_at] every row stored" >"$dir/stored_at"
+          fi
           break
         fi
         sleep 0.2
@@ -197,8 +203,9 @@ shape() {  # shape RUN LABEL SPEED WITH_LOGGER ALGORITHM...
       echo "run $run $label at --speed $speed, $id: $(grep -m1 Assertion "$dir/$id.log")" >>"$work/notes"
     fi
   done
-  if [ "$with_logger" = 1 ] && [ "$(database_complete "$dir/demo.db" "$#" "${published:-0}")" != 1 ]; then
-    ok=0
+  if [ "$with_logger" = 1 ] && { [ ! -f "$dir/stored_at" ] ||
+    [ "$(database_complete "$dir/demo.db" "$#" "${published:-0}")" != 1 ]; }; then
+    ok=0  # not every row stored, or not within the 20 s the poll waits (no end to time)
   fi
   if [ "$speed" = 0 ]; then
     # From the acquisition's first write (its finish line minus its acknowledged time) to the
