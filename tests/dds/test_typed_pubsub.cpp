@@ -1,5 +1,6 @@
 // TypedWriter/TypedReader/DataWaiter and the batch readers in one process: matching, reliable
 // in-order delivery of a burst, and both ways of consuming (poll and listener).
+#include <fastrtps/xmlparser/XMLProfileManager.h>
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -37,7 +38,27 @@ class TypedPubSub : public ::testing::Test {
   static void SetUpTestSuite() { load_qos_profiles(default_qos_file()); }
 };
 
-TEST_F(TypedPubSub, PollingReaderGetsEveryReliableSampleInOrder) {
+// Writer and reader in one process, but delivering as between the processes of a deployment
+// (through the transport). Fast DDS 2.9.1's intraprocess delivery, the default within one
+// process, sometimes stopped for good once a burst had filled the reader's 1024-sample history:
+// 12 094 of 20 000 samples in 1 of 6 runs, the writer's samples never acknowledged.
+class TypedPubSubThroughTransport : public TypedPubSub {
+ protected:
+  static void SetUpTestSuite() {
+    TypedPubSub::SetUpTestSuite();
+    using eprosima::fastrtps::xmlparser::XMLProfileManager;
+    saved_ = XMLProfileManager::library_settings();
+    auto settings = saved_;
+    settings.intraprocess_delivery = eprosima::fastrtps::INTRAPROCESS_OFF;
+    XMLProfileManager::library_settings(settings);
+  }
+  static void TearDownTestSuite() {
+    eprosima::fastrtps::xmlparser::XMLProfileManager::library_settings(saved_);
+  }
+  static inline eprosima::fastrtps::LibrarySettingsAttributes saved_;
+};
+
+TEST_F(TypedPubSubThroughTransport, PollingReaderGetsEveryReliableSampleInOrder) {
   Participant pub_side(ParticipantOptions{test::domains::kTypedPubSub, kParticipantProfile, "pub"});
   Participant sub_side(ParticipantOptions{test::domains::kTypedPubSub, kParticipantProfile, "sub"});
   TypedWriter<ContactBatchMsg> writer(pub_side, kSamplesWriterProfile);
