@@ -22,7 +22,8 @@ add_library(grindid_dds
   src/security_identity.cpp
   src/settings.cpp
   src/typed_writer.cpp
-  src/wire_ids.cpp)
+  src/wire_ids.cpp
+  src/writer_history.cpp)
 target_include_directories(grindid_dds PUBLIC include)
 target_link_libraries(grindid_dds
   PUBLIC grindid_source_watchdog grindid_msgs grindid_estimation grindid_app fastrtps fastcdr

@@ -33,19 +33,15 @@ ContactSampleMsg sample(std::uint64_t seq) {
   return s;
 }
 
+// Writers and readers in one process, but delivering as between the processes of a deployment
+// (through the transport). Fast DDS 2.9.1's intraprocess delivery, the default within one
+// process, sometimes stopped for good once a burst had filled a reader's 1024-sample history:
+// 12-15 k of 20 000 samples in 3 of 10 runs of the polling test, 1024 of 3000 for the late
+// reader, the writer's samples never acknowledged.
 class TypedPubSub : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() { load_qos_profiles(default_qos_file()); }
-};
-
-// Writer and reader in one process, but delivering as between the processes of a deployment
-// (through the transport). Fast DDS 2.9.1's intraprocess delivery, the default within one
-// process, sometimes stopped for good once a burst had filled the reader's 1024-sample history:
-// 12 094 of 20 000 samples in 1 of 6 runs, the writer's samples never acknowledged.
-class TypedPubSubThroughTransport : public TypedPubSub {
- protected:
   static void SetUpTestSuite() {
-    TypedPubSub::SetUpTestSuite();
+    load_qos_profiles(default_qos_file());
     using eprosima::fastrtps::xmlparser::XMLProfileManager;
     saved_ = XMLProfileManager::library_settings();
     auto settings = saved_;
@@ -58,7 +54,7 @@ class TypedPubSubThroughTransport : public TypedPubSub {
   static inline eprosima::fastrtps::LibrarySettingsAttributes saved_;
 };
 
-TEST_F(TypedPubSubThroughTransport, PollingReaderGetsEveryReliableSampleInOrder) {
+TEST_F(TypedPubSub, PollingReaderGetsEveryReliableSampleInOrder) {
   Participant pub_side(ParticipantOptions{test::domains::kTypedPubSub, kParticipantProfile, "pub"});
   Participant sub_side(ParticipantOptions{test::domains::kTypedPubSub, kParticipantProfile, "sub"});
   TypedWriter<ContactBatchMsg> writer(pub_side, kSamplesWriterProfile);

@@ -87,6 +87,31 @@ std::string estimate_columns(Database& db) {
          "e.predicted_force_n, e.innovation_n, e.nis, e.flags, e.update_ns, " +
          epoch_of(db, "estimates", "e.");
 }
+// Skip rows of one series: one estimator's answers to one stream (source and epoch).
+bool same_series(const SkipRow& a, const SkipRow& b) {
+  return a.estimator_id == b.estimator_id && a.source_id == b.source_id && a.epoch == b.epoch;
+}
+
+// The samples the skip rows [first, last) cover, each once. Ordered by (estimator, stream,
+// first_seq): a run overlapping the one before it in the same series adds only its part beyond
+// that one's end.
+std::int64_t covered_in(std::vector<SkipRow>::const_iterator first,
+                        std::vector<SkipRow>::const_iterator last) {
+  std::int64_t covered = 0;
+  const SkipRow* previous = nullptr;
+  std::uint64_t end = 0;  // one past the last seq covered in previous's series
+  for (auto it = first; it != last; ++it) {
+    const auto& skip = *it;
+    const bool continues = previous && same_series(skip, *previous);
+    const std::uint64_t begin = continues ? std::max(skip.first_seq, end) : skip.first_seq;
+    const std::uint64_t run_end = skip.first_seq + skip.count;
+    if (run_end > begin) covered += static_cast<std::int64_t>(run_end - begin);
+    end = continues ? std::max(end, run_end) : run_end;
+    previous = &skip;
+  }
+  return covered;
+}
+
 }  // namespace
 
 std::vector<RunRow> list_runs(Database& db) {
@@ -272,21 +297,7 @@ std::int64_t count_skipped_samples(Database& db, const RowFilter& filter) {
 }
 
 std::int64_t covered_samples(const std::vector<SkipRow>& skips) {
-  // Ordered by (estimator, stream, first_seq): a run overlapping the one before it in the same
-  // series adds only its part beyond that one's end.
-  std::int64_t covered = 0;
-  const SkipRow* last = nullptr;
-  std::uint64_t end = 0;  // one past the last seq covered in last's series
-  for (const auto& skip : skips) {
-    const bool same_series = last && skip.estimator_id == last->estimator_id &&
-                             skip.source_id == last->source_id && skip.epoch == last->epoch;
-    const std::uint64_t begin = same_series ? std::max(skip.first_seq, end) : skip.first_seq;
-    const std::uint64_t run_end = skip.first_seq + skip.count;
-    if (run_end > begin) covered += static_cast<std::int64_t>(run_end - begin);
-    end = same_series ? std::max(end, run_end) : run_end;
-    last = &skip;
-  }
-  return covered;
+  return covered_in(skips.begin(), skips.end());
 }
 
 std::int64_t count_answered(Database& db, const RowFilter& filter) {
@@ -342,17 +353,15 @@ std::vector<EstimatorInfo> with_skips(std::vector<EstimatorInfo> estimators,
   };
   // skips in read_skips order: the rows of one series are consecutive.
   for (auto first = skips.begin(); first != skips.end();) {
-    const auto end = std::find_if(first, skips.end(), [&](const SkipRow& k) {
-      return k.estimator_id != first->estimator_id || k.source_id != first->source_id ||
-             k.epoch != first->epoch;
-    });
+    const auto end =
+        std::find_if(first, skips.end(), [&](const SkipRow& k) { return !same_series(k, *first); });
     EstimatorInfo of_skip{first->estimator_id, first->algorithm, first->source_id, 0, first->epoch};
     auto it = std::lower_bound(estimators.begin(), estimators.end(), of_skip,
                                [&](const auto& a, const auto& b) { return key(a) < key(b); });
     if (it == estimators.end() || key(*it) != key(of_skip)) {
       it = estimators.insert(it, std::move(of_skip));
     }
-    it->skipped_samples = covered_samples(std::vector<SkipRow>(first, end));
+    it->skipped_samples = covered_in(first, end);
     first = end;
   }
   return estimators;

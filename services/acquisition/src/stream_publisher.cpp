@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "grindid/dds/batches.hpp"
+#include "grindid/dds/writer_history.hpp"
 
 namespace grindid::acquisition {
 
@@ -27,18 +28,6 @@ constexpr std::chrono::milliseconds kWindowWaitSlice{50};
 // goes on: well below the 1 s status period, so a status is at most this late.
 constexpr std::chrono::milliseconds kFinishWaitSlice{250};
 
-dds::WriterQosAdjustment history_of(std::size_t batches) {
-  return [batches](dds::fdds::DataWriterQos& qos) {
-    const auto depth = static_cast<std::int32_t>(batches);
-    qos.history().depth = depth;  // KEEP_LAST (configs/qos.xml): the oldest is overwritten
-    qos.resource_limits().max_samples = depth;
-    qos.resource_limits().max_samples_per_instance = depth;
-    // The whole history allocated up front: Fast DDS sizes each matched reader's bookkeeping from
-    // it, and one that has to grow does so one entry at a time (configs/qos.xml).
-    qos.resource_limits().allocated_samples = depth;
-  };
-}
-
 }  // namespace
 
 StreamPublisher::StreamPublisher(int domain_id, const std::string& participant_profile,
@@ -48,7 +37,7 @@ StreamPublisher::StreamPublisher(int domain_id, const std::string& participant_p
       participant_(dds::ParticipantOptions{domain_id, participant_profile,
                                            "grindid-acquisition/" + identity_.source_id}),
       samples_(participant_, dds::kSamplesWriterProfile, dds::MessageTraits<ContactBatchMsg>::topic,
-               history_of(history_batches)),
+               dds::whole_history(history_batches)),
       status_(participant_, dds::kSourceStatusWriterProfile),
       ack_window_(ack_window) {
   batch_.source_id(identity_.source_id);

@@ -18,6 +18,7 @@
 #include "grindid/dds/qos_profiles.hpp"
 #include "grindid/dds/typed_reader.hpp"
 #include "grindid/dds/typed_writer.hpp"
+#include "grindid/dds/writer_history.hpp"
 #include "held_epoch.hpp"
 #include "resume_decision.hpp"
 #include "sample_answerer.hpp"
@@ -100,14 +101,10 @@ int EstimatorApp::run() {
       options_.domain_id, options_.participant_profile, "grindid-estimator/" + config.id});
   // The history in batches that keep estimates_history estimates (estimator_options.hpp),
   // allocated whole as the profile's (configs/qos.xml).
-  const auto history_batches = static_cast<std::int32_t>(estimate_history_batches(options_));
-  dds::TypedWriter<EstimateBatchMsg> estimates(
-      participant, dds::kEstimatesWriterProfile, dds::MessageTraits<EstimateBatchMsg>::topic,
-      [history_batches](dds::fdds::DataWriterQos& qos) {
-        qos.resource_limits().max_samples = history_batches;
-        qos.resource_limits().max_samples_per_instance = history_batches;
-        qos.resource_limits().allocated_samples = history_batches;
-      });
+  const auto history_batches = estimate_history_batches(options_);
+  dds::TypedWriter<EstimateBatchMsg> estimates(participant, dds::kEstimatesWriterProfile,
+                                               dds::MessageTraits<EstimateBatchMsg>::topic,
+                                               dds::whole_history(history_batches));
   dds::TypedWriter<EstimatorStatusMsg> status(participant, dds::kEstimatorStatusWriterProfile);
   dds::TypedReader<SourceStatusMsg> sources(participant, dds::kSourceStatusReaderProfile);
   dds::ContactSampleReader samples(participant, dds::kSamplesReaderProfile);
