@@ -9,6 +9,7 @@
 #   66 LaunchRunsTheShortDemoToItsEndAndPrintsTheSummary
 #   67 CtrlCToTheLauncherStopsEveryProcessAndClosesTheRun
 #   68, 69 StartupFailure.* (fail before any DDS traffic)
+#   70 InRealTimeASkippedRunIsRecordedAsFewRowsNotOnePerSample
 #   187 AKilledEstimatorResumesFromItsCheckpointAndMissesNothing
 #   188 ADamagedCheckpointIsReportedAndTheEstimatorStartsFresh
 # Range reserved for these tests: 60-79, and (outside it)

@@ -67,6 +67,36 @@ TEST_F(PipelineTest, FullRunRecordsEverySampleOnceAndEveryEstimate) {
   EXPECT_EQ(runs[0].duplicates_ignored, 0);
 }
 
+// In real time each sample comes alone, but out of contact the estimator still answers a run of
+// them with one skip row (it holds a batch of only a skipped run up to 200 ms for the run to
+// grow), not one row per sample; and every sample is still answered.
+TEST_F(PipelineTest, InRealTimeASkippedRunIsRecordedAsFewRowsNotOnePerSample) {
+  constexpr int kDomain = 70;
+  const auto db_path = scratch("realtime.db");
+  const auto expected = short_sim_samples();
+  auto& logger = start_logger(kDomain, db_path);
+  auto& ukf = start_estimator(kDomain, "estimator_ukf.yaml");
+  auto& acquisition = start_sim(kDomain, 2, "1");  // 512 Hz, about 4.7 s
+
+  ASSERT_EQ(acquisition.wait_or_kill(60s), 0);
+  ASSERT_EQ(ukf.wait_or_kill(30s), 0);
+  logger.send(SIGTERM);
+  ASSERT_EQ(logger.wait_or_kill(30s), 0);
+
+  store::Database db(db_path, store::Database::Mode::kReadOnly);
+  const auto answered = answered_seqs(db, "ukf", kSource);
+  EXPECT_EQ(answered.size(), expected);
+  EXPECT_TRUE(contiguous(answered));
+  EXPECT_EQ(unanswered_in_contact(db, "ukf", kSource), 0);
+  const auto skips = store::read_skips(db);
+  const auto skipped = store::covered_samples(skips);
+  // The short simulation has about 300 samples out of contact per level, in stretches of 0.2-0.4 s.
+  ASSERT_GT(skipped, 200);
+  ASSERT_GT(skips.size(), 0u);
+  EXPECT_GE(skipped / static_cast<std::int64_t>(skips.size()), 10)
+      << skips.size() << " skip rows for " << skipped << " skipped samples";
+}
+
 TEST_F(PipelineTest, AStreamRecordedTwiceIsStoredOnceAndTheDuplicatesCounted) {
   constexpr int kDomain = 61;
   const auto db_path = scratch("twice.db");

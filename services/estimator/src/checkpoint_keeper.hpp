@@ -36,6 +36,8 @@ class CheckpointKeeper {
   // Saves now if something was answered since the last save (the end of the run).
   void save_final(const estimation::Estimator& estimator,
                   const checkpoint::StreamPosition& position);
+  // Whether maybe_save(now) would write a checkpoint.
+  bool due(Clock::time_point now) const { return enabled() && dirty_ && now >= next_save_; }
   // A sample was answered: the next save has something new.
   void answered() { dirty_ = true; }
 

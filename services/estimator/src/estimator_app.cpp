@@ -40,6 +40,11 @@ using Clock = std::chrono::steady_clock;
 // continuous stream.
 constexpr std::size_t kMaxTake = 512;
 
+// How long a batch holding only a skipped run waits for the run to grow (out of contact in real
+// time: about 100 samples per record at 512 Hz instead of one). Well within the logger's commit
+// interval and the advisor's silence thresholds.
+constexpr std::chrono::milliseconds kSkipRunHold{200};
+
 // An estimator runs at most this many estimates ahead of the slowest estimate reader's
 // acknowledgements (128 batches of 256 at speed 0; in real time, a wait of one round trip every
 // minute or so). A reader whose history is full (the logger behind its database) refuses what
@@ -163,7 +168,10 @@ int EstimatorApp::run() {
   // Samples skipped out of contact go as one SkippedRun_ per run, not one estimate each.
   dds::EstimateBatcher answers(options_.estimate_batch, dds::EstimateBatcher::Skips::kAsRuns);
   std::size_t unconfirmed = 0;  // estimates written since the readers last acknowledged all
+  // Since when the batch has held nothing but a skipped run that the round-end flush let grow.
+  std::optional<Clock::time_point> run_held_since;
   const auto flush_answers = [&] {
+    run_held_since.reset();
     if (answers.empty() || interrupted) return;
     if (!estimates.write(answers.batch(), keep_waiting)) interrupted = true;
     unconfirmed += answers.batch().estimates().size() + answers.batch().skipped().size();
@@ -268,8 +276,17 @@ int EstimatorApp::run() {
       taken_at = Clock::now();
       if (taken_at >= next_status) break;
     }
-    flush_answers();
     const auto now = Clock::now();
+    // In real time a round takes one sample, so out of contact each round's batch would be one
+    // skipped sample. A batch holding only a skipped run is let grow for up to kSkipRunHold, so a
+    // run goes out as one record; an estimate, a full batch, a new stream or the end sends it at
+    // once, and so does a checkpoint due now (a checkpoint never covers an unpublished answer).
+    if (answers.only_a_skipped_run() && !keeper.due(now)) {
+      if (!run_held_since) run_held_since = now;
+      if (now - *run_held_since >= kSkipRunHold) flush_answers();
+    } else {
+      flush_answers();
+    }
     // An interrupted write left an update whose estimate was never published: the checkpoint
     // before it is the one to resume from (that sample is then answered again).
     if (!interrupted) keeper.maybe_save(answerer.estimator(), position(), now);

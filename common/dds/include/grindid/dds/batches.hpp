@@ -77,6 +77,10 @@ class EstimateBatcher {
   bool add(const EstimateMsg& estimate);
 
   bool empty() const { return answered_ == 0; }
+  // Whether the batch holds one skipped run and nothing else (a run that may still grow).
+  bool only_a_skipped_run() const {
+    return batch_.estimates().empty() && batch_.skipped().size() == 1;
+  }
   // Samples answered by the batch (estimates plus the samples of its runs).
   std::uint64_t answered() const { return answered_; }
   const EstimateBatchMsg& batch() const { return batch_; }
