@@ -285,7 +285,10 @@
       <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
     </data_reader>
 
-    <!-- rt/grindid/estimator_status: reliable, KEEP_LAST 1, TRANSIENT_LOCAL, ~1 Hz -->
+    <!-- rt/grindid/estimator_status: reliable, KEEP_LAST 1, TRANSIENT_LOCAL, ~1 Hz + a final
+         one. A 100 ms heartbeat, as the source status's: a lost status is repaired at the next
+         heartbeat, with the 3 s default 3 s later, and an estimator's wait for its final
+         status's acknowledgement before it exits could last as long. -->
     <data_writer profile_name="grindid_estimator_status_writer">
       <topic>
         <historyQos>
@@ -304,6 +307,12 @@
           <kind>TRANSIENT_LOCAL</kind>
         </durability>
       </qos>
+      <times>
+        <heartbeatPeriod>
+          <sec>0</sec>
+          <nanosec>100000000</nanosec>
+        </heartbeatPeriod>
+      </times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
     <!-- Several estimators share one (keyless) instance, so the reader keeps more than 1: with

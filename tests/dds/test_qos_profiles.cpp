@@ -135,9 +135,11 @@ TEST_F(QosProfiles, StatusTopicsKeepTheLatestTransientLocal) {
 
 // A rare message lost on its way is repaired after the writer's next heartbeat: with the 3 s
 // default a lost FINISHED made the advisor call a finished source silent, and a lost advisory
-// went with the advisor's writer at its stop before the logger had it.
+// went with the advisor's writer at its stop before the logger had it. An estimator waits for its
+// final status's acknowledgement as it exits.
 TEST_F(QosProfiles, RareButAwaitedMessagesAreRepairedWithinATenthOfASecond) {
-  for (const char* profile : {kSourceStatusWriterProfile, kAdvisoriesWriterProfile}) {
+  for (const char* profile :
+       {kSourceStatusWriterProfile, kAdvisoriesWriterProfile, kEstimatorStatusWriterProfile}) {
     EXPECT_NEAR(heartbeat_s(writer(profile)), 0.100, 1e-9) << profile;
   }
 }
